@@ -170,7 +170,7 @@ Result<RegistrationResult> registerModel(const PointCloud& modelIn, const std::v
   const detail::KdTree tree(model.points);
 
   // T_model_scene is what ICP estimates (scene points onto the complete model surface).
-  geometry::Pose T_model_scene = r.T_scene_model.inverse();
+  std::vector<geometry::Pose> starts{r.T_scene_model.inverse()};
   const bool global = s.method == RegistrationMethod::GlobalIcp || !s.initialGuess;
   std::string how;
   if (global) {
@@ -183,34 +183,53 @@ Result<RegistrationResult> registerModel(const PointCloud& modelIn, const std::v
     auto found = detail::globalSearch(scene, refineCloud, model, tree, g, progress);
     diagnostics::debug("registration", "global search done at " + std::to_string(elapsed()) + " s");
     if (!found) return found.error();
-    T_model_scene = found->T_model_scene;
-    how = "global search (" + std::to_string(found->hypotheses) + " hypotheses) + ";
+    starts = found->T_model_scene;
+    how = "global search (" + std::to_string(found->hypotheses) + " hypotheses, " + std::to_string(starts.size()) +
+          " refined) + ";
   }
   if (progress.cancelled()) return Error::cancelled("registration: cancelled by the user");
   progress.report(0.7, "ICP");
-  if (s.method == RegistrationMethod::Icp) {
-    PclIcpOptions o;
-    o.maxIterations = s.maxIterations;
-    o.maxCorrespondenceDistance = s.maxCorrespondenceDistance;
-    o.transformationEpsilon = s.transformationEpsilon * s.transformationEpsilon;
-    const auto pcl = pclIcp(source, model.points, T_model_scene, o);
-    T_model_scene = pcl.T_target_source;
-    r.iterations = s.maxIterations;
-    how += "PCL point-to-point ICP";
+  // The final ICP from each start; the lowest truncated cost at the inlier distance wins.
+  struct Refined {
+    geometry::Pose T = geometry::Pose::Identity();
+    int iterations = 0;
+    detail::Score score;
+  };
+  std::vector<Refined> refined(starts.size());
+  const auto refine = [&](std::size_t k) {
+    if (s.method == RegistrationMethod::Icp) {
+      PclIcpOptions o;
+      o.maxIterations = s.maxIterations;
+      o.maxCorrespondenceDistance = s.maxCorrespondenceDistance;
+      o.transformationEpsilon = s.transformationEpsilon * s.transformationEpsilon;
+      refined[k].T = pclIcp(source, model.points, starts[k], o).T_target_source;
+      refined[k].iterations = s.maxIterations;
+    } else {
+      detail::IcpOptions o;
+      o.maxIterations = s.maxIterations;
+      o.maxDistance = s.maxCorrespondenceDistance;
+      o.minDistance = s.inlierDistance;
+      o.epsilon = s.transformationEpsilon;
+      o.pointToPlane = true;
+      const auto out = detail::icp(source, model, tree, starts[k], o, progress);
+      refined[k].T = out.T_target_source;
+      refined[k].iterations = out.iterations;
+    }
+    refined[k].score = detail::score(source, tree, refined[k].T, s.inlierDistance);
+  };
+  if (s.method == RegistrationMethod::Icp) {  // PCL's ICP: one at a time (its own internals)
+    for (std::size_t k = 0; k < starts.size(); ++k) refine(k);
   } else {
-    detail::IcpOptions o;
-    o.maxIterations = s.maxIterations;
-    o.maxDistance = s.maxCorrespondenceDistance;
-    o.minDistance = s.inlierDistance;
-    o.epsilon = s.transformationEpsilon;
-    o.pointToPlane = true;
-    const auto out = detail::icp(source, model, tree, T_model_scene, o, progress);
-    T_model_scene = out.T_target_source;
-    r.iterations = out.iterations;
-    how += "point-to-plane ICP";
+    tbb::parallel_for(std::size_t{0}, starts.size(), refine);
   }
+  const auto best = std::min_element(refined.begin(), refined.end(), [](const Refined& a, const Refined& b) {
+    return a.score.truncatedCost < b.score.truncatedCost;
+  });
+  const geometry::Pose T_model_scene = best->T;
+  r.iterations = best->iterations;
+  how += s.method == RegistrationMethod::Icp ? "PCL point-to-point ICP" : "point-to-plane ICP";
   if (progress.cancelled()) return Error::cancelled("registration: cancelled by the user");
-  const auto sc = detail::score(source, tree, T_model_scene, s.inlierDistance);
+  const detail::Score& sc = best->score;
   r.T_scene_model = T_model_scene.inverse();
   r.fitness = sc.fitness;
   r.rmse = std::sqrt(sc.fitness);

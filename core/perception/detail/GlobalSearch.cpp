@@ -27,6 +27,8 @@ struct Candidate {
   Score score;
 };
 
+constexpr double kSameBasinAngle = 1.5 * M_PI / 180.0;  ///< [rad]
+
 bool better(const Score& a, const Score& b) { return a.truncatedCost < b.truncatedCost; }
 
 }  // namespace
@@ -40,12 +42,21 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
     coarseModel.normals = estimateNormals(coarseModel.points, coarseModel.points, 3.0 * o.coarseVoxel);
   const KdTree coarseTree(coarseModel.points);
   const PointCloud coarseScene = voxelGrid(scene, o.coarseVoxel);
-  const auto src = pick(coarseScene.points, o.maxPoints, o.seed);
+  // Two sets of hypotheses: driven by the given (DoN-filtered) points, whose edges pin the
+  // braces, and by the whole visible surface, which the fixtures' corners do not distract. Both
+  // are ranked on the whole surface. Measured on the demo cell: either set alone lands in a
+  // wrong basin somewhere in the sweep (DoN alone: 23 mm off or turned by 180 deg with the part
+  // 200 mm toward the robot or 600 mm up; the surface alone: 10 mm off at -600 mm in x).
+  const PointCloud coarseSurface = voxelGrid(refineScene, o.coarseVoxel);
+  const std::vector<Eigen::Vector3f> drivers[2] = {pick(coarseScene.points, o.maxPoints, o.seed),
+                                                   pick(coarseSurface.points, o.maxPoints, o.seed + 3)};
+  const auto rankSrc = pick(coarseSurface.points, 2 * o.maxPoints, o.seed + 2);
   const Eigen::Vector3d cs = coarseScene.centroid();
   const Eigen::Vector3d cm = coarseModel.centroid();
   const double modelRadius = 0.5 * coarseModel.bounds().diagonal().norm();
 
-  std::vector<Candidate> cands(static_cast<std::size_t>(o.yawHypotheses));
+  const auto yaws = static_cast<std::size_t>(o.yawHypotheses);
+  std::vector<Candidate> cands(2 * yaws);
   IcpOptions icpO;
   icpO.maxIterations = 25;
   icpO.maxDistance = std::max(4.0 * o.coarseVoxel, 0.5 * modelRadius);
@@ -53,16 +64,30 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   icpO.epsilon = 1e-5;
   tbb::parallel_for(std::size_t{0}, cands.size(), [&](std::size_t k) {
     if (progress.cancelled()) return;
-    const double yaw = 2.0 * M_PI * static_cast<double>(k) / static_cast<double>(cands.size());
+    const double yaw = 2.0 * M_PI * static_cast<double>(k % yaws) / static_cast<double>(yaws);
     geometry::Pose T_scene_model = geometry::Pose::Identity();
     T_scene_model.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * o.uprightRotation;
     T_scene_model.translation() = cs - T_scene_model.linear() * cm;
-    const auto out = icp(src, coarseModel, coarseTree, T_scene_model.inverse(), icpO, progress);
+    const auto out = icp(drivers[k / yaws], coarseModel, coarseTree, T_scene_model.inverse(), icpO, progress);
     cands[k].T = out.T_target_source;
-    cands[k].score = score(src, coarseTree, out.T_target_source, 1.5 * o.coarseVoxel);
+    cands[k].score = score(rankSrc, coarseTree, out.T_target_source, 1.5 * o.coarseVoxel);
   });
   if (progress.cancelled()) return Error::cancelled("global search: cancelled by the user");
   std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
+
+  // Neighbouring yaw hypotheses often slide into the same basin; refining copies of one
+  // (possibly wrong) pose wastes the refinement. Keep the best of each basin only (measured:
+  // the demo cell with the part 200 mm toward the robot had its right basin at rank 8, behind
+  // four copies of a pose 23 mm / 2.3 deg off).
+  std::vector<Candidate> distinct;
+  for (const Candidate& c : cands) {
+    const bool seen = std::any_of(distinct.begin(), distinct.end(), [&](const Candidate& d) {
+      const auto e = geometry::poseError(c.T, d.T);
+      return e.translation < o.coarseVoxel && e.rotation < kSameBasinAngle;
+    });
+    if (!seen) distinct.push_back(c);
+  }
+  cands = std::move(distinct);
 
   // Refine the best few at full model resolution and keep the best.
   const auto fineSrc = pick(refineScene.points, 4 * o.maxPoints, o.seed + 1);
@@ -79,11 +104,10 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
     fine[k].T = out.T_target_source;
     fine[k].score = score(fineSrc, fineTree, out.T_target_source, fineInlier);
   });
-  const auto best = std::min_element(fine.begin(), fine.end(),
-                                     [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
+  std::sort(fine.begin(), fine.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
   GlobalSearchResult r;
-  r.T_model_scene = best->T;
-  r.inlierRatio = best->score.inlierRatio;
+  for (const Candidate& c : fine) r.T_model_scene.push_back(c.T);
+  r.inlierRatio = fine.front().score.inlierRatio;
   r.hypotheses = o.yawHypotheses;
   return r;
 }

@@ -15,13 +15,16 @@ struct GlobalSearchOptions {
   double coarseVoxel = 0.012;  ///< [m]
   Eigen::Matrix3d uprightRotation = Eigen::Matrix3d::Identity();
   std::size_t maxPoints = 400;  ///< scene points per hypothesis
-  int keep = 3;                 ///< hypotheses refined at full resolution
+  int keep = 4;                 ///< distinct hypotheses (one per basin) refined at full resolution
   std::uint64_t seed = 1;
 };
 
 struct GlobalSearchResult {
-  geometry::Pose T_model_scene = geometry::Pose::Identity();
-  double inlierRatio = 0.0;  ///< of the winner, at the refinement's inlier distance
+  /// The refined hypotheses, one per basin, best first (at most `keep`). A nearly symmetric
+  /// part (a K joint turned by 180 deg) can score almost alike in two basins at this stage;
+  /// the caller's final ICP decides between them.
+  std::vector<geometry::Pose> T_model_scene;
+  double inlierRatio = 0.0;  ///< of the best, at the refinement's inlier distance
   int hypotheses = 0;
 };
 
