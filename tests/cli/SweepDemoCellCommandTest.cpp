@@ -1,0 +1,45 @@
+// The registration quality bar on the bundled demo cell (K joint on saddles, two Kinect-like
+// sensors): the real workpiece offset by the paper's 200 mm in x (both ways) and by the sweep's
+// extremes — 600 mm along each axis, 18 deg and 180 deg of yaw — is found from no initial guess
+// to 2 mm and 0.5 deg. Through `weldcell-cli sweep`, as a user runs it.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "RunCli.hpp"
+
+namespace weldcell::test {
+namespace {
+
+struct Offset {
+  const char* name;
+  const char* axis;
+  const char* max;
+};
+
+class SweepDemoCell : public ::testing::TestWithParam<Offset> {};
+
+TEST_P(SweepDemoCell, FindsTheWorkpieceTo2mmAndHalfADegree) {
+  TempDir dir;
+  const std::string project = (sourceDir() / "projects/tky-demo/tky-demo.wcell").string();
+  const auto r = runCli({"sweep", project, "--axis", GetParam().axis, "--max", GetParam().max, "--steps", "2", "--csv",
+                         (dir / "sweep.csv").string(), "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 2u);
+  for (const auto& row : j["rows"]) {
+    EXPECT_TRUE(row["converged"].get<bool>()) << row.dump();
+    EXPECT_LE(row["translation_error"].get<double>(), 0.002) << row.dump();
+    EXPECT_LE(row["rotation_error_deg"].get<double>(), 0.5) << row.dump();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Extremes, SweepDemoCell,
+    ::testing::Values(Offset{"x200mm", "x", "0.2"}, Offset{"xMinus200mm", "x", "-0.2"}, Offset{"x600mm", "x", "0.6"},
+                      Offset{"xMinus600mm", "x", "-0.6"}, Offset{"y600mm", "y", "0.6"}, Offset{"yMinus600mm", "y", "-0.6"},
+                      Offset{"z600mm", "z", "0.6"}, Offset{"yaw18deg", "yaw", "18"}, Offset{"yaw180deg", "yaw", "180"}),
+    [](const ::testing::TestParamInfo<Offset>& p) { return std::string(p.param.name); });
+
+}  // namespace
+}  // namespace weldcell::test
