@@ -1,3 +1,3 @@
 weldcell_add_module(common
-  SOURCES AtomicFile.cpp Diagnostics.cpp
+  SOURCES AtomicFile.cpp Diagnostics.cpp InputFile.cpp PlyHeader.cpp
   DEPENDS Threads::Threads)

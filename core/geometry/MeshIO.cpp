@@ -1,5 +1,6 @@
 #include "geometry/MeshIO.hpp"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -7,10 +8,13 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <set>
 #include <cstring>
 #include <sstream>
 
 #include "common/AtomicFile.hpp"
+#include "common/InputFile.hpp"
+#include "common/PlyHeader.hpp"
 
 namespace weldcell::geometry {
 namespace {
@@ -27,9 +31,13 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
   return M;
 }
 
-void collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& parent, TriangleMesh& out) {
+/// Walks the node tree; indices are checked against the scene (assimp validates too, this is
+/// the second line of defence). Returns false when the scene is inconsistent.
+bool collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& parent, TriangleMesh& out, int depth) {
+  if (node == nullptr || depth > 256) return false;
   const Eigen::Matrix4d T = parent * toEigen(node->mTransformation);
   for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    if (node->mMeshes[i] >= scene->mNumMeshes) return false;
     const aiMesh* m = scene->mMeshes[node->mMeshes[i]];
     const int offset = static_cast<int>(out.vertices.size());
     for (unsigned v = 0; v < m->mNumVertices; ++v) {
@@ -39,11 +47,92 @@ void collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& pa
     for (unsigned f = 0; f < m->mNumFaces; ++f) {
       const aiFace& face = m->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines after triangulation
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= m->mNumVertices) return false;
       out.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
                                  offset + static_cast<int>(face.mIndices[2]));
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], T, out);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    if (!collect(scene, node->mChildren[c], T, out, depth + 1)) return false;
+  return true;
+}
+
+/// Triangles (after instancing) the node tree would produce; stops counting above `limit`.
+std::uint64_t countFaces(const aiScene* scene, const aiNode* node, std::uint64_t limit, int depth) {
+  if (node == nullptr || depth > 256) return 0;
+  std::uint64_t n = 0;
+  for (unsigned i = 0; i < node->mNumMeshes && n <= limit; ++i)
+    if (node->mMeshes[i] < scene->mNumMeshes) n += scene->mMeshes[node->mMeshes[i]]->mNumFaces;
+  for (unsigned c = 0; c < node->mNumChildren && n <= limit; ++c) n += countFaces(scene, node->mChildren[c], limit, depth + 1);
+  return n;
+}
+
+/// Only the importers of the formats we accept stay registered: assimp otherwise tries every
+/// reader it has (dozens, some rarely fuzzed) on a file its own reader refused.
+void restrictImporters(Assimp::Importer& importer) {
+  std::vector<Assimp::BaseImporter*> drop;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    Assimp::BaseImporter* imp = importer.GetImporter(i);
+    std::set<std::string> exts;
+    imp->GetExtensionList(exts);
+    const bool ours = std::any_of(exts.begin(), exts.end(), [](const std::string& e) {
+      return e == "stl" || e == "obj" || e == "ply" || e == "dae";
+    });
+    if (!ours) drop.push_back(imp);
+  }
+  for (auto* imp : drop) {
+    importer.UnregisterLoader(imp);  // does not delete: the importer is ours now
+    delete imp;
+  }
+}
+
+/// Checks the bytes of the file for its format before assimp sees them.
+Status checkMeshContent(const std::filesystem::path& path, const std::string& ext, std::uint64_t bytes,
+                        const MeshLoadOptions& options) {
+  const std::string name = path.string();
+  auto head = readFileHead(path, 64u << 10);
+  if (!head) return head.error();
+  const std::string& h = *head;
+  if (ext == ".stl") {
+    std::uint32_t n = 0;
+    if (h.size() >= 84) std::memcpy(&n, h.data() + 80, 4);
+    const bool binaryExact = h.size() >= 84 && 84 + 50ull * n == bytes;
+    const auto first = h.find_first_not_of(" \t\r\n");
+    const bool ascii = first != std::string::npos && h.compare(first, 5, "solid") == 0;
+    if (binaryExact || ascii) {
+      if (binaryExact && n > options.maxTriangles)
+        return Error::invalid(name + ": binary STL announces " + std::to_string(n) + " triangles, more than the limit of " +
+                              std::to_string(options.maxTriangles));
+      if (!binaryExact && h.find('\0') != std::string::npos)
+        return Error::parse(name + ": ASCII STL (starts with 'solid') holds binary data: truncated or corrupt binary STL?");
+      return Status::success();
+    }
+    if (bytes < 84)
+      return Error::parse(name + ": truncated STL: " + std::to_string(bytes) +
+                          " bytes, neither ASCII ('solid') nor a binary STL (84-byte header)");
+    if (n > options.maxTriangles)
+      return Error::invalid(name + ": binary STL announces " + std::to_string(n) + " triangles, more than the limit of " +
+                            std::to_string(options.maxTriangles));
+    if (84 + 50ull * n > bytes)
+      return Error::parse(name + ": truncated binary STL: the header announces " + std::to_string(n) + " triangles (" +
+                          std::to_string(84 + 50ull * n) + " bytes), the file has " + std::to_string(bytes));
+    return Status::success();
+  }
+  if (ext == ".ply") {
+    auto ply = parsePlyHeader(h, bytes, 3ull * options.maxTriangles, name);
+    if (!ply) return ply.error();
+    if (ply->count("face") > options.maxTriangles)
+      return Error::invalid(name + ": PLY announces " + std::to_string(ply->count("face")) +
+                            " faces, more than the limit of " + std::to_string(options.maxTriangles));
+    return Status::success();
+  }
+  if (ext == ".obj") {
+    if (h.find('\0') != std::string::npos) return Error::parse(name + ": not a text OBJ file (binary data)");
+    return Status::success();
+  }
+  if (h.find("<COLLADA") == std::string::npos) return Error::parse(name + ": not a COLLADA file (no <COLLADA> element)");
+  return Status::success();
 }
 
 std::string binaryStl(const TriangleMesh& mesh) {
@@ -109,35 +198,46 @@ const std::vector<std::string>& supportedMeshExtensions() {
 
 Result<TriangleMesh> loadMesh(const std::filesystem::path& path, const MeshLoadOptions& options) {
   const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return Error::notFound(name + ": mesh file not found");
-  const auto bytes = std::filesystem::file_size(path, ec);
-  if (ec || bytes == 0) return Error::parse(name + ": mesh file is empty");
-  if (bytes > options.maxFileBytes)
-    return Error::invalid(name + ": mesh file of " + std::to_string(bytes) + " bytes exceeds the limit");
   const std::string ext = lowerExtension(path);
   const auto& ok = supportedMeshExtensions();
   if (std::find(ok.begin(), ok.end(), ext) == ok.end())
     return Error::unsupported(name + ": unsupported mesh format '" + ext + "' (use STL, OBJ, PLY or DAE)");
+  auto bytes = checkInputFile(path, "mesh", options.maxFileBytes);
+  if (!bytes) return bytes.error();
+  if (auto st = checkMeshContent(path, ext, *bytes, options); !st) return st.error();
 
   Assimp::Importer importer;
+  restrictImporters(importer);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, options.ignoreColladaUpAxis);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+    scene = importer.ReadFile(name, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                        aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   } catch (const std::exception& e) {
     return Error::parse(name + ": cannot read mesh: " + e.what());
+  } catch (...) {
+    return Error::parse(name + ": cannot read mesh: the reader failed");
   }
   if (scene == nullptr || scene->mRootNode == nullptr)
     return Error::parse(name + ": cannot read mesh: " + std::string(importer.GetErrorString()));
+  if (const auto faces = countFaces(scene, scene->mRootNode, options.maxTriangles, 0); faces > options.maxTriangles)
+    return Error::invalid(name + ": mesh has more than " + std::to_string(options.maxTriangles) + " triangles, over the limit");
 
   TriangleMesh mesh;
-  collect(scene, scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
+  if (!collect(scene, scene->mRootNode, Eigen::Matrix4d::Identity(), mesh, 0))
+    return Error::parse(name + ": inconsistent mesh (bad index or node tree too deep)");
   if (mesh.triangles.empty()) return Error::parse(name + ": mesh has no triangles");
   if (mesh.triangles.size() > options.maxTriangles)
     return Error::invalid(name + ": mesh has " + std::to_string(mesh.triangles.size()) + " triangles, over the limit");
-  for (auto& v : mesh.vertices) v = v.cwiseProduct(options.scale);
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    auto& v = mesh.vertices[i];
+    v = v.cwiseProduct(options.scale);
+    if (!v.allFinite()) return Error::parse(name + ": mesh vertex " + std::to_string(i) + " is not finite (NaN or Inf)");
+    if (v.cwiseAbs().maxCoeff() > kAbsurdMagnitude)
+      return Error::invalid(name + ": mesh vertex " + std::to_string(i) + " lies " + std::to_string(v.cwiseAbs().maxCoeff()) +
+                            " from the origin: absurd magnitude (limit 1e6)");
+  }
   if (!mesh.isValid()) return Error::parse(name + ": mesh has non-finite vertices or bad indices");
   if (options.weldIdenticalVertices) weld(mesh);
   if (mesh.triangles.empty()) return Error::parse(name + ": mesh has only degenerate triangles");

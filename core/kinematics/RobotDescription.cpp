@@ -1,7 +1,10 @@
 #include "kinematics/RobotDescription.hpp"
 
 #include <fstream>
+
 #include <nlohmann/json.hpp>
+
+#include "common/InputFile.hpp"
 #include <sstream>
 
 namespace weldcell::kinematics {
@@ -20,16 +23,12 @@ Result<double> number(const nlohmann::json& j, const std::string& key, const std
 
 }  // namespace
 
-Result<RobotDescription> loadRobotDescription(const std::filesystem::path& path) {
+static Result<RobotDescription> loadUnguarded(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::ifstream in(path);
-  if (!in) return Error::notFound(file + ": cannot open the robot description");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    return Error::parse(file + ": malformed JSON: " + e.what());
-  }
+  auto text = readInputFile(path, "robot description", 16u << 20);
+  if (!text) return text.error();
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded()) return Error::parse(file + ": malformed JSON (truncated or corrupt?)");
   if (!j.is_object() || j.value("format", "") != "weldcell-robot")
     return Error::parse(file + ": field 'format' must be \"weldcell-robot\"");
   if (j.value("version", 0) != 1)
@@ -70,6 +69,14 @@ Result<RobotDescription> loadRobotDescription(const std::filesystem::path& path)
     d.opw = p;
   }
   return d;
+}
+
+Result<RobotDescription> loadRobotDescription(const std::filesystem::path& path) {
+  try {
+    return loadUnguarded(path);
+  } catch (const nlohmann::json::exception& e) {  // a member of the wrong type read through value()
+    return Error::parse(path.string() + ": " + e.what());
+  }
 }
 
 }  // namespace weldcell::kinematics

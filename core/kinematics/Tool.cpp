@@ -1,7 +1,10 @@
 #include "kinematics/Tool.hpp"
 
 #include <fstream>
+
 #include <nlohmann/json.hpp>
+
+#include "common/InputFile.hpp"
 
 #include "geometry/MeshIO.hpp"
 
@@ -107,16 +110,12 @@ Result<Shape> shape(const json& j, const std::string& field, const fs::path& dir
 
 }  // namespace
 
-Result<Tool> loadTool(const fs::path& path, bool loadMeshes) {
+static Result<Tool> loadToolUnguarded(const fs::path& path, bool loadMeshes) {
   const std::string file = path.string();
-  std::ifstream in(path);
-  if (!in) return Error::notFound(file + ": tool file not found or not readable");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    return Error::parse(file + ": malformed JSON: " + e.what());
-  }
+  auto text = readInputFile(path, "tool", 16u << 20);
+  if (!text) return text.error();
+  json j = json::parse(*text, nullptr, false);
+  if (j.is_discarded()) return Error::parse(file + ": malformed JSON (truncated or corrupt?)");
   if (!j.is_object() || j.value("format", "") != "weldcell-tool")
     return Error::parse(file + ": field 'format' must be \"weldcell-tool\"");
   if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
@@ -140,6 +139,14 @@ Result<Tool> loadTool(const fs::path& path, bool loadMeshes) {
     }
   }
   return t;
+}
+
+Result<Tool> loadTool(const fs::path& path, bool loadMeshes) {
+  try {
+    return loadToolUnguarded(path, loadMeshes);
+  } catch (const json::exception& e) {  // a member of the wrong type read through value()
+    return Error::parse(path.string() + ": " + e.what());
+  }
 }
 
 }  // namespace weldcell::kinematics

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "common/Diagnostics.hpp"
+#include "common/InputFile.hpp"
 #include "geometry/MeshIO.hpp"
 #include "kinematics/OpwKinematics.hpp"
 #include "kinematics/RobotDescription.hpp"
@@ -39,6 +40,32 @@ Pose toPose(const urdf::Pose& p) {
   T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   return T;
+}
+
+/// Origins with NaN, Inf or absurd values are refused (urdfdom accepts what strtod accepts).
+Status sanePose(const urdf::Pose& p, const std::string& what) {
+  const double v[] = {p.position.x, p.position.y, p.position.z, p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w};
+  for (double x : v)
+    if (!saneNumber(x)) return Error::parse(what + " has a value that is not finite or absurd (" + std::to_string(x) + ")");
+  return Status::success();
+}
+
+/// Rough element nesting depth: TinyXML parses recursively, so very deep files would exhaust the stack.
+std::size_t nestingDepth(const std::string& text) {
+  std::size_t depth = 0, worst = 0;
+  for (std::size_t i = 0; i + 1 < text.size(); ++i) {
+    if (text[i] != '<') continue;
+    const char c = text[i + 1];
+    if (c == '/') {
+      if (depth > 0) --depth;
+    } else if (c != '!' && c != '?') {
+      const auto close = text.find('>', i);
+      if (close == std::string::npos) break;
+      if (text[close - 1] != '/') worst = std::max(worst, ++depth);
+      i = close;
+    }
+  }
+  return worst;
 }
 
 std::string join(const std::vector<std::string>& items, const std::string& sep = ", ") {
@@ -140,6 +167,7 @@ class Loader {
       auto ul = urdf.getLink(link.name);
       for (const auto& v : ul->visual_array) {
         if (!v || !v->geometry) continue;
+        if (auto st = sanePose(v->origin, "link '" + link.name + "' visual origin"); !st) return fail(st.error());
         auto s = convertShape(*v->geometry, toPose(v->origin), link.name, "visual");
         if (!s) return fail(s.error());
         if (v->material) s->rgba = {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
@@ -147,6 +175,7 @@ class Loader {
       }
       for (const auto& c : ul->collision_array) {
         if (!c || !c->geometry) continue;
+        if (auto st = sanePose(c->origin, "link '" + link.name + "' collision origin"); !st) return fail(st.error());
         auto s = convertShape(*c->geometry, toPose(c->origin), link.name, "collision");
         if (!s) return fail(s.error());
         link.collisions.push_back(std::move(*s));
@@ -172,6 +201,7 @@ class Loader {
     j.name = uj.name;
     j.parentLink = parent;
     j.childLink = child;
+    if (auto st = sanePose(uj.parent_to_joint_origin_transform, "joint '" + uj.name + "' origin"); !st) return st.error();
     j.T_parent_joint = toPose(uj.parent_to_joint_origin_transform);
     if (uj.mimic)
       return Error::unsupported("joint '" + uj.name + "' mimics joint '" + uj.mimic->joint_name +
@@ -189,6 +219,13 @@ class Loader {
     if (!(axis.norm() > 1e-12) || !axis.allFinite()) return Error::parse("joint '" + uj.name + "' has a zero axis");
     j.axis = axis.normalized();
     if (uj.limits) {
+      const auto& l = *uj.limits;
+      const std::initializer_list<std::pair<const char*, double>> values{
+          {"lower", l.lower}, {"upper", l.upper}, {"velocity", l.velocity}, {"effort", l.effort}};
+      for (const auto& [what, v] : values)
+        if (!saneNumber(v, 1e6))
+          return Error::parse("joint '" + uj.name + "' limit " + what + " = " + std::to_string(v) +
+                              " is not finite or absurd (limit 1e6)");
       if (j.type != Joint::Type::Continuous) {
         j.limits.lower = uj.limits->lower;
         j.limits.upper = uj.limits->upper;
@@ -206,11 +243,19 @@ class Loader {
                              const std::string& what) {
     Shape s;
     s.T_link_shape = origin;
+    const std::string shapeWhere = "link '" + link + "' " + what;
+    auto size = [&shapeWhere](double v, const char* name) -> Status {
+      if (!(v >= 0.0) || !saneNumber(v, 1e4))
+        return Error::parse(shapeWhere + " " + name + " = " + std::to_string(v) + " is not finite, negative or absurd (limit 1e4 m)");
+      return Status::success();
+    };
     switch (g.type) {
       case urdf::Geometry::BOX: {
         const auto& b = static_cast<const urdf::Box&>(g);
         s.type = Shape::Type::Box;
         s.size = {b.dim.x, b.dim.y, b.dim.z};
+        for (double v : {b.dim.x, b.dim.y, b.dim.z})
+          if (auto st = size(v, "box size"); !st) return st.error();
         return s;
       }
       case urdf::Geometry::CYLINDER: {
@@ -218,11 +263,14 @@ class Loader {
         s.type = Shape::Type::Cylinder;
         s.radius = c.radius;
         s.length = c.length;
+        if (auto st = size(c.radius, "cylinder radius"); !st) return st.error();
+        if (auto st = size(c.length, "cylinder length"); !st) return st.error();
         return s;
       }
       case urdf::Geometry::SPHERE: {
         s.type = Shape::Type::Sphere;
         s.radius = static_cast<const urdf::Sphere&>(g).radius;
+        if (auto st = size(s.radius, "sphere radius"); !st) return st.error();
         return s;
       }
       case urdf::Geometry::MESH: break;
@@ -230,6 +278,9 @@ class Loader {
     const auto& mesh = static_cast<const urdf::Mesh&>(g);
     s.type = Shape::Type::Mesh;
     s.meshScale = {mesh.scale.x, mesh.scale.y, mesh.scale.z};
+    for (double v : {mesh.scale.x, mesh.scale.y, mesh.scale.z})
+      if (!saneNumber(v, 1e6) || v == 0.0)
+        return Error::parse(shapeWhere + " mesh scale " + std::to_string(v) + " is zero, not finite or absurd");
     const std::string where = "link '" + link + "' " + what + " mesh '" + mesh.filename + "'";
     auto path = resolveMeshUri(mesh.filename, dir_, opt_);
     if (!path) {
@@ -291,6 +342,10 @@ void applyDescription(RobotModel& m, const fs::path& urdfPath) {
 
 Result<RobotModel> loadText(const std::string& text, const UrdfLoadOptions& options, const fs::path& dir,
                             const std::string& source) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) return Error::parse(source + ": empty URDF (no XML)");
+  if (text.find('\0') != std::string::npos) return Error::parse(source + ": not a URDF (binary data)");
+  if (const auto d = nestingDepth(text); d > 200)
+    return Error::parse(source + ": malformed URDF: elements nested " + std::to_string(d) + " deep (limit 200)");
   urdf::ModelInterfaceSharedPtr urdf;
   std::vector<std::string> messages;
   {
@@ -301,6 +356,9 @@ Result<RobotModel> loadText(const std::string& text, const UrdfLoadOptions& opti
       urdf = urdf::parseURDF(text);
     } catch (const std::exception& e) {
       capture.messages.push_back(e.what());
+      urdf.reset();
+    } catch (...) {
+      capture.messages.push_back("urdfdom failed");
       urdf.reset();
     }
     console_bridge::restorePreviousOutputHandler();
@@ -374,12 +432,9 @@ Result<fs::path> resolveMeshUri(const std::string& uri, const fs::path& urdfDir,
 Result<RobotModel> loadUrdf(const fs::path& path, const UrdfLoadOptions& options) {
   const std::string source = path.string();
   std::error_code ec;
-  if (!fs::exists(path, ec)) return Error::notFound(source + ": URDF file not found");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error::io(source + ": cannot open the URDF file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  auto model = loadText(ss.str(), options, fs::absolute(path, ec).parent_path(), source);
+  auto text = readInputFile(path, "URDF", 64u << 20);
+  if (!text) return text.error();
+  auto model = loadText(*text, options, fs::absolute(path, ec).parent_path(), source);
   if (!model) return model;
   model->sourcePath = fs::absolute(path, ec);
   if (options.readDescription) applyDescription(*model, path);

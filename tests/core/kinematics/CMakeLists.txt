@@ -1,4 +1,5 @@
 weldcell_add_gtest(weldcell_kinematics_tests
-  SOURCES UrdfLoaderTest.cpp ForwardKinematicsTest.cpp OpwKinematicsTest.cpp InverseKinematicsTest.cpp
+  SOURCES UrdfLoaderTest.cpp UrdfHostileInputTest.cpp ForwardKinematicsTest.cpp OpwKinematicsTest.cpp
+    InverseKinematicsTest.cpp
   LABELS core
   LIBS weldcell_kinematics)

@@ -1,0 +1,111 @@
+#include "common/PlyHeader.hpp"
+
+#include <charconv>
+#include <map>
+#include <sstream>
+
+namespace weldcell {
+namespace {
+
+int typeBytes(const std::string& t) {
+  static const std::map<std::string, int> sizes{
+      {"char", 1},   {"uchar", 1},  {"int8", 1},    {"uint8", 1},   {"short", 2},  {"ushort", 2},
+      {"int16", 2},  {"uint16", 2}, {"int", 4},     {"uint", 4},    {"int32", 4},  {"uint32", 4},
+      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+  const auto it = sizes.find(t);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream s(line);
+  std::vector<std::string> w;
+  for (std::string x; s >> x;) w.push_back(x);
+  return w;
+}
+
+}  // namespace
+
+std::uint64_t PlyHeader::count(std::string_view name) const {
+  for (const auto& e : elements)
+    if (e.name == name) return e.count;
+  return 0;
+}
+
+Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes, std::uint64_t maxCount,
+                                 const std::string& file) {
+  auto bad = [&file](const std::string& why) { return Error::parse(file + ": malformed PLY header: " + why); };
+  if (head.substr(0, 3) != "ply") return Error::parse(file + ": not a PLY file (no 'ply' magic line)");
+  PlyHeader h;
+  std::size_t pos = 0;
+  int lineNo = 0;
+  bool formatSeen = false;
+  while (true) {
+    const std::size_t nl = head.find('\n', pos);
+    if (nl == std::string_view::npos)
+      return bad("no 'end_header' in the first " + std::to_string(head.size()) + " bytes (truncated?)");
+    std::string line(head.substr(pos, nl - pos));
+    pos = nl + 1;
+    ++lineNo;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find('\0') != std::string::npos) return bad("NUL byte in line " + std::to_string(lineNo));
+    const auto w = words(line);
+    const std::string where = "line " + std::to_string(lineNo) + " '" + line.substr(0, 60) + "'";
+    if (lineNo == 1) {
+      if (w.size() != 1 || w[0] != "ply") return bad(where + ": the first line must be 'ply'");
+      continue;
+    }
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "end_header") break;
+    if (w[0] == "format") {
+      if (w.size() != 3) return bad(where + ": expected 'format <ascii|binary_little_endian|binary_big_endian> 1.0'");
+      if (w[1] == "ascii") h.format = PlyHeader::Format::Ascii;
+      else if (w[1] == "binary_little_endian") h.format = PlyHeader::Format::BinaryLittleEndian;
+      else if (w[1] == "binary_big_endian") h.format = PlyHeader::Format::BinaryBigEndian;
+      else return bad(where + ": unknown format '" + w[1] + "'");
+      formatSeen = true;
+      continue;
+    }
+    if (w[0] == "element") {
+      if (w.size() != 3) return bad(where + ": expected 'element <name> <count>'");
+      std::uint64_t n = 0;
+      const auto [p, ec] = std::from_chars(w[2].data(), w[2].data() + w[2].size(), n);
+      if (ec != std::errc() || p != w[2].data() + w[2].size()) return bad(where + ": the count is not a non-negative integer");
+      if (n > maxCount)
+        return Error::invalid(file + ": PLY element '" + w[1] + "' has " + w[2] + " items, more than the limit of " +
+                              std::to_string(maxCount));
+      h.elements.push_back({w[1], n, 0, 0});
+      continue;
+    }
+    if (w[0] == "property") {
+      if (h.elements.empty()) return bad(where + ": property before any element");
+      auto& e = h.elements.back();
+      if (w.size() == 5 && w[1] == "list") {
+        const int c = typeBytes(w[2]);
+        if (c == 0 || typeBytes(w[3]) == 0) return bad(where + ": unknown list type");
+        e.listCountBytes += static_cast<std::uint64_t>(c);
+        continue;
+      }
+      if (w.size() != 3 || typeBytes(w[1]) == 0) return bad(where + ": expected 'property <type> <name>'");
+      e.fixedBytes += static_cast<std::uint64_t>(typeBytes(w[1]));
+      continue;
+    }
+    return bad(where + ": unknown keyword '" + w[0] + "'");
+  }
+  if (!formatSeen) return bad("no 'format' line");
+  h.headerBytes = pos;
+  if (h.format != PlyHeader::Format::Ascii) {
+    // lower bound of the body: every item's scalars and list counts (lists may be empty)
+    long double need = 0;
+    for (const auto& e : h.elements) need += static_cast<long double>(e.count) * static_cast<long double>(e.fixedBytes + e.listCountBytes);
+    const long double have = static_cast<long double>(fileBytes) - static_cast<long double>(h.headerBytes);
+    if (need > have) {
+      std::ostringstream m;
+      m << file << ": truncated binary PLY: the header announces at least " << static_cast<double>(need)
+        << " bytes of data, the file has " << static_cast<double>(have < 0 ? 0 : have);
+      return Error::parse(m.str());
+    }
+  }
+  return h;
+}
+
+}  // namespace weldcell

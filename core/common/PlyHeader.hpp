@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// @brief A strict reader of PLY headers (meshes and clouds): checked before assimp or PCL see
+/// the file, so that absurd counts and truncated binary bodies get a clear error.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/Result.hpp"
+
+namespace weldcell {
+
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::uint64_t fixedBytes = 0;  ///< bytes of the scalar properties of one item (binary)
+  std::uint64_t listCountBytes = 0;  ///< bytes of the count fields of list properties of one item
+};
+
+struct PlyHeader {
+  enum class Format { Ascii, BinaryLittleEndian, BinaryBigEndian } format = Format::Ascii;
+  std::vector<PlyElement> elements;
+  std::size_t headerBytes = 0;  ///< offset of the first body byte
+  /// @brief Count of the element `name`, 0 when absent.
+  [[nodiscard]] std::uint64_t count(std::string_view name) const;
+};
+
+/// @brief Parses the header at the start of `head` (the first bytes of the file) and checks it
+/// against the file size: every element count <= maxCount, and for binary files a body at least
+/// as long as its fixed-size part. Errors start with `file`.
+Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes, std::uint64_t maxCount,
+                                 const std::string& file);
+
+}  // namespace weldcell

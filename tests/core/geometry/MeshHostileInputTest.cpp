@@ -1,0 +1,118 @@
+// Hostile mesh files: each is refused before or after assimp with one error naming the file
+// and the problem. The files are made here, in a temporary folder.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <limits>
+
+#include "TestData.hpp"
+#include "geometry/MeshIO.hpp"
+
+namespace weldcell::geometry {
+namespace {
+
+struct Hostile {
+  const char* name;      ///< file name (its extension chooses the reader)
+  std::string content;
+  const char* expected;  ///< fragment of the error
+};
+
+std::string binaryStl(std::uint32_t announced, std::uint32_t written, float value = 0.5f) {
+  std::string s(80, '\0');
+  s.append(reinterpret_cast<const char*>(&announced), 4);
+  for (std::uint32_t i = 0; i < written; ++i) {
+    const float f[12] = {0, 0, 1, 0, 0, 0, value, 0, 0, 0, value, 0};
+    s.append(reinterpret_cast<const char*>(f), sizeof f);
+    s.append(2, '\0');
+  }
+  return s;
+}
+
+std::string asciiStl(const std::string& vertex) {
+  return "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex " + vertex +
+         "\nendloop\nendfacet\nendsolid t\n";
+}
+
+std::string binaryPly(int vertices, int facesAnnounced, int bytesOfData) {
+  std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(vertices) +
+                  "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                  std::to_string(facesAnnounced) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  s.append(static_cast<std::size_t>(bytesOfData), '\0');
+  return s;
+}
+
+class MeshHostileInput : public ::testing::TestWithParam<Hostile> {};
+
+TEST_P(MeshHostileInput, IsOneClearErrorNamingTheFile) {
+  test::TempDir dir;
+  const auto path = dir / GetParam().name;
+  std::ofstream(path, std::ios::binary) << GetParam().content;
+  const auto r = loadMesh(path);
+  ASSERT_FALSE(r.ok()) << GetParam().name << " was accepted";
+  const std::string& m = r.error().message;
+  EXPECT_EQ(m.rfind(path.string() + ": ", 0), 0u) << m;
+  EXPECT_NE(m.find(GetParam().expected), std::string::npos) << m;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    MeshIO, MeshHostileInput,
+    ::testing::Values(
+        Hostile{"empty.stl", "", "empty file (0 bytes), not a mesh"},
+        Hostile{"short.stl", std::string(40, '\x07'), "truncated STL: 40 bytes"},
+        Hostile{"truncated.stl", binaryStl(100, 3), "truncated binary STL: the header announces 100 triangles"},
+        Hostile{"huge-count.stl", binaryStl(4'000'000'000u, 1), "4000000000 triangles, more than the limit"},
+        Hostile{"absurd.stl", binaryStl(2, 2, 1e12f), "absurd magnitude"},
+        Hostile{"nan.stl", binaryStl(1, 1, std::numeric_limits<float>::quiet_NaN()), "not finite (NaN or Inf)"},
+        Hostile{"inf.stl", asciiStl("0 inf 0"), "not finite"},
+        Hostile{"binary-in-ascii.stl", "solid x\n" + std::string(200, '\0'), "holds binary data"},
+        Hostile{"truncated.ply", binaryPly(1000, 10, 64), "truncated binary PLY"},
+        Hostile{"huge.ply", binaryPly(1, 2'000'000'000, 0), "more than the limit"},
+        Hostile{"no-end.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n", "no 'end_header'"},
+        Hostile{"bad-count.ply", "ply\nformat ascii 1.0\nelement vertex -3\nend_header\n", "not a non-negative integer"},
+        Hostile{"bad-keyword.ply", "ply\nformat ascii 1.0\nbogus\nend_header\n", "unknown keyword 'bogus'"},
+        Hostile{"not.ply", "solid x\nendsolid\n", "not a PLY file"},
+        Hostile{"binary.obj", std::string("v 0 0 0\n\0\0\0\x01", 12), "not a text OBJ file"},
+        Hostile{"inf.obj", "v 0 0 0\nv 1 0 0\nv 1e999 1 0\nf 1 2 3\n", "not finite"},
+        Hostile{"absurd.obj", "v 0 0 0\nv 1 0 0\nv 0 1e30 0\nf 1 2 3\n", "absurd magnitude"},
+        Hostile{"bad-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n", "cannot read mesh"},
+        Hostile{"not-collada.dae", "<?xml version=\"1.0\"?><X3D/>", "not a COLLADA file"},
+        Hostile{"truncated.dae", "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geo",
+                "cannot read mesh"}),
+    [](const auto& param) {
+      std::string n = param.param.name;
+      for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
+
+TEST(MeshHostileInputTest, ADirectoryAndAFileOverTheLimitAreRefused) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir / "folder.stl");
+  auto r = loadMesh(dir / "folder.stl");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("is a directory"), std::string::npos) << r.error().message;
+  std::ofstream(dir / "big.stl", std::ios::binary) << binaryStl(20, 20);
+  MeshLoadOptions o;
+  o.maxFileBytes = 500;
+  r = loadMesh(dir / "big.stl", o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("1084 bytes, more than the limit of 500 bytes for a mesh"), std::string::npos)
+      << r.error().message;
+  o = {};
+  o.maxTriangles = 10;
+  r = loadMesh(dir / "big.stl", o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("20 triangles, more than the limit of 10"), std::string::npos) << r.error().message;
+}
+
+TEST(MeshHostileInputTest, AValidBinaryStlStillLoads) {
+  test::TempDir dir;
+  std::ofstream(dir / "ok.stl", std::ios::binary) << binaryStl(1, 1);
+  const auto r = loadMesh(dir / "ok.stl");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->triangles.size(), 1u);
+}
+
+}  // namespace
+}  // namespace weldcell::geometry
