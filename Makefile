@@ -2,10 +2,12 @@
 #   make run    install, build, open the GUI on the demo cell (headless demo without a display)
 #   make test   install, build, run the whole test suite through ctest
 #   make bench  build and run the benchmarks
+#   make asan   build the asan preset (ASan + UBSan, GUI off) and run the core and CLI tests
+#   make fuzz   build the libFuzzer targets and run each FUZZ_SECONDS (default 600), see scripts/fuzz
 PRESET ?= $(if $(CI),ci,dev)
 JOBS   ?= $(shell nproc)
 
-.PHONY: run test build deps bench asan format clean
+.PHONY: run test build deps bench asan fuzz format clean
 
 deps:
 	@./scripts/install-deps
@@ -23,7 +25,13 @@ test: build
 asan: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)
-	ctest --preset asan -j $(JOBS) -L core
+	ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp:print_suppressions=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --preset asan -j $(JOBS) -L core
+
+fuzz:
+	./scripts/fuzz
 
 bench: build
 	@for b in build/$(PRESET)/bench/bench_*; do echo "== $$b"; $$b; done
