@@ -11,6 +11,10 @@
 #include <cmath>
 #include <fstream>
 
+#include "common/InputFile.hpp"
+#include "common/PlyHeader.hpp"
+#include "perception/detail/PcdHeader.hpp"
+
 namespace weldcell::perception {
 namespace {
 
@@ -24,38 +28,33 @@ bool hasField(const pcl::PCLPointCloud2& c, const std::string& name) {
   return std::any_of(c.fields.begin(), c.fields.end(), [&](const auto& f) { return f.name == name; });
 }
 
-/// Checks the first bytes before PCL sees the file: PCL 1.13 crashes on empty or foreign PCDs.
-Status checkHeader(const std::filesystem::path& path, const std::string& ext) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return Error::notFound(path.string() + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) return Error::invalid(path.string() + ": is a directory, not a cloud file");
-  const auto bytes = std::filesystem::file_size(path, ec);
-  if (ec) return Error::io(path.string() + ": cannot read its size: " + ec.message());
-  if (bytes == 0) return Error::parse(path.string() + ": empty file (0 bytes), not a point cloud");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error::io(path.string() + ": cannot open for reading");
-  std::string head(256, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
+/// Checks the file before PCL sees it: PCL 1.13 crashes on empty PCDs and trusts header sizes.
+Status checkCloudFile(const std::filesystem::path& path, const std::string& ext, const CloudLoadLimits& limits) {
+  auto bytes = checkInputFile(path, "point cloud", limits.maxFileBytes);
+  if (!bytes) return bytes.error();
+  auto head = readFileHead(path, 64u << 10);
+  if (!head) return head.error();
   if (ext == ".ply") {
-    if (head.rfind("ply", 0) != 0) return Error::parse(path.string() + ": not a PLY file (no 'ply' magic line)");
+    auto ply = parsePlyHeader(*head, *bytes, limits.maxPoints, path.string());
+    if (!ply) return ply.error();
+    if (ply->count("vertex") == 0) return Error::parse(path.string() + ": the file holds no points (element vertex 0)");
     return Status::success();
   }
-  const bool pcdLike = head.find("FIELDS") != std::string::npos || head.find("VERSION") != std::string::npos ||
-                       head.rfind("#", 0) == 0;
+  const std::string& h = *head;
+  const bool pcdLike = h.find("FIELDS") != std::string::npos || h.find("VERSION") != std::string::npos || h.rfind("#", 0) == 0;
   if (!pcdLike) return Error::parse(path.string() + ": not a PCD file (no PCD header)");
-  if (head.find("POINTS 0\n") != std::string::npos && head.find("DATA") != std::string::npos)
-    return Error::parse(path.string() + ": the file holds no points (POINTS 0)");
+  auto pcd = detail::parsePcdHeader(*head, *bytes, limits.maxPoints, path.string());
+  if (!pcd) return pcd.error();
   return Status::success();
 }
 
 }  // namespace
 
-Result<PointCloud> loadCloud(const std::filesystem::path& path, const std::string& frame) {
+Result<PointCloud> loadCloud(const std::filesystem::path& path, const std::string& frame, const CloudLoadLimits& limits) {
   const std::string ext = lowerExtension(path);
   if (ext != ".pcd" && ext != ".ply")
     return Error::unsupported(path.string() + ": unsupported cloud extension '" + ext + "' (use .pcd or .ply)");
-  if (auto s = checkHeader(path, ext); !s) return s.error();
+  if (auto s = checkCloudFile(path, ext, limits); !s) return s.error();
 
   pcl::PCLPointCloud2 blob;
   int rc = -1;
@@ -69,12 +68,16 @@ Result<PointCloud> loadCloud(const std::filesystem::path& path, const std::strin
     }
   } catch (const std::exception& e) {
     return Error::parse(path.string() + ": unreadable cloud: " + e.what());
+  } catch (...) {
+    return Error::parse(path.string() + ": unreadable cloud: the reader failed");
   }
   if (rc < 0) return Error::parse(path.string() + ": PCL could not read the cloud (malformed header or data)");
   if (!hasField(blob, "x") || !hasField(blob, "y") || !hasField(blob, "z"))
     return Error::parse(path.string() + ": the cloud has no x, y, z fields");
   const std::size_t count = static_cast<std::size_t>(blob.width) * blob.height;
   if (count == 0) return Error::parse(path.string() + ": the file holds no points");
+  if (count > limits.maxPoints || blob.data.size() < count * static_cast<std::size_t>(blob.point_step))
+    return Error::parse(path.string() + ": the cloud's data is shorter than its " + std::to_string(count) + " points");
 
   pcl::PointCloud<pcl::PointXYZ> xyz;
   pcl::fromPCLPointCloud2(blob, xyz);
@@ -94,7 +97,12 @@ Result<PointCloud> loadCloud(const std::filesystem::path& path, const std::strin
   out.points.reserve(xyz.size());
   for (std::size_t i = 0; i < xyz.size(); ++i) {
     const auto& p = xyz[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    if (std::isnan(p.x) || std::isnan(p.y) || std::isnan(p.z)) continue;  // organized clouds mark holes with NaN
+    const float m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    if (!std::isfinite(m)) return Error::parse(path.string() + ": point " + std::to_string(i) + " has an infinite coordinate");
+    if (m > kAbsurdMagnitude)
+      return Error::invalid(path.string() + ": point " + std::to_string(i) + " lies " + std::to_string(m) +
+                            " from the origin: absurd magnitude (limit 1e6)");
     out.points.emplace_back(p.x, p.y, p.z);
     if (normals) {
       Eigen::Vector3f n(nrm[i].normal_x, nrm[i].normal_y, nrm[i].normal_z);
