@@ -3,9 +3,11 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <random>
 #include <sstream>
 
@@ -16,11 +18,31 @@ std::string osError(const std::filesystem::path& p, const char* what) {
   return p.string() + ": " + what + ": " + std::strerror(errno);
 }
 
+std::mutex& hookMutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::function<bool(std::size_t)>& writeHook() {
+  static std::function<bool(std::size_t)> hook;
+  return hook;
+}
+
+bool hookAllows(std::size_t written) {
+  std::lock_guard lock(hookMutex());
+  return !writeHook() || writeHook()(written);
+}
+
 bool writeAll(int fd, std::string_view content) {
+  constexpr std::size_t kChunk = 64u << 10;
   const char* data = content.data();
   std::size_t left = content.size();
   while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
+    if (!hookAllows(content.size() - left)) {
+      errno = ENOSPC;
+      return false;
+    }
+    const ssize_t n = ::write(fd, data, std::min(left, kChunk));
     if (n < 0) {
       if (errno == EINTR) continue;
       return false;
@@ -32,6 +54,11 @@ bool writeAll(int fd, std::string_view content) {
 }
 
 }  // namespace
+
+void setAtomicWriteHookForTesting(std::function<bool(std::size_t written)> hook) {
+  std::lock_guard lock(hookMutex());
+  writeHook() = std::move(hook);
+}
 
 Status writeFileAtomically(const std::filesystem::path& path, std::string_view content,
                            bool keepBackup) {
@@ -56,6 +83,10 @@ Status writeFileAtomically(const std::filesystem::path& path, std::string_view c
   if (keepBackup && fs::exists(path)) {
     std::error_code ec;
     fs::copy_file(path, fs::path(path.string() + ".bak"), fs::copy_options::overwrite_existing, ec);
+    if (ec) {
+      ::unlink(tmp.c_str());
+      return Error::io(path.string() + ": cannot keep the previous version as .bak: " + ec.message());
+    }
   }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     Error e = Error::io(osError(path, "cannot replace file"));

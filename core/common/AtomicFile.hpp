@@ -2,7 +2,9 @@
 /// @file
 /// @brief Atomic file writes: temporary file, fsync, rename. A failed save leaves the old file.
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string_view>
 
 #include "common/Result.hpp"
@@ -17,6 +19,11 @@ namespace weldcell {
 /// kept as `path` + ".bak".
 Status writeFileAtomically(const std::filesystem::path& path, std::string_view content,
                            bool keepBackup = false);
+
+/// @brief Test seam: called before each chunk (at most 64 KiB) is written to the temporary
+/// file, with the bytes written so far; returning false fails that write as a full disk would
+/// (ENOSPC). Pass an empty function to remove. Process-wide: for tests only.
+void setAtomicWriteHookForTesting(std::function<bool(std::size_t written)> hook);
 
 /// @brief Reads a whole file; the error names the file.
 Result<std::string> readFile(const std::filesystem::path& path, std::size_t maxBytes = 512u << 20);

@@ -1,6 +1,8 @@
 #include "project/ProjectFile.hpp"
 
 #include "common/AtomicFile.hpp"
+#include "common/InputFile.hpp"
+#include "project/Recovery.hpp"
 #include "project/detail/ProjectJson.hpp"
 
 namespace weldcell::project {
@@ -31,7 +33,7 @@ Result<Cell> parseProject(const std::string& text, const std::filesystem::path& 
   Json doc;
   try {
     doc = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for numbers like 1e400
     return Error::parse(file + ": not valid JSON (truncated or corrupt?): " + plainJsonMessage(e.what()));
   }
   if (!doc.is_object()) return Error::parse(file + ": expected a JSON object at the top level, found " + detail::typeName(doc));
@@ -69,7 +71,7 @@ Result<Cell> parseProject(const std::string& text, const std::filesystem::path& 
 }
 
 Result<Cell> loadProject(const std::filesystem::path& path) {
-  auto text = readFile(path, 64u << 20);
+  auto text = readInputFile(path, "project", 64u << 20);
   if (!text) return text.error();
   return parseProject(*text, path);
 }
@@ -94,7 +96,9 @@ Result<std::string> serializeProject(const Cell& cell, const std::filesystem::pa
 Status saveProject(const Cell& cell, const std::filesystem::path& path) {
   auto text = serializeProject(cell, path);
   if (!text) return text.error();
-  return writeFileAtomically(path, *text, /*keepBackup=*/true);
+  if (auto st = writeFileAtomically(path, *text, /*keepBackup=*/true); !st) return st;
+  discardRecovery(path);  // the saved file now holds what the recovery file held
+  return Status::success();
 }
 
 }  // namespace weldcell::project

@@ -34,7 +34,8 @@ Result<Cell> parseProject(const std::string& text, const std::filesystem::path& 
 Result<std::string> serializeProject(const Cell& cell, const std::filesystem::path& path);
 
 /// @brief Writes the project atomically (temporary file, fsync, rename); the previous file is
-/// kept as `path.bak`. On any failure the existing file is left untouched.
+/// kept as `path.bak`. On any failure the existing file is left untouched; after a successful
+/// save the recovery file (Recovery.hpp) is removed.
 Status saveProject(const Cell& cell, const std::filesystem::path& path);
 
 }  // namespace weldcell::project

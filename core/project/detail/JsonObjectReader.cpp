@@ -54,6 +54,7 @@ double toFinite(const Json& v, const std::string& where) {
   if (!v.is_number()) fail(where, "expected a number, found " + typeName(v));
   const double d = v.get<double>();
   if (!std::isfinite(d)) fail(where, "must be finite");
+  if (std::abs(d) > 1e9) fail(where, v.dump() + " is absurd (magnitude above 1e9)");
   return d;
 }
 }  // namespace

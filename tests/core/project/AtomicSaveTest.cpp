@@ -69,6 +69,57 @@ TEST(AtomicSaveTest, WriteFailingHalfWayLeavesTheOldFile) {
   EXPECT_TRUE(still->goals.empty());
 }
 
+/// The write seam of AtomicFile fails the save after the first chunk: a crash or a full disk
+/// in the middle of the write. The project and its backup are as before; no temporary is left.
+TEST(AtomicSaveTest, ASaveKilledMidwayLeavesTheProjectAndItsBackupIntact) {
+  TempDir dir;
+  const auto file = dir / "cell.wcell";
+  project::Cell cell = makeFullCell(dir.path());
+  cell.name = "first";
+  ASSERT_TRUE(project::saveProject(cell, file).ok());
+  cell.name = "second";
+  ASSERT_TRUE(project::saveProject(cell, file).ok());
+  const std::string before = slurp(file), backup = slurp(dir / "cell.wcell.bak");
+
+  for (int i = 0; i < 1000; ++i) {  // more than one 64 KiB chunk
+    project::Goal g = cell.goals[1];
+    g.name = "goal_" + std::to_string(i);
+    cell.goals.push_back(g);
+  }
+  cell.name = "third";
+  std::size_t calls = 0;
+  setAtomicWriteHookForTesting([&calls](std::size_t written) {
+    ++calls;
+    return written == 0;  // the first chunk goes through, the second fails
+  });
+  const Status s = project::saveProject(cell, file);
+  setAtomicWriteHookForTesting({});
+  ASSERT_FALSE(s.ok());
+  EXPECT_GE(calls, 2u) << "the failure must come after part of the file was written";
+  EXPECT_EQ(s.error().code, Error::Code::IoError);
+  EXPECT_NE(s.error().message.find("cell.wcell: write failed"), std::string::npos) << s.error().message;
+  EXPECT_EQ(slurp(file), before);
+  EXPECT_EQ(slurp(dir / "cell.wcell.bak"), backup);
+  EXPECT_EQ(filesIn(dir.path()), 2u) << "no temporary file is left";
+  auto still = project::loadProject(file);
+  ASSERT_TRUE(still.ok()) << still.error().message;
+  EXPECT_EQ(still->name, "second");
+}
+
+TEST(AtomicSaveTest, AProjectThatFailsToLoadIsLeftUntouched) {
+  TempDir dir;
+  const auto file = dir / "cell.wcell";
+  const std::string broken = R"({"format": "weldcell-project", "version": 2, "robot": {"urdf": 3}})";
+  std::ofstream(file) << broken;
+  const auto t = std::filesystem::last_write_time(file);
+  auto r = project::loadProject(file);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("robot.urdf"), std::string::npos) << r.error().message;
+  EXPECT_EQ(slurp(file), broken);
+  EXPECT_EQ(std::filesystem::last_write_time(file), t);
+  EXPECT_EQ(filesIn(dir.path()), 1u);
+}
+
 TEST(AtomicSaveTest, SavingOverAFileKeepsTheOldOneAsBackup) {
   TempDir dir;
   const auto file = dir / "cell.wcell";
