@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/AtomicFile.hpp"
+#include "common/InputFile.hpp"
 
 namespace weldcell::exporting {
 
@@ -33,7 +34,9 @@ struct Reader {
     Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
     for (std::size_t i = 0; i < j.size(); ++i) {
       if (!j[i].is_number()) return error(field, "element " + std::to_string(i) + " is not a number");
-      v[static_cast<Eigen::Index>(i)] = j[i].get<double>();
+      const double x = j[i].get<double>();
+      if (!saneNumber(x)) return error(field, "element " + std::to_string(i) + " is not finite or absurd (limit 1e6)");
+      v[static_cast<Eigen::Index>(i)] = x;
     }
     return v;
   }
@@ -77,10 +80,17 @@ Result<std::string> writeJsonTrajectory(TrajectoryDocument doc, bool force) {
   return j.dump(1) + "\n";
 }
 
-Result<TrajectoryDocument> readJsonTrajectory(const std::string& text, const std::string& source) {
+namespace {
+
+Result<TrajectoryDocument> readUnguarded(const std::string& text, const std::string& source) {
   Reader rd{source};
-  const json j = json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) return rd.error("file", "not a JSON object");
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e400
+    return rd.error("file", std::string("not valid JSON (truncated or corrupt?): ") + e.what());
+  }
+  if (!j.is_object()) return rd.error("file", "not a JSON object");
   if (j.value("format", std::string{}) != kTrajectoryFormat)
     return rd.error("format", std::string("expected \"") + kTrajectoryFormat + "\"");
   if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() > kTrajectoryVersion)
@@ -94,6 +104,7 @@ Result<TrajectoryDocument> readJsonTrajectory(const std::string& text, const std
   }
   const std::size_t dof = doc.trajectory.jointNames.size();
   if (dof == 0) return rd.error("joint_names", "empty");
+  if (dof > kMaxTrajectoryJoints) return rd.error("joint_names", std::to_string(dof) + " joints, more than the limit of " + std::to_string(kMaxTrajectoryJoints));
   if (j.contains("tool") && j["tool"].is_object()) {
     const auto& t = j["tool"];
     doc.tool.name = t.value("name", doc.tool.name);
@@ -127,14 +138,19 @@ Result<TrajectoryDocument> readJsonTrajectory(const std::string& text, const std
       if (!w.is_object()) return rd.error(f, "not an object");
       auto q = rd.vector(w.value("q", json()), f + ".q", dof);
       if (!q) return q.error();
-      doc.trajectory.waypoints.push_back({*q, w.value("t", 0.0), w.value("approach", false), w.value("label", std::string{})});
+      const double t = w.value("t", 0.0);
+      if (!saneNumber(t, 1e7)) return rd.error(f + ".t", "not finite or absurd");
+      doc.trajectory.waypoints.push_back({*q, t, w.value("approach", false), w.value("label", std::string{})});
     }
   }
   if (!j.contains("points") || !j["points"].is_array() || j["points"].empty()) return rd.error("points", "missing or empty");
+  if (j["points"].size() > kMaxTrajectoryPoints)
+    return rd.error("points", std::to_string(j["points"].size()) + " points, more than the limit of " + std::to_string(kMaxTrajectoryPoints));
   for (std::size_t k = 0; k < j["points"].size(); ++k) {
     const auto& p = j["points"][k];
     const std::string f = "points[" + std::to_string(k) + "]";
     if (!p.is_object() || !p.contains("t") || !p["t"].is_number()) return rd.error(f + ".t", "missing number");
+    if (!saneNumber(p["t"].get<double>(), 1e7)) return rd.error(f + ".t", "not finite or absurd");
     auto q = rd.vector(p.value("q", json()), f + ".q", dof);
     if (!q) return q.error();
     planning::TrajectoryPoint tp{p["t"].get<double>(), *q, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dof)), {}};
@@ -155,8 +171,20 @@ Result<TrajectoryDocument> readJsonTrajectory(const std::string& text, const std
   return doc;
 }
 
+}  // namespace
+
+Result<TrajectoryDocument> readJsonTrajectory(const std::string& text, const std::string& source) {
+  try {
+    auto doc = readUnguarded(text, source);
+    if (doc) doc->check.fromFile = true;
+    return doc;
+  } catch (const json::exception& e) {  // a member of the wrong type read through value()
+    return Error::parse(source + ": " + e.what());
+  }
+}
+
 Result<TrajectoryDocument> loadJsonTrajectory(const std::filesystem::path& path) {
-  auto text = readFile(path);
+  auto text = readInputFile(path, "trajectory", 512u << 20);
   if (!text) return text.error();
   return readJsonTrajectory(*text, path.string());
 }

@@ -27,19 +27,25 @@ TrajectoryDocument makeDocument(const kinematics::RobotModel& robot, const ToolI
 }
 
 Status exportAllowed(TrajectoryDocument& doc, bool force) {
-  if (doc.check.performed && doc.check.passed) return {};
+  if (doc.check.performed && doc.check.passed && !doc.check.fromFile) return {};
   if (force) {
     doc.checkOverridden = true;
     return {};
   }
   if (!doc.check.performed)
     return Error::failed("the trajectory has not been densely checked: run `weldcell-cli check` or pass --force to export anyway");
+  if (doc.check.fromFile)
+    return Error::failed("the dense check recorded in the trajectory file is not trusted: re-check it against the cell "
+                         "(export --project CELL.wcell) or pass --force to export anyway");
   return Error::failed("the trajectory failed the dense check (" + doc.check.summary +
                        "): refusing to export; pass --force to override");
 }
 
 std::string overrideNote(const TrajectoryDocument& doc) {
   if (!doc.checkOverridden) return {};
+  if (doc.check.fromFile)
+    return "WARNING: exported with --force without re-running the dense check (the file records: " +
+           (doc.check.performed ? doc.check.summary : std::string("not run")) + ")";
   return "WARNING: exported with --force although the dense check " +
          std::string(doc.check.performed ? "failed: " + doc.check.summary : "was not run");
 }

@@ -38,6 +38,9 @@ struct CheckVerdict {
   bool performed = false;
   bool passed = false;
   std::string summary;
+  /// Read from a trajectory file: a record, not a proof. Writers refuse it (re-check with
+  /// exporting::recheck, or override).
+  bool fromFile = false;
 };
 
 struct TrajectoryDocument {
@@ -59,7 +62,8 @@ struct TrajectoryDocument {
                                               const planning::PlanResult& result, const std::string& planner,
                                               const std::string& objective);
 
-/// @brief Ok when the dense check passed; otherwise an error telling the user how to override.
+/// @brief Ok when the dense check passed in this process; otherwise (failed, not run, or only
+/// recorded in the file read) an error telling the user how to re-check or override.
 /// With `force` it succeeds and marks the document overridden.
 Status exportAllowed(TrajectoryDocument& doc, bool force);
 

@@ -12,6 +12,7 @@ namespace weldcell::planning {
 const char* toString(CheckIssue::Kind k) {
   switch (k) {
     case CheckIssue::Kind::Format: return "format";
+    case CheckIssue::Kind::Start: return "start";
     case CheckIssue::Kind::PositionLimit: return "position_limit";
     case CheckIssue::Kind::Velocity: return "velocity";
     case CheckIssue::Kind::Acceleration: return "acceleration";
@@ -104,7 +105,12 @@ class Checker {
   /// Interpolated states between a and b, each step within both bounds.
   void sweep(const TrajectoryPoint& a, const TrajectoryPoint& b) {
     const JointVector d = b.q - a.q;
-    int n = std::max(1, static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / s_.maxJointStep)));
+    const double steps = std::ceil(d.cwiseAbs().maxCoeff() / s_.maxJointStep);
+    if (!(steps <= s_.maxStatesPerInterval)) {  // also NaN
+      issue(CheckIssue::Kind::Format, b.t, "the joints jump too far between samples to check densely");
+      return;
+    }
+    int n = std::max(1, static_cast<int>(steps));
     for (int attempt = 0; attempt < 12; ++attempt) {
       Eigen::Vector3d prev = tcp(a.q);
       double worst = 0.0;
@@ -117,8 +123,18 @@ class Checker {
         prev = p;
       }
       if (worst > s_.maxTcpStep && attempt + 1 < 12) {
-        n = static_cast<int>(std::ceil(n * worst / s_.maxTcpStep * 1.05));
+        const double more = std::ceil(n * worst / s_.maxTcpStep * 1.05);
+        if (!(more <= s_.maxStatesPerInterval)) {
+          issue(CheckIssue::Kind::Format, b.t, "the TCP moves too far between samples to check densely");
+          return;
+        }
+        n = static_cast<int>(more);
         continue;
+      }
+      if (worst > s_.maxTcpStep) {
+        std::ostringstream m;
+        m << "TCP step " << worst * 1e3 << " mm exceeds " << s_.maxTcpStep * 1e3 << " mm after refinement";
+        issue(CheckIssue::Kind::Format, b.t, m.str());
       }
       r_.maxTcpStep = std::max(r_.maxTcpStep, worst);
       r_.maxJointStep = std::max(r_.maxJointStep, d.cwiseAbs().maxCoeff() / n);
@@ -144,9 +160,27 @@ class Checker {
                                                   " joint values, the robot has " + std::to_string(dof));
         return;
       }
+      if (!p.q.allFinite() || (p.qd.size() != 0 && !p.qd.allFinite()) || !std::isfinite(p.t)) {
+        issue(CheckIssue::Kind::Format, 0.0, "point " + std::to_string(k) + " has a value that is not finite");
+        return;
+      }
       if (k > 0 && !(p.t > traj.points[k - 1].t)) {
         issue(CheckIssue::Kind::Format, p.t, "time does not increase at point " + std::to_string(k));
         return;
+      }
+    }
+    if (s_.expectedStart) {
+      const JointVector& want = *s_.expectedStart;
+      const JointVector& q0 = traj.points.front().q;
+      if (want.size() != q0.size()) {
+        issue(CheckIssue::Kind::Start, q0.size() ? traj.points.front().t : 0.0,
+              "the previous segment ends with " + std::to_string(want.size()) + " joint values, this one starts with " +
+                  std::to_string(q0.size()));
+      } else if (Eigen::Index i = 0; (q0 - want).cwiseAbs().maxCoeff(&i) > s_.startTolerance) {
+        std::ostringstream m;
+        m << "the start differs from the previous segment's end: joint '" << jointName(i) << "' "
+          << units::radToDeg(q0[i]) << " deg, previous end " << units::radToDeg(want[i]) << " deg";
+        issue(CheckIssue::Kind::Start, traj.points.front().t, m.str());
       }
     }
     limits(traj.points.front().t, traj.points.front().q, traj.points.front().qd);

@@ -29,8 +29,20 @@ TEST(JsonTrajectory, RoundTrips) {
   EXPECT_EQ(back->tool.name, "tWeldTorch");
   EXPECT_NEAR(back->costs.ic_pos, 0.456, 1e-12);
   EXPECT_TRUE(back->check.passed);
+  EXPECT_TRUE(back->check.fromFile);
   EXPECT_FALSE(back->checkOverridden);
-  EXPECT_EQ(writeJsonTrajectory(*back).value(), text);  // a second round is byte-identical
+  auto trusted = *back;
+  trusted.check.fromFile = false;  // as if re-checked
+  EXPECT_EQ(writeJsonTrajectory(trusted).value(), text);  // a second round is byte-identical
+}
+
+TEST(JsonTrajectory, AVerdictReadFromAFileIsNotTrusted) {
+  const auto back = readJsonTrajectory(writeJsonTrajectory(test::sampleDocument()).value(), "t.json").value();
+  const auto refused = writeJsonTrajectory(back);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("not trusted"), std::string::npos) << refused.error().message;
+  const auto forced = writeJsonTrajectory(back, true).value();
+  EXPECT_NE(forced.find("without re-running the dense check"), std::string::npos);
 }
 
 TEST(JsonTrajectory, TcpIsInTheRobotBaseFrame) {
@@ -53,6 +65,45 @@ TEST(JsonTrajectory, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(m.find("points[1].q"), std::string::npos) << m;
   EXPECT_NE(bad(head + R"("points":[{"t":0,"q":[1,"x"]}]})").find("not a number"), std::string::npos);
   EXPECT_FALSE(loadJsonTrajectory("/nonexistent/traj.json").ok());
+}
+
+TEST(JsonTrajectory, HostileValuesAreErrorsNotCrashes) {
+  auto bad = [](const std::string& text) {
+    auto r = readJsonTrajectory(text, "traj.json");
+    return r.ok() ? std::string("accepted") : r.error().message;
+  };
+  const std::string head = R"({"format":"weldcell-trajectory","version":1,"joint_names":["a","b"],)";
+  auto m = bad(head + R"("points":[{"t":0,"q":[1e400,2]}]})");  // out of the range of a double
+  EXPECT_NE(m.find("number overflow"), std::string::npos) << m;
+  m = bad(head + R"("points":[{"t":0,"q":[1e9,2]}]})");
+  EXPECT_NE(m.find("points[0].q"), std::string::npos) << m;
+  EXPECT_NE(m.find("not finite or absurd"), std::string::npos) << m;
+  m = bad(head + R"("points":[{"t":1e300,"q":[1,2]}]})");
+  EXPECT_NE(m.find("points[0].t"), std::string::npos) << m;
+  m = bad(R"({"format":"weldcell-trajectory","version":1,"robot":42,"joint_names":["a"],"points":[{"t":0,"q":[1]}]})");
+  EXPECT_NE(m.find("traj.json"), std::string::npos) << m;  // wrong type: an error, not an exception
+  m = bad(head + R"("waypoints":[{"t":"x","q":[1,2]}],"points":[{"t":0,"q":[1,2]}]})");
+  EXPECT_NE(m.find("traj.json"), std::string::npos) << m;
+  m = bad(head + R"("points":[{"t":0,"q":[1,2]})");  // truncated
+  EXPECT_NE(m.find("traj.json: file: not valid JSON (truncated or corrupt?)"), std::string::npos) << m;
+  EXPECT_NE(bad("").find("traj.json: file: not valid JSON"), std::string::npos);
+  std::string many = R"({"format":"weldcell-trajectory","version":1,"joint_names":[)";
+  for (int i = 0; i < 65; ++i) many += std::string(i ? "," : "") + "\"j" + std::to_string(i) + "\"";
+  m = bad(many + R"(],"points":[]})");
+  EXPECT_NE(m.find("more than the limit of 64"), std::string::npos) << m;
+}
+
+TEST(JsonTrajectory, EmptyAndTruncatedFilesNameTheFile) {
+  test::TempDir dir;
+  std::ofstream(dir / "empty.json").close();
+  auto r = loadJsonTrajectory(dir / "empty.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("empty.json: empty file (0 bytes)"), std::string::npos) << r.error().message;
+  const std::string text = writeJsonTrajectory(test::sampleDocument()).value();
+  std::ofstream(dir / "cut.json") << text.substr(0, text.size() / 2);
+  r = loadJsonTrajectory(dir / "cut.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("cut.json"), std::string::npos) << r.error().message;
 }
 
 }  // namespace
