@@ -25,6 +25,7 @@ foreach(d IN LISTS _core_dirs)
   endif()
 endforeach()
 
+add_subdirectory(fuzz)
 add_subdirectory(cli)
 if(WELDCELL_BUILD_GUI)
   add_subdirectory(widgets)

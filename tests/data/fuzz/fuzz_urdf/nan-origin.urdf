@@ -1,0 +1,1 @@
+<robot name="r"><link name="base"/><link name="a"/><joint name="j" type="revolute"><parent link="base"/><child link="a"/><origin xyz="nan 0 0"/><axis xyz="0 0 0"/></joint></robot>
