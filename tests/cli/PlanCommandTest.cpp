@@ -34,22 +34,26 @@ TEST_F(PlanningCli, PlansChecksAndExports) {
   EXPECT_NE(check.out.find("passed"), std::string::npos);
 
   const auto mod = path("t.mod");
-  const auto e = runCli({"export", traj, "--format", "rapid", "--out", mod});
+  const auto e = runCli({"export", traj, "--format", "rapid", "--out", mod, "--project", cell_.project.string()});
   ASSERT_EQ(e.exitCode, 0) << e.err;
   const std::string text = [&] { std::ifstream in(mod); std::stringstream s; s << in.rdbuf(); return s.str(); }();
   EXPECT_EQ(text.rfind("MODULE WeldCellPath", 0), 0u);
   EXPECT_NE(text.find("MoveAbsJ"), std::string::npos);
-  EXPECT_EQ(runCli({"export", traj, "--format", "csv", "--out", path("t.csv")}).exitCode, 0);
-  EXPECT_EQ(runCli({"export", traj, "--format", "json", "--out", path("t2.json")}).exitCode, 0);
+  EXPECT_EQ(runCli({"export", traj, "--format", "csv", "--out", path("t.csv"), "--project", cell_.project.string()}).exitCode, 0);
+  EXPECT_EQ(runCli({"export", traj, "--format", "json", "--out", path("t2.json"), "--project", cell_.project.string()}).exitCode, 0);
+  // without the cell the verdict recorded in the file is not trusted
+  const auto unchecked = runCli({"export", traj, "--format", "rapid", "--out", path("u.mod")});
+  EXPECT_EQ(unchecked.exitCode, 1);
+  EXPECT_NE(unchecked.err.find("not trusted"), std::string::npos) << unchecked.err;
+  EXPECT_FALSE(std::filesystem::exists(path("u.mod")));
 }
 
 TEST_F(PlanningCli, CheckFailsOnATamperedTrajectoryAndExportRefusesIt) {
   const auto traj = path("t.json");
   ASSERT_EQ(runCli({"plan", cell_.project.string(), "--to", "g2", "--out", traj}).exitCode, 0);
   auto j = nlohmann::json::parse([&] { std::ifstream in(traj); std::stringstream s; s << in.rdbuf(); return s.str(); }());
-  j["points"][2]["q"][2] = 3.0;  // joint 3 beyond +75 deg
-  j["check"]["passed"] = false;
-  j["check"]["summary"] = "tampered";
+  j["points"][2]["q"][2] = 3.0;  // joint 3 beyond +75 deg; the file still claims the check passed
+  ASSERT_TRUE(j["check"]["passed"].get<bool>());
   const auto bad = path("bad.json");
   std::ofstream(bad) << j.dump();
   const auto c = runCli({"check", cell_.project.string(), bad, "--json"});
@@ -57,12 +61,32 @@ TEST_F(PlanningCli, CheckFailsOnATamperedTrajectoryAndExportRefusesIt) {
   EXPECT_NE(c.err.find("t = "), std::string::npos) << c.err;
   const auto report = nlohmann::json::parse(c.out);
   EXPECT_FALSE(report["passed"].get<bool>());
-  const auto refused = runCli({"export", bad, "--format", "rapid", "--out", path("bad.mod")});
+  const auto project = cell_.project.string();
+  const auto refused = runCli({"export", bad, "--format", "rapid", "--out", path("bad.mod"), "--project", project});
   EXPECT_EQ(refused.exitCode, 1);
+  EXPECT_NE(refused.err.find("failed the dense check"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("joint"), std::string::npos) << refused.err;  // the reason
   EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
   EXPECT_FALSE(std::filesystem::exists(path("bad.mod")));
-  const auto forced = runCli({"export", bad, "--format", "rapid", "--out", path("bad.mod"), "--force"});
+  const auto forced = runCli({"export", bad, "--format", "rapid", "--out", path("bad.mod"), "--project", project, "--force"});
   EXPECT_EQ(forced.exitCode, 0) << forced.err;
+  const std::string mod = [&] { std::ifstream in(path("bad.mod")); std::stringstream s; s << in.rdbuf(); return s.str(); }();
+  EXPECT_NE(mod.find("  ! WARNING: exported with --force although the dense check failed"), std::string::npos) << mod;
+}
+
+TEST_F(PlanningCli, ExportRefusesASegmentThatDoesNotStartWhereThePreviousEnds) {
+  const auto project = cell_.project.string();
+  const auto first = path("first.json"), second = path("second.json"), wrong = path("wrong.json");
+  // first ends at home (one configuration), second starts there; wrong starts at g1
+  ASSERT_EQ(runCli({"plan", project, "--from", "g1", "--to", "home", "--seed", "3", "--out", first}).exitCode, 0);
+  ASSERT_EQ(runCli({"plan", project, "--from", "home", "--to", "g2", "--seed", "3", "--out", second}).exitCode, 0);
+  ASSERT_EQ(runCli({"plan", project, "--from", "g1", "--to", "g2", "--seed", "3", "--out", wrong}).exitCode, 0);
+  const auto ok = runCli({"export", second, "--format", "rapid", "--out", path("s.mod"), "--project", project, "--after", first});
+  EXPECT_EQ(ok.exitCode, 0) << ok.err;
+  const auto gap = runCli({"export", wrong, "--format", "rapid", "--out", path("w.mod"), "--project", project, "--after", first});
+  EXPECT_EQ(gap.exitCode, 1);
+  EXPECT_NE(gap.err.find("previous segment's end"), std::string::npos) << gap.err;
+  EXPECT_FALSE(std::filesystem::exists(path("w.mod")));
 }
 
 TEST_F(PlanningCli, BadInputIsAUserError) {
