@@ -14,6 +14,7 @@
 #include <QUndoStack>
 
 #include "shell/AboutDialog.hpp"
+#include "shell/AutosaveController.hpp"
 #include "shell/LogDock.hpp"
 #include "scene/CellScene.hpp"
 #include "shell/ProjectOpener.hpp"
@@ -59,6 +60,15 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(logDock_, &LogDock::problemReported, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   statusBar()->showMessage(tr("Ready"));
+
+  // autosave to the recovery file while there are unsaved edits
+  autosave_ = new AutosaveController([this] { return !undoStack_->isClean(); },
+                                     [this]() -> std::optional<project::Cell> {
+                                       if (!model_) return std::nullopt;
+                                       return model_->cell;
+                                     },
+                                     this);
+  connect(autosave_, &AutosaveController::autosaveFailed, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
 
   QSettings settings;
   resize(1400, 900);
@@ -162,7 +172,8 @@ void MainWindow::createActions() {
 }
 
 bool MainWindow::openProject(const QString& path, bool quiet) {
-  const ProjectOpenResult r = openProjectFile(path);
+  const auto recovered = quiet ? std::nullopt : AutosaveController::offerRecovery(this, path);
+  const ProjectOpenResult r = recovered ? openRecoveredProject(*recovered) : openProjectFile(path);
   if (!r.ok()) {
     showError(tr("Cannot open project"), r.message, quiet);
     return false;
@@ -172,6 +183,7 @@ bool MainWindow::openProject(const QString& path, bool quiet) {
   sceneDock_->setModel(model_);
   viewport_->setStandardView(Viewport::StandardView::Iso);
   projectPath_ = QFileInfo(path).absoluteFilePath();
+  autosave_->setProjectPath(projectPath_);
   addRecentFile(projectPath_);
   updateTitle();
   statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);

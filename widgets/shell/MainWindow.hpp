@@ -16,6 +16,7 @@ class QUndoStack;
 namespace weldcell::widgets {
 
 class Viewport;
+class AutosaveController;
 class LogDock;
 class SceneTreeDock;
 class CellScene;
@@ -34,6 +35,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] std::shared_ptr<const project::CellModel> cellModel() const { return model_; }
   [[nodiscard]] CellScene* scene() const { return scene_.get(); }
   [[nodiscard]] SceneTreeDock* sceneDock() const { return sceneDock_; }
+  [[nodiscard]] AutosaveController* autosave() const { return autosave_; }
 
   /// @brief Opens a project file; on failure shows the reason (dialog unless `quiet`) and
   /// keeps what was open. Returns whether it opened.
@@ -58,6 +60,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<CellScene> scene_;
   std::shared_ptr<const project::CellModel> model_;
   QUndoStack* undoStack_ = nullptr;
+  AutosaveController* autosave_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* fpsLabel_ = nullptr;

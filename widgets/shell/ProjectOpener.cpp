@@ -8,4 +8,10 @@ ProjectOpenResult openProjectFile(const QString& path) {
   return {std::make_shared<project::CellModel>(std::move(model).value()), {}};
 }
 
+ProjectOpenResult openRecoveredProject(const project::Cell& cell) {
+  auto model = project::loadCellModel(cell);
+  if (!model.ok()) return {nullptr, QString::fromStdString(model.error().message)};
+  return {std::make_shared<project::CellModel>(std::move(model).value()), {}};
+}
+
 }  // namespace weldcell::widgets

@@ -18,4 +18,7 @@ struct ProjectOpenResult {
 /// @brief Loads the project and every resource it names (robot, tool, meshes).
 ProjectOpenResult openProjectFile(const QString& path);
 
+/// @brief Loads the resources of a cell recovered from its autosave (project/Recovery.hpp).
+ProjectOpenResult openRecoveredProject(const project::Cell& cell);
+
 }  // namespace weldcell::widgets
