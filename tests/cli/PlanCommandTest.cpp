@@ -65,7 +65,7 @@ TEST_F(PlanningCli, CheckFailsOnATamperedTrajectoryAndExportRefusesIt) {
   const auto refused = runCli({"export", bad, "--format", "rapid", "--out", path("bad.mod"), "--project", project});
   EXPECT_EQ(refused.exitCode, 1);
   EXPECT_NE(refused.err.find("failed the dense check"), std::string::npos) << refused.err;
-  EXPECT_NE(refused.err.find("joint"), std::string::npos) << refused.err;  // the reason
+  EXPECT_NE(refused.err.find("(t = "), std::string::npos) << refused.err;  // the reason: time and issue
   EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
   EXPECT_FALSE(std::filesystem::exists(path("bad.mod")));
   const auto forced = runCli({"export", bad, "--format", "rapid", "--out", path("bad.mod"), "--project", project, "--force"});
