@@ -31,8 +31,9 @@ std::vector<std::pair<std::string, std::string>> AllowedCollisionMatrix::pairs()
 }
 
 std::string AllowedCollisionMatrix::toJson() const {
-  nlohmann::json j{{"format", "weldcell-acm"}, {"version", 1}, {"samples", samples}, {"seed", seed}};
-  auto arr = nlohmann::json::array();
+  nlohmann::ordered_json j{{"format", "weldcell-acm"}, {"version", 1}, {"robot", robot}, {"robot_fingerprint", robotFingerprint},
+                           {"samples", samples}, {"seed", seed}};
+  auto arr = nlohmann::ordered_json::array();
   for (const auto& [k, r] : entries_) arr.push_back({k.first, k.second, toString(r)});
   j["pairs"] = std::move(arr);
   return j.dump(1);
@@ -47,6 +48,9 @@ Result<AllowedCollisionMatrix> AllowedCollisionMatrix::fromJson(const std::strin
   AllowedCollisionMatrix acm;
   acm.samples = j.value("samples", 0);
   acm.seed = j.value("seed", std::uint64_t{0});
+  if (j.contains("robot") && j["robot"].is_string()) acm.robot = j["robot"].get<std::string>();
+  if (j.contains("robot_fingerprint") && j["robot_fingerprint"].is_string())
+    acm.robotFingerprint = j["robot_fingerprint"].get<std::string>();
   if (!j.contains("pairs") || !j["pairs"].is_array()) return Error::parse("allowed-collision matrix: 'pairs' missing");
   for (const auto& p : j["pairs"]) {
     if (!p.is_array() || p.size() != 3 || !p[0].is_string() || !p[1].is_string() || !p[2].is_string())

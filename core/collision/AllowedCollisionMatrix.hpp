@@ -37,8 +37,13 @@ class AllowedCollisionMatrix {
   /// @brief Sampling provenance (0 samples when written by hand).
   int samples = 0;
   std::uint64_t seed = 0;
+  /// @brief The robot it was computed for: its name and robotCollisionFingerprint() (empty:
+  /// unknown, e.g. an older file; such a matrix is not trusted for a stored robot matrix).
+  std::string robot;
+  std::string robotFingerprint;
 
-  /// @brief JSON text {"format":"weldcell-acm","version":1,"samples","seed","pairs":[[a,b,reason]...]}.
+  /// @brief JSON text {"format":"weldcell-acm","version":1,"robot","robot_fingerprint","samples",
+  /// "seed","pairs":[[a,b,reason]...]}.
   [[nodiscard]] std::string toJson() const;
   static Result<AllowedCollisionMatrix> fromJson(const std::string& text);
 

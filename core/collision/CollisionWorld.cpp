@@ -16,10 +16,10 @@ namespace weldcell::collision {
 namespace detail {
 
 Body::Body(const Body& o)
-    : name(o.name), link(o.link), T_link_body(o.T_link_body), geometry(o.geometry),
+    : name(o.name), link(o.link), objectIndex(o.objectIndex), T_link_body(o.T_link_body), geometry(o.geometry),
       object(o.geometry ? std::make_unique<fcl::CollisionObjectd>(o.geometry, o.object->getTransform()) : nullptr),
       sphereCenterLocal(o.sphereCenterLocal), sphereRadius(o.sphereRadius), sphereCenterWorld(o.sphereCenterWorld),
-      aabbWorld(o.aabbWorld) {}
+      aabbWorld(o.aabbWorld), boxCenterLocal(o.boxCenterLocal), boxHalf(o.boxHalf) {}
 
 Body& Body::operator=(const Body& o) {
   if (this != &o) {
@@ -45,12 +45,14 @@ Result<Body> makeBody(const Shape& s, const std::string& name, const std::string
         if (auto st = positive(s.size[i], "box size"); !st) return st.error();
       b.geometry = std::make_shared<fcl::Boxd>(s.size);
       b.sphereRadius = 0.5 * s.size.norm();
+      b.boxHalf = 0.5 * s.size;
       break;
     }
     case T::Sphere: {
       if (auto st = positive(s.radius, "sphere radius"); !st) return st.error();
       b.geometry = std::make_shared<fcl::Sphered>(s.radius);
       b.sphereRadius = s.radius;
+      b.boxHalf = Eigen::Vector3d::Constant(s.radius);
       break;
     }
     case T::Cylinder: {
@@ -58,6 +60,7 @@ Result<Body> makeBody(const Shape& s, const std::string& name, const std::string
       if (auto st = positive(s.length, "cylinder length"); !st) return st.error();
       b.geometry = std::make_shared<fcl::Cylinderd>(s.radius, s.length);
       b.sphereRadius = std::hypot(s.radius, 0.5 * s.length);
+      b.boxHalf = {s.radius, s.radius, 0.5 * s.length};
       break;
     }
     case T::Capsule: {
@@ -67,6 +70,7 @@ Result<Body> makeBody(const Shape& s, const std::string& name, const std::string
         return Error::invalid(owner + ": collision capsule length must be >= 0");
       b.geometry = std::make_shared<fcl::Capsuled>(s.radius, s.length);
       b.sphereRadius = 0.5 * s.length + s.radius;
+      b.boxHalf = {s.radius, s.radius, 0.5 * s.length + s.radius};
       break;
     }
     case T::Mesh: {
@@ -83,6 +87,8 @@ Result<Body> makeBody(const Shape& s, const std::string& name, const std::string
       model->endModel();
       const Eigen::AlignedBox3d box = s.mesh->bounds();
       b.sphereCenterLocal = box.center();
+      b.boxCenterLocal = box.center();
+      b.boxHalf = 0.5 * box.sizes();
       double r = 0.0;
       for (const auto& p : v) r = std::max(r, (p - b.sphereCenterLocal).norm());
       b.sphereRadius = r;
@@ -148,19 +154,32 @@ Status CollisionWorld::addObject(const EnvironmentObject& object) {
   if (object.name.empty()) return Error::invalid("collision world: an environment object needs a name");
   if (object.name == "tool" || impl_->robot->linkIndex(object.name) >= 0)
     return Error::invalid("collision world: object name '" + object.name + "' is taken by the robot");
-  auto body = detail::makeBody(object.shape, object.name, "object '" + object.name + "'");
-  if (!body) return body.error();
+  std::vector<detail::Body> bodies;
+  for (std::size_t k = 0; k <= object.moreShapes.size(); ++k) {
+    const Shape& s = k == 0 ? object.shape : object.moreShapes[k - 1];
+    auto body = detail::makeBody(s, object.name, "object '" + object.name + "'" + (k ? " shape " + std::to_string(k) : ""));
+    if (!body) return body.error();
+    bodies.push_back(std::move(*body));
+  }
   removeObject(object.name);
   impl_->objects.push_back(object);
-  impl_->env.push_back(std::move(*body));
+  for (auto& b : bodies) {
+    b.objectIndex = static_cast<int>(impl_->objects.size() - 1);
+    impl_->env.push_back(std::move(b));
+  }
   return setObjectPose(object.name, object.T_world_object);
 }
 
 bool CollisionWorld::removeObject(const std::string& name) {
   for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
     if (impl_->objects[i].name == name) {
+      const int gone = static_cast<int>(i);
       impl_->objects.erase(impl_->objects.begin() + static_cast<std::ptrdiff_t>(i));
-      impl_->env.erase(impl_->env.begin() + static_cast<std::ptrdiff_t>(i));
+      auto& env = impl_->env;
+      env.erase(std::remove_if(env.begin(), env.end(), [gone](const detail::Body& b) { return b.objectIndex == gone; }),
+                env.end());
+      for (auto& b : env)
+        if (b.objectIndex > gone) --b.objectIndex;
       impl_->rebuildPairs();
       return true;
     }
@@ -172,12 +191,14 @@ Status CollisionWorld::setObjectPose(const std::string& name, const Pose& T_worl
   for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
     if (impl_->objects[i].name != name) continue;
     impl_->objects[i].T_world_object = T_world_object;
-    auto& b = impl_->env[i];
-    b.object->setTransform(T_world_object * impl_->objects[i].shape.T_link_shape);
-    b.object->computeAABB();
-    const auto& aabb = b.object->getAABB();
-    b.aabbWorld = Eigen::AlignedBox3d(aabb.min_, aabb.max_);
-    b.sphereCenterWorld = b.object->getTransform() * b.sphereCenterLocal;
+    for (auto& b : impl_->env) {
+      if (b.objectIndex != static_cast<int>(i)) continue;
+      b.object->setTransform(T_world_object * b.T_link_body);
+      b.object->computeAABB();
+      const auto& aabb = b.object->getAABB();
+      b.aabbWorld = Eigen::AlignedBox3d(aabb.min_, aabb.max_);
+      b.sphereCenterWorld = b.object->getTransform() * b.sphereCenterLocal;
+    }
     impl_->rebuildPairs();
     return {};
   }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "collision/AllowedCollisionMatrix.hpp"
@@ -23,9 +24,15 @@ using kinematics::Shape;
 
 /// @brief A fixed object of the cell: workbench, workpiece, fixture, floor.
 struct EnvironmentObject {
+  EnvironmentObject() = default;
+  EnvironmentObject(std::string name_, Shape shape_, const Pose& T = Pose::Identity(), std::vector<Shape> more = {})
+      : name(std::move(name_)), shape(std::move(shape_)), T_world_object(T), moreShapes(std::move(more)) {}
   std::string name;
   Shape shape;                      ///< Box, Cylinder, Sphere, Capsule or Mesh (`mesh` set)
   Pose T_world_object = Pose::Identity();
+  /// Further shapes of the same object (a compound, e.g. a tubular joint's chord and braces as
+  /// cylinders), each placed by its T_link_shape in the object frame. Contacts name the object.
+  std::vector<Shape> moreShapes;
 };
 
 /// @brief The two bodies of a contact or of the closest pair, by name.
@@ -90,6 +97,11 @@ class CollisionWorld {
   /// and its link) plus, from `samples` seeded random configurations, robot pairs that never
   /// or always touch. Environment objects are not involved. Deterministic for a seed.
   [[nodiscard]] AllowedCollisionMatrix computeAllowedCollisions(int samples = 10000, std::uint64_t seed = 1) const;
+  /// @brief A stored robot matrix (link pairs only, computed without a tool) completed with the
+  /// tool's pairs: the tool and its link adjacent, other tool pairs sampled as above. Link pairs
+  /// the stored matrix does not allow stay checked; provenance fields are the stored ones.
+  [[nodiscard]] AllowedCollisionMatrix completeAllowedCollisions(const AllowedCollisionMatrix& robotPairs, int samples = 10000,
+                                                                 std::uint64_t seed = 1) const;
 
   /// @brief Within the joint limits and free of any non-allowed contact.
   [[nodiscard]] bool isValid(const JointVector& q) const;
@@ -114,6 +126,8 @@ class CollisionWorld {
 
  private:
   explicit CollisionWorld(std::unique_ptr<Impl> impl);
+  [[nodiscard]] AllowedCollisionMatrix sampleAllowedCollisions(AllowedCollisionMatrix acm, int samples, std::uint64_t seed,
+                                                               bool toolPairsOnly) const;
   std::unique_ptr<Impl> impl_;
 };
 

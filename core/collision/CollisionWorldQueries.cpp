@@ -30,6 +30,33 @@ bool sphereTouchesBox(const detail::Body& robotBody, const detail::Body& envBody
   return squaredDistance(envBody.aabbWorld, robotBody.sphereCenterWorld) <= robotBody.sphereRadius * robotBody.sphereRadius;
 }
 
+/// Separating-axis test of the bodies' oriented boxes (Gottschalk et al.; Ericson, RTCD 4.4.1):
+/// false only when they are apart, so a pair it rejects cannot touch.
+bool orientedBoxesOverlap(const detail::Body& a, const detail::Body& b) {
+  const auto& Ta = a.object->getTransform();
+  const auto& Tb = b.object->getTransform();
+  const Eigen::Matrix3d Ra = Ta.linear();
+  const Eigen::Matrix3d R = Ra.transpose() * Tb.linear();  // b's axes in a's frame
+  const Eigen::Vector3d t = Ra.transpose() * (Tb * b.boxCenterLocal - Ta * a.boxCenterLocal);
+  const Eigen::Matrix3d AbsR = R.cwiseAbs().array() + 1e-12;
+  const Eigen::Vector3d& ea = a.boxHalf;
+  const Eigen::Vector3d& eb = b.boxHalf;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(t[i]) > ea[i] + AbsR.row(i).dot(eb)) return false;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(t.dot(R.col(j))) > AbsR.col(j).dot(ea) + eb[j]) return false;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double ra = ea[i1] * AbsR(i2, j) + ea[i2] * AbsR(i1, j);
+      const double rb = eb[j1] * AbsR(i, j2) + eb[j2] * AbsR(i, j1);
+      if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 void CollisionWorld::Impl::update(const JointVector& q) const {
@@ -51,7 +78,7 @@ bool CollisionWorld::Impl::collideEnv(std::size_t k) const {
   const auto& [r, e] = envPairs[k];
   const auto& rb = robotBodies[static_cast<std::size_t>(r)];
   const auto& eb = env[static_cast<std::size_t>(e)];
-  if (!sphereTouchesBox(rb, eb)) {
+  if (!sphereTouchesBox(rb, eb) || !orientedBoxesOverlap(rb, eb)) {
     ++stats.pairsCulled;
     return false;
   }
@@ -62,7 +89,7 @@ bool CollisionWorld::Impl::collideSelf(std::size_t k) const {
   const auto& [i, j] = selfPairs[k];
   const auto& a = robotBodies[static_cast<std::size_t>(i)];
   const auto& b = robotBodies[static_cast<std::size_t>(j)];
-  if (!spheresOverlap(a, b)) {
+  if (!spheresOverlap(a, b) || !orientedBoxesOverlap(a, b)) {
     ++stats.pairsCulled;
     return false;
   }
@@ -151,12 +178,27 @@ DistanceReport CollisionWorld::distance(const JointVector& q) const {
   return best;
 }
 
+namespace {
+bool involvesTool(const CollisionPair& p) { return p.first == "tool" || p.second == "tool"; }
+}  // namespace
+
 AllowedCollisionMatrix CollisionWorld::computeAllowedCollisions(int samples, std::uint64_t seed) const {
+  return sampleAllowedCollisions(AllowedCollisionMatrix{}, samples, seed, false);
+}
+
+AllowedCollisionMatrix CollisionWorld::completeAllowedCollisions(const AllowedCollisionMatrix& robotPairs, int samples,
+                                                                 std::uint64_t seed) const {
+  return sampleAllowedCollisions(robotPairs, samples, seed, true);
+}
+
+AllowedCollisionMatrix CollisionWorld::sampleAllowedCollisions(AllowedCollisionMatrix acm, int samples, std::uint64_t seed,
+                                                               bool toolPairsOnly) const {
   Impl I = *impl_;  // private copy: the caller's world and its caches stay untouched
   const auto& robot = *I.robot;
-  AllowedCollisionMatrix acm;
-  acm.samples = samples;
-  acm.seed = seed;
+  if (!toolPairsOnly) {
+    acm.samples = samples;
+    acm.seed = seed;
+  }
   // Adjacent: a link and its nearest ancestor that has collision geometry; the tool and its link.
   std::vector<bool> hasGeometry(robot.links.size(), false);
   for (const auto& b : I.robotBodies)
@@ -168,7 +210,7 @@ AllowedCollisionMatrix CollisionWorld::computeAllowedCollisions(int samples, std
     while (p >= 0 && !hasGeometry[static_cast<std::size_t>(p)]) p = parentOf[static_cast<std::size_t>(p)];
     return p;
   };
-  for (std::size_t l = 0; l < robot.links.size(); ++l) {
+  for (std::size_t l = 0; l < robot.links.size() && !toolPairsOnly; ++l) {
     if (!hasGeometry[l]) continue;
     const int p = geometricAncestor(static_cast<int>(l));
     if (p >= 0)
@@ -188,6 +230,9 @@ AllowedCollisionMatrix CollisionWorld::computeAllowedCollisions(int samples, std
   I.rebuildPairs();
   const std::size_t np = I.selfPairs.size();
   std::vector<int> hits(np, 0);
+  std::vector<std::size_t> sampled;
+  for (std::size_t k = 0; k < np; ++k)
+    if (!toolPairsOnly || involvesTool(I.pairName(I.selfPairs[k].first, I.selfPairs[k].second, true))) sampled.push_back(k);
   std::mt19937_64 rng(seed);
   const JointVector lo = robot.lowerLimits(), hi = robot.upperLimits();
   JointVector q(robot.dof());
@@ -197,7 +242,7 @@ AllowedCollisionMatrix CollisionWorld::computeAllowedCollisions(int samples, std
       q[i] = std::uniform_real_distribution<double>(a, b)(rng);
     }
     I.update(q);
-    for (std::size_t k = 0; k < np; ++k)
+    for (std::size_t k : sampled)
       if (I.collideSelf(k)) ++hits[k];
   }
   // A name pair may consist of several body pairs: "never" needs every one never to touch,
@@ -205,6 +250,7 @@ AllowedCollisionMatrix CollisionWorld::computeAllowedCollisions(int samples, std
   std::map<std::pair<std::string, std::string>, int> maxHits;
   for (std::size_t k = 0; k < np; ++k) {
     const auto names = I.pairName(I.selfPairs[k].first, I.selfPairs[k].second, true);
+    if (toolPairsOnly && !involvesTool(names)) continue;  // decided by the stored matrix: checked
     const auto key = std::minmax(names.first, names.second);
     int& m = maxHits[{key.first, key.second}];
     m = std::max(m, hits[k]);

@@ -21,6 +21,7 @@ namespace detail {
 struct Body {
   std::string name;   ///< link name, "tool" or object name (the ACM key)
   int link = -1;      ///< robot link index it moves with (-1: environment)
+  int objectIndex = -1;  ///< environment: index of its EnvironmentObject (a compound has several bodies)
   Pose T_link_body = Pose::Identity();  ///< robot: in the link frame
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
   std::unique_ptr<fcl::CollisionObjectd> object;
@@ -28,6 +29,10 @@ struct Body {
   double sphereRadius = 0.0;
   Eigen::Vector3d sphereCenterWorld = Eigen::Vector3d::Zero();
   Eigen::AlignedBox3d aabbWorld;  ///< environment only
+  /// Oriented box holding the shape, in the body frame (centre, half extents): the second early
+  /// out, much tighter than the sphere for long links and long tubes.
+  Eigen::Vector3d boxCenterLocal = Eigen::Vector3d::Zero();
+  Eigen::Vector3d boxHalf = Eigen::Vector3d::Zero();
 
   Body() = default;
   Body(const Body& o);
@@ -45,15 +50,15 @@ struct CollisionWorld::Impl {
   std::shared_ptr<const kinematics::RobotModel> robot;
   Pose T_world_base = Pose::Identity();
   std::vector<detail::Body> robotBodies;   ///< link bodies, then tool bodies
-  std::vector<EnvironmentObject> objects;  ///< descriptions, same order as env
-  std::vector<detail::Body> env;
+  std::vector<EnvironmentObject> objects;  ///< descriptions
+  std::vector<detail::Body> env;           ///< their bodies, in object order (Body::objectIndex)
   AllowedCollisionMatrix acm;
 
   std::vector<std::pair<int, int>> envPairs;   ///< (robot body, env body) to test
   std::vector<std::pair<int, int>> selfPairs;  ///< (robot body, robot body) to test
 
   mutable std::vector<Pose> linkPoses;
-  mutable fcl::CollisionRequestd request;
+  mutable fcl::CollisionRequestd request{1, false, 1, false, true, fcl::GST_INDEP};  ///< FCL's own GJK: faster than libccd
   mutable fcl::CollisionResultd result;
   mutable CollisionStats stats;
   mutable std::size_t lastEnvHit = 0;
