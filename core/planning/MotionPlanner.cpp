@@ -7,6 +7,8 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <limits>
 #include <cmath>
@@ -25,6 +27,12 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 std::mutex& planMutex() {
   static std::mutex m;
@@ -166,8 +174,11 @@ PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Po
     // BiTRRT: the Metropolis transition test on the state cost; the others optimise IC / length
     ob::OptimizationObjectivePtr objective;
     if (req.objective == ObjectiveType::Length) objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-    else if (req.planner == PlannerType::BiTRRT) objective = std::make_shared<detail::TcpTransitionObjective>(si, cost, req.objective);
-    else objective = std::make_shared<detail::TcpCostObjective>(si, cost, req.objective, 4.0 * req.settings.motionResolution);
+    else if (req.planner == PlannerType::BiTRRT)
+      objective = std::make_shared<detail::TcpTransitionObjective>(si, cost, req.objective, req.weights);
+    else
+      objective = std::make_shared<detail::TcpCostObjective>(si, cost, req.objective, req.weights,
+                                                             4.0 * req.settings.motionResolution);
     const bool anytime = req.planner == PlannerType::RRTstar || req.planner == PlannerType::PRMstar ||
                          req.planner == PlannerType::LBTRRT;
     // anytime planners stop as soon as the objective is "satisfied": any path satisfies an infinite threshold
@@ -178,6 +189,7 @@ PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Po
     planner->setup();
 
     const auto t0 = Clock::now();
+    const double cpu0 = threadCpuSeconds();
     auto lastReport = std::make_shared<std::atomic<double>>(-1.0);
     auto iterations = std::make_shared<std::atomic<std::uint64_t>>(0);
     const double limit = req.timeLimit_s;
@@ -192,6 +204,7 @@ PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Po
     });
     const ob::PlannerStatus st = planner->solve(ptc);
     result.planning_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    result.planning_cpu_s = threadCpuSeconds() - cpu0;
     if (progress.cancelled()) return failure(PlanStatus::Cancelled, "planning cancelled by the user");
     if (st != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
       auto f = failure(PlanStatus::NoSolution, std::string(toString(req.planner)) + " found no path within " +
@@ -199,9 +212,11 @@ PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Po
                                                    (maxIt ? " / " + std::to_string(maxIt) + " iterations" : "") +
                                                    " (status: " + st.asString() + ")");
       f.planning_time_s = result.planning_time_s;
+      f.planning_cpu_s = result.planning_cpu_s;
       return f;
     }
     auto path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    const auto s0 = Clock::now();
     if (req.settings.simplify) {
       og::PathSimplifier simplifier(si, pdef->getGoal(), objective);
       simplifier.reduceVertices(path);
@@ -209,10 +224,14 @@ PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Po
       simplifier.collapseCloseVertices(path);
     }
     for (std::size_t k = 0; k < path.getStateCount(); ++k) waypoints.push_back(detail::toJoints(path.getState(static_cast<unsigned>(k)), dof));
+    result.simplify_time_s = std::chrono::duration<double>(Clock::now() - s0).count();
   }
-  const double planningTime = result.planning_time_s;
+  const double planningTime = result.planning_time_s, simplifyTime = result.simplify_time_s;
+  const double planningCpu = result.planning_cpu_s;
   result = finishPath(world, T_flange_tcp, waypoints, req.settings);
   result.planning_time_s = planningTime;
+  result.planning_cpu_s = planningCpu;
+  result.simplify_time_s = simplifyTime;
   for (int g : validGoals)
     if ((req.goals[static_cast<std::size_t>(g)] - waypoints.back()).norm() < 1e-6) result.goalIndex = g;
   if (result.ok()) result.message = std::string(toString(req.planner)) + ": " + result.message;
@@ -227,18 +246,24 @@ PlanResult plan(const collision::CollisionWorld& world, const geometry::Pose& T_
   // The planner checks motions at a joint resolution, the final check also at 1 mm of TCP
   // travel; a path that slips between the two (rare) is planned again with a derived seed,
   // so the outcome stays a function of the request's seed.
-  double planningTime = 0.0;
+  const auto t0 = Clock::now();
+  double planningTime = 0.0, planningCpu = 0.0, simplifyTime = 0.0;
   PlanResult r;
   for (int attempt = 0; attempt < 3; ++attempt) {
     PlanRequest a = req;
     a.seed = req.seed + static_cast<std::uint32_t>(attempt) * 7919u;
     r = planOnce(world, T_flange_tcp, a, progress);
     planningTime += r.planning_time_s;
+    planningCpu += r.planning_cpu_s;
+    simplifyTime += r.simplify_time_s;
     const bool collisionOnly = r.status == PlanStatus::CheckFailed && !r.check.issues.empty() &&
                                r.check.issues.front().kind == CheckIssue::Kind::Collision;
     if (!collisionOnly) break;
   }
   r.planning_time_s = planningTime;
+  r.planning_cpu_s = planningCpu;
+  r.simplify_time_s = simplifyTime;
+  r.total_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
 

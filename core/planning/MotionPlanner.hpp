@@ -17,9 +17,10 @@ namespace weldcell::planning {
 ///
 /// Reproducibility and threads: OMPL's seed is process-global, so plan() holds a process-wide
 /// lock while it seeds OMPL, plans and simplifies; concurrent calls are safe but serialised.
-/// With one seed, single-threaded planners that stop at the first solution (BiTRRT,
-/// RRTConnect, or any planner with stopAtFirstSolution/maxIterations) reproduce their path;
-/// PRMstar grows its roadmap in a second thread and is reproducible only in distribution.
+/// Every planner runs in the calling thread (PRMstar too: its roadmap grows in fixed batches
+/// with a solution check after each), so one seed reproduces the path whenever the run ends by
+/// itself — the first solution (BiTRRT, RRTConnect, any planner with stopAtFirstSolution) or
+/// maxIterations. An anytime run stopped by timeLimit_s depends on how much the machine did.
 /// `world` is copied, so the caller's instance is never touched. A path that passes the
 /// planner's joint-resolution motion checks but fails the dense check on a collision (rare:
 /// the dense check also steps <= 1 mm of TCP travel) is planned again, at most twice, with

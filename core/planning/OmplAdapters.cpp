@@ -11,6 +11,7 @@
 #include <string>
 
 #include "common/Diagnostics.hpp"
+#include "planning/detail/DeterministicPrmStar.hpp"
 
 namespace weldcell::planning::detail {
 
@@ -27,10 +28,10 @@ void fromJoints(const JointVector& q, ob::State* s) {
 }
 
 bool ValidityChecker::isValid(const ob::State* state) const {
-  const JointVector q = toJoints(state, dof_);
+  const auto* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+  for (unsigned i = 0; i < dof_; ++i) q_[i] = v[i];
   ++checks_;
-  std::lock_guard<std::mutex> lock(mutex_);
-  return world_.isValid(q);
+  return world_.isValid(q_);
 }
 
 unsigned JointMotionValidator::steps(const ob::State* s1, const ob::State* s2) const {
@@ -89,16 +90,16 @@ bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
 }
 
 ob::Cost TcpCostObjective::stateCost(const ob::State* s) const {
-  return ob::Cost(cost_.stateCost(type_, toJoints(s, dof_)));
+  return ob::Cost(cost_.stateCost(type_, toJoints(s, dof_), weights_));
 }
 
 ob::Cost TcpCostObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
   const JointVector a = toJoints(s1, dof_), b = toJoints(s2, dof_);
   const double len = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(len / step_)));
-  double sum = 0.0, prev = cost_.stateCost(type_, a);
+  double sum = 0.0, prev = cost_.stateCost(type_, a, weights_);
   for (int k = 1; k <= n; ++k) {
-    const double c = cost_.stateCost(type_, a + (static_cast<double>(k) / n) * (b - a));
+    const double c = cost_.stateCost(type_, a + (static_cast<double>(k) / n) * (b - a), weights_);
     sum += 0.5 * (prev + c);
     prev = c;
   }
@@ -106,7 +107,7 @@ ob::Cost TcpCostObjective::motionCost(const ob::State* s1, const ob::State* s2) 
 }
 
 ob::Cost TcpTransitionObjective::stateCost(const ob::State* s) const {
-  return ob::Cost(cost_.stateCost(type_, toJoints(s, dof_)));
+  return ob::Cost(cost_.stateCost(type_, toJoints(s, dof_), weights_));
 }
 
 ob::Cost TcpTransitionObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
@@ -125,7 +126,7 @@ ob::PlannerPtr makePlanner(PlannerType type, const ob::SpaceInformationPtr& si, 
       if (range > 0) p->setRange(range);
       return p;
     }
-    case PlannerType::PRMstar: return std::make_shared<og::PRMstar>(si);
+    case PlannerType::PRMstar: return std::make_shared<DeterministicPrmStar>(si);
     case PlannerType::LBTRRT: {
       auto p = std::make_shared<og::LBTRRT>(si);
       p->setGoalBias(0.15);  // unidirectional: pull harder towards the (single) goal

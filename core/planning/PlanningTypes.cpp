@@ -21,6 +21,7 @@ const char* toString(ObjectiveType o) {
     case ObjectiveType::CPos: return "c_pos";
     case ObjectiveType::COrient: return "c_orient";
     case ObjectiveType::Length: return "length";
+    case ObjectiveType::Weighted: return "weighted";
   }
   return "?";
 }
@@ -60,9 +61,9 @@ Result<PlannerType> parsePlanner(const std::string& name) {
 }
 
 Result<ObjectiveType> parseObjective(const std::string& name) {
-  for (auto o : {ObjectiveType::CPos, ObjectiveType::COrient, ObjectiveType::Length})
+  for (auto o : {ObjectiveType::CPos, ObjectiveType::COrient, ObjectiveType::Length, ObjectiveType::Weighted})
     if (lower(toString(o)) == lower(name)) return o;
-  return Error::invalid("unknown objective '" + name + "' (c_pos, c_orient, length)");
+  return Error::invalid("unknown objective '" + name + "' (c_pos, c_orient, length, weighted)");
 }
 
 }  // namespace weldcell::planning

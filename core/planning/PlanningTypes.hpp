@@ -20,6 +20,13 @@ enum class ObjectiveType {
   CPos,     ///< IC of c_pos = ||X_k - X_target|| (TCP position) [m rad]
   COrient,  ///< IC of c_orient = min(||q_k - q_t||, ||q_k + q_t||) (TCP quaternions) [rad]
   Length,   ///< joint-space path length [rad]
+  Weighted, ///< IC of w_pos c_pos + w_orient c_orient (the cell's weights, PlanRequest::weights)
+};
+
+/// @brief Weights of the combined state cost c = w_pos c_pos + w_orient c_orient (Weighted).
+struct CostWeights {
+  double position = 1.0;     ///< w_pos [1/m]
+  double orientation = 1.0;  ///< w_orient [-]
 };
 enum class GoalMode {
   Nearest,  ///< the valid goal configuration nearest to the start (no drastic changes)
@@ -42,7 +49,7 @@ enum class PlanStatus {
 [[nodiscard]] const char* toString(ObjectiveType o);
 [[nodiscard]] const char* toString(PlanStatus s);
 Result<PlannerType> parsePlanner(const std::string& name);      ///< "bitrrt", "RRTConnect", ... any case
-Result<ObjectiveType> parseObjective(const std::string& name);  ///< "c_pos", "c_orient", "length"
+Result<ObjectiveType> parseObjective(const std::string& name);  ///< "c_pos", "c_orient", "length", "weighted"
 [[nodiscard]] const std::vector<PlannerType>& allPlanners();
 
 struct PlanSettings {
@@ -61,10 +68,14 @@ struct PlanRequest {
   GoalMode goalMode = GoalMode::Nearest;
   PlannerType planner = PlannerType::BiTRRT;
   ObjectiveType objective = ObjectiveType::CPos;
+  CostWeights weights;               ///< of ObjectiveType::Weighted (ignored by the others)
   double timeLimit_s = 5.0;          ///< [s] wall-time budget of the planner (simplification excluded)
   std::uint64_t maxIterations = 0;   ///< planner iterations (0: no bound); deterministic tests use it
   bool stopAtFirstSolution = false;  ///< anytime planners (RRT*, PRM*, LBTRRT) return the first exact path
-  std::uint32_t seed = 1;            ///< the same seed reproduces the same path (single-threaded planners)
+  /// The same seed reproduces the same path for every planner whenever the run ends by itself
+  /// (first solution, stopAtFirstSolution, or maxIterations), not by timeLimit_s: an anytime
+  /// planner stopped by the clock has done as many iterations as the machine allowed.
+  std::uint32_t seed = 1;
   PlanSettings settings;
 };
 
@@ -78,7 +89,10 @@ struct CostSample {
 struct PlanResult {
   PlanStatus status = PlanStatus::InvalidInput;
   std::string message;
-  double planning_time_s = 0.0;     ///< planner only [s]
+  double planning_time_s = 0.0;     ///< the planner's solve() only [s] (all attempts)
+  double planning_cpu_s = 0.0;      ///< CPU time of the planning thread in solve() [s]: planning_time_s without the waits of a loaded machine
+  double simplify_time_s = 0.0;     ///< shortcutting and vertex reduction [s]
+  double total_time_s = 0.0;        ///< the whole plan() call: setup, solve, simplify, timing, dense check [s]
   double ic_pos = 0.0;              ///< integral of c_pos over the joint-space path [m rad]
   double ic_orient = 0.0;           ///< integral of c_orient over the joint-space path [rad]
   double joint_path_length = 0.0;   ///< [rad]

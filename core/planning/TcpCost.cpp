@@ -31,11 +31,20 @@ double TcpCostModel::cOrient(const JointVector& q) const {
   return orientationCost(Eigen::Quaterniond(tcpPose(q).linear()).normalized(), targetOrientation_);
 }
 
-double TcpCostModel::stateCost(ObjectiveType objective, const JointVector& q) const {
+std::pair<double, double> TcpCostModel::costsOfPose(const geometry::Pose& T) const {
+  return {(T.translation() - targetPosition_).norm(),
+          orientationCost(Eigen::Quaterniond(T.linear()).normalized(), targetOrientation_)};
+}
+
+double TcpCostModel::stateCost(ObjectiveType objective, const JointVector& q, const CostWeights& w) const {
   switch (objective) {
     case ObjectiveType::CPos: return cPos(q);
     case ObjectiveType::COrient: return cOrient(q);
     case ObjectiveType::Length: return 0.0;
+    case ObjectiveType::Weighted: {
+      const auto [p, o] = costs(q);
+      return w.position * p + w.orientation * o;
+    }
   }
   return 0.0;
 }
@@ -44,7 +53,7 @@ PathMetrics measurePath(const TcpCostModel& cost, const std::vector<JointVector>
   PathMetrics m;
   if (path.size() < 2) return m;
   geometry::Pose prev = cost.tcpPose(path.front());
-  double prevPos = cost.cPos(path.front()), prevOri = cost.cOrient(path.front());
+  auto [prevPos, prevOri] = cost.costs(path.front());
   for (std::size_t s = 0; s + 1 < path.size(); ++s) {
     const JointVector d = path[s + 1] - path[s];
     const double len = d.norm();
@@ -53,7 +62,7 @@ PathMetrics measurePath(const TcpCostModel& cost, const std::vector<JointVector>
     for (int k = 1; k <= n; ++k) {
       const JointVector q = path[s] + (static_cast<double>(k) / n) * d;
       const geometry::Pose T = cost.tcpPose(q);
-      const double cp = cost.cPos(q), co = cost.cOrient(q);
+      const auto [cp, co] = cost.costsOfPose(T);
       const double ds = len / n;
       m.icPos += 0.5 * (prevPos + cp) * ds;
       m.icOrient += 0.5 * (prevOri + co) * ds;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "kinematics/RobotModel.hpp"
@@ -27,8 +28,12 @@ class TcpCostModel {
   [[nodiscard]] geometry::Pose tcpPose(const JointVector& q) const;  ///< T_base_tcp
   [[nodiscard]] double cPos(const JointVector& q) const;     ///< ||X_k - X_target|| [m] (eq. 3)
   [[nodiscard]] double cOrient(const JointVector& q) const;  ///< eq. 4
-  /// @brief The state cost of an objective (0 for Length).
-  [[nodiscard]] double stateCost(ObjectiveType objective, const JointVector& q) const;
+  /// @brief Both costs from one forward-kinematics evaluation: {c_pos, c_orient}.
+  [[nodiscard]] std::pair<double, double> costs(const JointVector& q) const { return costsOfPose(tcpPose(q)); }
+  /// @brief {c_pos, c_orient} of a TCP pose T_base_tcp.
+  [[nodiscard]] std::pair<double, double> costsOfPose(const geometry::Pose& T) const;
+  /// @brief The state cost of an objective (0 for Length; Weighted: w_pos c_pos + w_orient c_orient).
+  [[nodiscard]] double stateCost(ObjectiveType objective, const JointVector& q, const CostWeights& weights = {}) const;
   [[nodiscard]] const kinematics::RobotModel& robot() const { return *robot_; }
   [[nodiscard]] const geometry::Pose& T_flange_tcp() const { return T_flange_tcp_; }
 

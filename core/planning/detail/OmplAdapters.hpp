@@ -26,19 +26,20 @@ namespace ob = ompl::base;
 JointVector toJoints(const ob::State* s, unsigned dof);
 void fromJoints(const JointVector& q, ob::State* s);
 
-/// Validity from the collision world. A mutex serialises checks: PRM* checks from two threads.
+/// Validity from the collision world. One thread only: every planner we make (PRM* included,
+/// see DeterministicPrmStar) checks states from the calling thread.
 class ValidityChecker : public ob::StateValidityChecker {
  public:
   ValidityChecker(const ob::SpaceInformationPtr& si, collision::CollisionWorld world)
-      : ob::StateValidityChecker(si), world_(std::move(world)), dof_(si->getStateDimension()) {}
+      : ob::StateValidityChecker(si), world_(std::move(world)), dof_(si->getStateDimension()), q_(dof_) {}
   bool isValid(const ob::State* state) const override;
-  std::uint64_t checks() const { return checks_.load(); }
+  std::uint64_t checks() const { return checks_; }
 
  private:
   collision::CollisionWorld world_;
   unsigned dof_;
-  mutable std::mutex mutex_;
-  mutable std::atomic<std::uint64_t> checks_{0};
+  mutable JointVector q_;
+  mutable std::uint64_t checks_ = 0;
 };
 
 /// Motion checks with every joint stepping at most `resolution` [rad]; the end state first,
@@ -61,8 +62,10 @@ class JointMotionValidator : public ob::MotionValidator {
 /// its connection range.
 class TcpCostObjective : public ob::OptimizationObjective {
  public:
-  TcpCostObjective(const ob::SpaceInformationPtr& si, TcpCostModel cost, ObjectiveType type, double step)
-      : ob::OptimizationObjective(si), cost_(std::move(cost)), type_(type), dof_(si->getStateDimension()), step_(step) {
+  TcpCostObjective(const ob::SpaceInformationPtr& si, TcpCostModel cost, ObjectiveType type, CostWeights weights,
+                   double step)
+      : ob::OptimizationObjective(si), cost_(std::move(cost)), type_(type), weights_(weights),
+        dof_(si->getStateDimension()), step_(step) {
     description_ = "TCP integral cost";
   }
   ob::Cost stateCost(const ob::State* s) const override;
@@ -71,6 +74,7 @@ class TcpCostObjective : public ob::OptimizationObjective {
  private:
   TcpCostModel cost_;
   ObjectiveType type_;
+  CostWeights weights_;
   unsigned dof_;
   double step_;
 };
@@ -80,8 +84,9 @@ class TcpCostObjective : public ob::OptimizationObjective {
 /// the target is free and climbing is accepted with a temperature-controlled probability.
 class TcpTransitionObjective : public ob::OptimizationObjective {
  public:
-  TcpTransitionObjective(const ob::SpaceInformationPtr& si, TcpCostModel cost, ObjectiveType type)
-      : ob::OptimizationObjective(si), cost_(std::move(cost)), type_(type), dof_(si->getStateDimension()) {
+  TcpTransitionObjective(const ob::SpaceInformationPtr& si, TcpCostModel cost, ObjectiveType type, CostWeights weights)
+      : ob::OptimizationObjective(si), cost_(std::move(cost)), type_(type), weights_(weights),
+        dof_(si->getStateDimension()) {
     description_ = "TCP state-cost work";
   }
   ob::Cost stateCost(const ob::State* s) const override;
@@ -90,6 +95,7 @@ class TcpTransitionObjective : public ob::OptimizationObjective {
  private:
   TcpCostModel cost_;
   ObjectiveType type_;
+  CostWeights weights_;
   unsigned dof_;
 };
 

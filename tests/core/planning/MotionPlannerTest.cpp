@@ -83,14 +83,63 @@ INSTANTIATE_TEST_SUITE_P(Planners, BidirectionalPlanner,
                          ::testing::Values(PlannerType::BiTRRT, PlannerType::PRMstar, PlannerType::RRTConnect),
                          [](const auto& i) { return std::string(toString(i.param)); });
 
-TEST(MotionPlanner, ASeedReproducesThePath) {
+void expectSamePath(const PlanResult& a, const PlanResult& b, const std::string& what) {
+  ASSERT_TRUE(a.ok() && b.ok()) << what << ": " << a.message << " / " << b.message;
+  ASSERT_EQ(a.waypoints.size(), b.waypoints.size()) << what;
+  for (std::size_t k = 0; k < a.waypoints.size(); ++k)
+    EXPECT_EQ(a.waypoints[k], b.waypoints[k]) << what << ", waypoint " << k;
+}
+
+// Runs that end by themselves (first solution or the iteration bound) reproduce exactly, for
+// every planner: PRMstar too, whose roadmap grows in the calling thread.
+// The raw planner paths (no simplification), on g2 -> g3 where the straight line hits the brace
+// (home -> g1 for the unidirectional RRTstar/LBTRRT, which solve g2 -> g3 only in some seeds).
+TEST_P(EveryPlanner, ASeedReproducesThePath) {
   const auto world = test::makeCell();
-  for (auto p : {PlannerType::BiTRRT, PlannerType::RRTConnect}) {
-    const auto a = plan(world, test::torchTcp(), request(p, test::home(), test::goal2()));
-    const auto b = plan(world, test::torchTcp(), request(p, test::home(), test::goal2()));
-    ASSERT_TRUE(a.ok() && b.ok()) << a.message << " / " << b.message;
-    ASSERT_EQ(a.waypoints.size(), b.waypoints.size()) << toString(p);
-    for (std::size_t k = 0; k < a.waypoints.size(); ++k) EXPECT_TRUE(a.waypoints[k].isApprox(b.waypoints[k], 1e-12));
+  const bool bidirectional = GetParam() == PlannerType::BiTRRT || GetParam() == PlannerType::PRMstar ||
+                             GetParam() == PlannerType::RRTConnect;
+  auto r = bidirectional ? request(GetParam(), test::goal2(), test::goal3()) : request(GetParam(), test::home(), test::goal1());
+  r.settings.simplify = false;
+  if (GetParam() == PlannerType::LBTRRT) r.maxIterations = 3000;  // LBTRRT has no first-solution stop
+  const auto a = plan(world, test::torchTcp(), r);
+  expectSamePath(a, plan(world, test::torchTcp(), r), toString(GetParam()));
+  if (!bidirectional) return;
+  r.seed = 43;
+  const auto c = plan(world, test::torchTcp(), r);
+  ASSERT_TRUE(c.ok()) << c.message;
+  EXPECT_TRUE(c.waypoints.size() != a.waypoints.size() || !c.waypoints[1].isApprox(a.waypoints[1], 1e-9))
+      << "another seed, another path";
+}
+
+// PRMstar optimising its objective until the iteration bound: the roadmap, so the path, is a
+// function of the seed.
+TEST(MotionPlanner, PrmStarAnytimeRunReproducesWithAnIterationBound) {
+  const auto world = test::makeCell();
+  auto r = request(PlannerType::PRMstar, test::home(), test::goal2());
+  r.stopAtFirstSolution = false;
+  r.maxIterations = 4000;
+  expectSamePath(plan(world, test::torchTcp(), r), plan(world, test::torchTcp(), r), "PRMstar, 4000 iterations");
+}
+
+// The cell's weights enter the state cost: PRM* (optimising it) and BiTRRT (its transition
+// test) find other paths with the same seed.
+TEST(MotionPlanner, CostWeightsChangeTheResult) {
+  const auto world = test::makeCell();
+  for (auto p : {PlannerType::PRMstar, PlannerType::BiTRRT}) {
+    auto r = request(p, test::goal2(), test::goal3());  // the straight line hits the brace
+    r.settings.simplify = false;
+    r.objective = ObjectiveType::Weighted;
+    r.stopAtFirstSolution = false;
+    r.maxIterations = p == PlannerType::PRMstar ? 4000 : 0;
+    r.weights = {1.0, 0.0};
+    const auto pos = plan(world, test::torchTcp(), r);
+    r.weights = {0.0, 1.0};
+    const auto ori = plan(world, test::torchTcp(), r);
+    ASSERT_TRUE(pos.ok() && ori.ok()) << pos.message << " / " << ori.message;
+    const bool same = pos.waypoints.size() == ori.waypoints.size() &&
+                      std::equal(pos.waypoints.begin(), pos.waypoints.end(), ori.waypoints.begin(),
+                                 [](const JointVector& a, const JointVector& b) { return a.isApprox(b, 1e-12); });
+    EXPECT_FALSE(same) << toString(p) << ": the weights made no difference";
   }
 }
 
@@ -125,13 +174,26 @@ TEST(MotionPlanner, BadInputGetsAClearStatus) {
 
   r.start = test::home();
   r.goals = {test::deg({200, 0, 0, 0, 0, 0})};
-  EXPECT_EQ(plan(world, test::torchTcp(), r).status, PlanStatus::GoalOutOfLimits);
+  res = plan(world, test::torchTcp(), r);
+  EXPECT_EQ(res.status, PlanStatus::GoalOutOfLimits);
+  EXPECT_NE(res.message.find("goal: joint 'joint_1' = 200 deg is outside"), std::string::npos) << res.message;
   r.goals = {inBench};
-  EXPECT_EQ(plan(world, test::torchTcp(), r).status, PlanStatus::GoalInCollision);
+  res = plan(world, test::torchTcp(), r);
+  EXPECT_EQ(res.status, PlanStatus::GoalInCollision);
+  EXPECT_NE(res.message.find("goal: "), std::string::npos) << res.message;
+  EXPECT_NE(res.message.find("collides with"), std::string::npos) << res.message;
+  r.goals = {inBench, test::deg({200, 0, 0, 0, 0, 0})};  // every configuration unusable: says so
+  res = plan(world, test::torchTcp(), r);
+  EXPECT_EQ(res.status, PlanStatus::GoalInCollision);
+  EXPECT_NE(res.message.find("and every other goal configuration"), std::string::npos) << res.message;
   r.goals = {};
-  EXPECT_EQ(plan(world, test::torchTcp(), r).status, PlanStatus::InvalidInput);
+  res = plan(world, test::torchTcp(), r);
+  EXPECT_EQ(res.status, PlanStatus::InvalidInput);
+  EXPECT_NE(res.message.find("no goal configuration"), std::string::npos) << res.message;
   r.goals = {JointVector::Zero(5)};
-  EXPECT_EQ(plan(world, test::torchTcp(), r).status, PlanStatus::InvalidInput);
+  res = plan(world, test::torchTcp(), r);
+  EXPECT_EQ(res.status, PlanStatus::InvalidInput);
+  EXPECT_NE(res.message.find("expected 6 finite joint values"), std::string::npos) << res.message;
 }
 
 TEST(MotionPlanner, WalledInGoalEndsWithinTheTimeLimit) {

@@ -54,5 +54,20 @@ TEST(TcpCost, IntegralIsAdditiveOverSegments) {
   EXPECT_EQ(cost.stateCost(ObjectiveType::Length, a), 0.0);
 }
 
+TEST(TcpCost, WeightedStateCostCombinesBothWithTheCellsWeights) {
+  auto robot = test::makeOpwRobot();
+  const auto cost = TcpCostModel::forGoal(robot, test::torchTcp(), test::goal2());
+  const JointVector q = test::home();
+  const double p = cost.cPos(q), o = cost.cOrient(q);
+  ASSERT_GT(p, 0.01);
+  ASSERT_GT(o, 0.01);
+  EXPECT_NEAR(cost.stateCost(ObjectiveType::Weighted, q, {2.0, 0.5}), 2.0 * p + 0.5 * o, 1e-12);
+  EXPECT_NEAR(cost.stateCost(ObjectiveType::Weighted, q, {1.0, 0.0}), cost.stateCost(ObjectiveType::CPos, q), 1e-12);
+  EXPECT_NEAR(cost.stateCost(ObjectiveType::Weighted, q, {0.0, 1.0}), cost.stateCost(ObjectiveType::COrient, q), 1e-12);
+  const auto both = cost.costs(q);
+  EXPECT_EQ(both.first, p);
+  EXPECT_EQ(both.second, o);
+}
+
 }  // namespace
 }  // namespace weldcell::planning
