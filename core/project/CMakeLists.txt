@@ -1,7 +1,7 @@
 weldcell_add_module(project
   SOURCES
-    Cell.cpp ProjectFile.cpp Recovery.cpp CellModel.cpp GoalReach.cpp SectionGoals.cpp
+    Cell.cpp ProjectFile.cpp Recovery.cpp CellModel.cpp CellCollision.cpp GoalReach.cpp SectionGoals.cpp
     detail/JsonObjectReader.cpp detail/ProjectJsonRead.cpp detail/ProjectJsonWrite.cpp
     detail/ProjectMigration.cpp detail/TubularJointJson.cpp
-  DEPENDS weldcell_kinematics weldcell_geometry weldcell_perception
+  DEPENDS weldcell_planning weldcell_collision weldcell_kinematics weldcell_geometry weldcell_perception
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -98,6 +98,15 @@ TEST_F(PlanningCli, BadInputIsAUserError) {
   EXPECT_NE(r.err.find("astar"), std::string::npos);
   r = runCli({"export", path("missing.json"), "--format", "csv", "--out", path("x.csv")});
   EXPECT_EQ(r.exitCode, 1);
+  // a goal pose 4 m away: no IK solution, named with the project file
+  r = runCli({"plan", cell_.project.string(), "--to", "far"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("goal 'far' has no IK solution"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cell.wcell"), std::string::npos) << r.err;
+  // a start given as a goal that cannot be reached either
+  r = runCli({"plan", cell_.project.string(), "--from", "far", "--to", "g1"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("'far'"), std::string::npos) << r.err;
 }
 
 TEST_F(PlanningCli, CompareWritesCsvAndPlots) {

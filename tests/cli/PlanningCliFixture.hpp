@@ -49,7 +49,8 @@ inline void makePlanningCliCell(PlanningCliCell& c) {
   "sensors": [],
   "home_deg": [0, 0, 0, 0, 30, 0],
   "goals": [{"name": "g1", "pose": )" << g1 << R"(, "preferred_solution_deg": [40, 20, 10, 0, 40, 0]},
-            {"name": "g2", "pose": )" << g2 << R"(, "preferred_solution_deg": [-40, 25, 5, 0, 45, 0]}],
+            {"name": "g2", "pose": )" << g2 << R"(, "preferred_solution_deg": [-40, 25, 5, 0, 45, 0]},
+            {"name": "far", "pose": {"xyz": [4.0, 0, 1.0], "quaternion": [1, 0, 0, 0]}}],
   "planner": {"planner": "BiTRRT", "time_limit_s": 5, "seed": 3}})";
   c.ok = true;
 }

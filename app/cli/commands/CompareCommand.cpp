@@ -33,7 +33,9 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
   sub.add_option("PROJECT", o->project, "The project file (.wcell)")->required();
   sub.add_option("--goals", o->goals, "Goal names a,b,...: transitions home->a, a->b, ... (default: all goals)");
   sub.add_option("--planners", o->planners, "Comma list (default: BiTRRT,PRMstar,LBTRRT,RRTConnect,RRTstar)");
-  sub.add_option("--objective", o->objective, "c_pos (default), c_orient or length");
+  sub.add_option("--objective", o->objective,
+                 "c_pos, c_orient, length or weighted: w_pos c_pos + w_orient c_orient with the cell's weights "
+                 "(default: the cell's objective; integral_cost is weighted)");
   sub.add_option("--trials", o->trials, "Trials per planner and transition")->capture_default_str();
   sub.add_option("--time", o->time, "Time limit per trial [s]")->capture_default_str();
   sub.add_option("--seed", o->seed, "Seed of trial 0 (trial k uses seed + k)")->capture_default_str();

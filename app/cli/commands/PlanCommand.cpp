@@ -22,7 +22,9 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
   sub.add_option("--from", o->from, "Start: 'home' or a goal name")->capture_default_str();
   sub.add_option("--to", o->to, "Goal name")->required();
   sub.add_option("--planner", o->planner, "BiTRRT (default), PRMstar, LBTRRT, RRTConnect, RRTstar");
-  sub.add_option("--objective", o->objective, "c_pos (default), c_orient or length");
+  sub.add_option("--objective", o->objective,
+                 "c_pos, c_orient, length or weighted: w_pos c_pos + w_orient c_orient with the cell's weights "
+                 "(default: the cell's objective; integral_cost is weighted)");
   sub.add_option("--time", o->time, "Planner time limit [s] (default: the cell's)");
   sub.add_option("--seed", o->seed, "RNG seed (default: the cell's)");
   sub.add_option("--out", o->out, "Write the trajectory as JSON (weldcell-trajectory)");
