@@ -6,10 +6,13 @@
 /// cell's planner settings.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "collision/CollisionWorld.hpp"
+#include "common/AtomicFile.hpp"   // callers used to get it (and Diagnostics) from the old header
+#include "common/Diagnostics.hpp"
 #include "common/Progress.hpp"
 #include "geometry/TubularJoint.hpp"
 #include "planning/PlanSequence.hpp"
