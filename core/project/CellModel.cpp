@@ -1,5 +1,6 @@
 #include "project/CellModel.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/Units.hpp"
@@ -77,6 +78,22 @@ Status checkConfigurations(CellModel& m) {
   return Status::success();
 }
 
+bool sameBrace(const geometry::BraceParameters& a, const geometry::BraceParameters& b) {
+  return a.outerDiameter == b.outerDiameter && a.wallThickness == b.wallThickness && a.length == b.length &&
+         a.angle == b.angle && a.position == b.position && a.lean == b.lean;
+}
+
+bool sameJoint(const geometry::TubularJointParameters& a, const geometry::TubularJointParameters& b) {
+  return a.type == b.type && a.chordOuterDiameter == b.chordOuterDiameter && a.chordWallThickness == b.chordWallThickness &&
+         a.chordLength == b.chordLength && a.gap == b.gap &&
+         std::equal(a.braces.begin(), a.braces.end(), b.braces.begin(), b.braces.end(), sameBrace);
+}
+
+bool sameSections(const geometry::WeldSectionSettings& a, const geometry::WeldSectionSettings& b) {
+  return a.sectionsPerBrace == b.sectionsPerBrace && a.standoff == b.standoff && a.workAngle == b.workAngle &&
+         a.travelAngle == b.travelAngle;
+}
+
 }  // namespace
 
 geometry::Pose CellModel::tcpInWorld(const kinematics::JointVector& q) const {
@@ -139,6 +156,87 @@ Result<CellModel> loadCellModel(const Cell& cell, const CellModelOptions& option
   const Status checked = checkConfigurations(m);
   if (!checked) return checked.error();
   progress.report(1.0, "cell loaded");
+  return m;
+}
+
+Result<CellModel> rebuildCellModel(const CellModel& previous, const Cell& cell, const CellModelOptions& options) {
+  const Cell& old = previous.cell;
+  CellModel m;
+  m.cell = cell;
+  const std::string name = cellName(cell);
+
+  const bool sameRobot = old.robot.urdf == cell.robot.urdf && old.robot.packagePaths == cell.robot.packagePaths &&
+                         old.robot.baseLink == cell.robot.baseLink && old.robot.tipLink == cell.robot.tipLink;
+  if (sameRobot) {
+    m.robot = previous.robot;
+  } else {
+    kinematics::UrdfLoadOptions urdf;
+    urdf.packagePaths = cell.robot.packagePaths;
+    urdf.baseLink = cell.robot.baseLink;
+    urdf.tipLink = cell.robot.tipLink;
+    urdf.loadMeshes = options.loadMeshes;
+    auto robot = kinematics::loadUrdf(cell.robot.urdf, urdf);
+    if (!robot) return robot.error().withContext(name + ": robot.urdf");
+    m.robot = std::move(*robot);
+  }
+
+  if (old.tool.file == cell.tool.file && old.tool.mesh == cell.tool.mesh) {
+    m.tool = previous.tool;
+    if (!cell.tool.fromFile()) m.tool.T_flange_tcp = cell.tool.T_flange_tcp;
+    if (!cell.tool.name.empty() || !cell.tool.fromFile()) m.tool.name = cell.tool.name;
+  } else {
+    auto tool = makeTool(cell, options.loadMeshes);
+    if (!tool) return tool.error().withContext(name + (cell.tool.fromFile() ? ": tool.file" : ": tool.mesh"));
+    m.tool = std::move(*tool);
+  }
+
+  const Workpiece& w = cell.workpiece;
+  if (w.joint) {
+    if (old.workpiece.joint && sameJoint(*old.workpiece.joint, *w.joint)) {
+      m.workpiece = previous.workpiece;
+    } else {
+      auto mesh = geometry::makeTubularJointMesh(*w.joint, options.tessellation);
+      if (!mesh) return mesh.error().withContext(name + ": workpiece.tubular_joint");
+      m.workpiece = std::move(*mesh);
+    }
+    if (old.workpiece.joint && sameJoint(*old.workpiece.joint, *w.joint) && sameSections(old.workpiece.sections, w.sections)) {
+      m.sections = previous.sections;
+    } else {
+      auto sections = geometry::makeWeldSections(*w.joint, w.sections);
+      if (!sections) return sections.error().withContext(name + ": workpiece.weld_sections");
+      m.sections = std::move(*sections);
+    }
+  } else if (!old.workpiece.joint && old.workpiece.mesh == w.mesh) {
+    m.workpiece = previous.workpiece;
+  } else {
+    auto mesh = geometry::loadMesh(w.mesh);
+    if (!mesh) return mesh.error().withContext(name + ": workpiece.mesh");
+    m.workpiece = std::move(*mesh);
+  }
+
+  for (std::size_t i = 0; i < cell.fixtures.size(); ++i) {
+    const Fixture& f = cell.fixtures[i];
+    if (f.shape == Fixture::Shape::Box || !options.loadMeshes) {
+      m.fixtureMeshes.push_back(nullptr);
+      continue;
+    }
+    std::shared_ptr<const geometry::TriangleMesh> reused;
+    bool found = false;  // the same file before: reuse it as it was (null when its mesh was not loaded)
+    for (std::size_t j = 0; j < old.fixtures.size() && j < previous.fixtureMeshes.size() && !found; ++j) {
+      if (old.fixtures[j].shape != Fixture::Shape::Mesh || old.fixtures[j].mesh != f.mesh) continue;
+      reused = previous.fixtureMeshes[j];
+      found = true;
+    }
+    if (!found) {
+      auto mesh = geometry::loadMesh(f.mesh);
+      if (!mesh) return mesh.error().withContext(name + ": fixtures[" + std::to_string(i) + "].mesh ('" + f.name + "')");
+      reused = std::make_shared<const geometry::TriangleMesh>(std::move(*mesh));
+    }
+    m.fixtureMeshes.push_back(std::move(reused));
+  }
+
+  const Status checked = checkConfigurations(m);
+  if (!checked) return checked.error();
   return m;
 }
 

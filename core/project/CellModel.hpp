@@ -50,6 +50,13 @@ struct CellModel {
 Result<CellModel> loadCellModel(const Cell& cell, const CellModelOptions& options = {},
                                 const Progress& progress = Progress::none());
 
+/// @brief The model of an edited cell, reusing what `previous` loaded where the edit left its
+/// source unchanged: the robot (same URDF, packages, links), the tool (same file and mesh), the
+/// workpiece mesh (same mesh file or joint parameters), the fixture meshes (same files). A pose
+/// edit therefore loads nothing. Weld sections and configurations are recomputed and checked as
+/// loadCellModel does; on error nothing of `previous` changes.
+Result<CellModel> rebuildCellModel(const CellModel& previous, const Cell& cell, const CellModelOptions& options = {});
+
 /// @brief loadProject + loadCellModel.
 Result<CellModel> loadCellModel(const std::filesystem::path& projectFile, const CellModelOptions& options = {},
                                 const Progress& progress = Progress::none());
