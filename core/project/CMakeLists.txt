@@ -1,6 +1,6 @@
 weldcell_add_module(project
   SOURCES
-    Cell.cpp CellEdits.cpp ProjectFile.cpp CellModel.cpp GoalReach.cpp SectionGoals.cpp
+    Cell.cpp CellEdits.cpp CellPerception.cpp ProjectFile.cpp CellModel.cpp GoalReach.cpp SectionGoals.cpp
     detail/JsonObjectReader.cpp detail/ProjectJsonRead.cpp detail/ProjectJsonWrite.cpp
     detail/ProjectMigration.cpp detail/TubularJointJson.cpp
   DEPENDS weldcell_kinematics weldcell_geometry weldcell_perception

@@ -7,6 +7,7 @@
 #include "PerceptionCell.hpp"
 #include "perception/CloudIO.hpp"
 #include "perception/LiveCapture.hpp"
+#include "project/CellPerception.hpp"
 
 namespace weldcell::cli {
 namespace {
@@ -39,8 +40,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     if (!opt->offset.empty()) {
       auto v = parseNumberList(opt->offset, "--part-offset", 4);
       if (!v) return ctx.fail(v.error());
-      T_true.linear() = Eigen::AngleAxisd((*v)[3] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() * T_true.linear();
-      T_true.translation() += Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+      T_true = project::offsetPartPose(T_true, Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]), (*v)[3] * kDeg);
     }
     std::vector<perception::SensorSpec> sensors;
     for (const auto& s : pc->sensors)

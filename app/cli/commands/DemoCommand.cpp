@@ -21,6 +21,7 @@
 #include "perception/Registration.hpp"
 #include "perception/VirtualSensor.hpp"
 #include "planning/PlanSequence.hpp"
+#include "project/CellPerception.hpp"
 #include "project/SectionGoals.hpp"
 #include "project/WorkpiecePose.hpp"
 
@@ -51,9 +52,7 @@ int run(const Options& o, const Context& ctx) {
   auto pc = loadPerceptionCell(o.project);
   if (!pc) return ctx.fail(pc.error());
   const geometry::Pose T_virtual = pc->cell.workpiece.T_world_part;
-  geometry::Pose T_true = T_virtual;
-  T_true.linear() = Eigen::AngleAxisd(units::degToRad(o.offsetYaw), Eigen::Vector3d::UnitZ()) * T_virtual.linear();
-  T_true.translation() += Eigen::Vector3d(o.offsetX, 0, 0);
+  const geometry::Pose T_true = project::offsetPartPose(T_virtual, Eigen::Vector3d(o.offsetX, 0, 0), units::degToRad(o.offsetYaw));
   std::vector<perception::SceneObject> scene = pc->fixed;
   scene.push_back({"workpiece", pc->workpiece, T_true});
   auto sensor = perception::VirtualSensor::create(scene);

@@ -7,22 +7,13 @@
 #include "geometry/MeshIO.hpp"
 #include "geometry/TubularJoint.hpp"
 #include "perception/CloudIO.hpp"
+#include "project/CellPerception.hpp"
 #include "project/ProjectFile.hpp"
 
 namespace weldcell::cli {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-geometry::TriangleMesh boxMesh(const Eigen::Vector3d& size) {
-  const Eigen::Vector3d h = 0.5 * size;
-  geometry::TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
-  const int f[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                        {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  for (const auto& t : f) m.triangles.emplace_back(t[0], t[1], t[2]);
-  return m;
-}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -48,10 +39,10 @@ Result<PerceptionCell> loadPerceptionCell(const std::filesystem::path& path) {
     pc.workpiece = std::move(*mesh);
   }
   if (pc.workpiece.empty()) return Error::invalid(path.string() + ": workpiece '" + wp.name + "': the mesh has no faces");
-  pc.fixed.push_back({"workbench", boxMesh(pc.cell.workbench.size), pc.cell.workbench.T_world_bench});
+  pc.fixed.push_back({"workbench", project::boxMesh(pc.cell.workbench.size), pc.cell.workbench.T_world_bench});
   for (const auto& f : pc.cell.fixtures) {
     if (f.shape == project::Fixture::Shape::Box) {
-      pc.fixed.push_back({f.name, boxMesh(f.boxSize), f.T_world_fixture});
+      pc.fixed.push_back({f.name, project::boxMesh(f.boxSize), f.T_world_fixture});
     } else {
       auto mesh = geometry::loadMesh(f.mesh);
       if (!mesh) return mesh.error().withContext(path.string() + ": fixture '" + f.name + "'");
@@ -64,18 +55,7 @@ Result<PerceptionCell> loadPerceptionCell(const std::filesystem::path& path) {
 }
 
 perception::CropBox defaultCrop(const PerceptionCell& pc, double margin) {
-  perception::CropBox crop;
-  crop.T_world_work = pc.cell.T_world_work;
-  const geometry::Pose T_work_part = pc.cell.T_world_work.inverse() * pc.cell.workpiece.T_world_part;
-  Eigen::AlignedBox3d box;
-  for (const auto& v : pc.workpiece.vertices) box.extend(T_work_part * v);
-  const Eigen::Vector3d topWorld = pc.cell.workbench.T_world_top().translation();
-  const double benchTop = (pc.cell.T_world_work.inverse() * topWorld).z();
-  box.min() -= Eigen::Vector3d::Constant(margin);
-  box.max() += Eigen::Vector3d::Constant(margin);
-  box.min().z() = benchTop + 0.005;
-  crop.box = box;
-  return crop;
+  return project::defaultCropBox(pc.cell, pc.workpiece, margin);
 }
 
 Result<perception::PointCloud> loadModel(const std::filesystem::path& path, const perception::ModelCloudSettings& s) {

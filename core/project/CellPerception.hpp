@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// @brief The cell as perception sees it — the pipeline the GUI and the CLI (capture, register,
+/// sweep, demo) share: the fixed scene (bench and fixtures), the real workpiece's pose offset
+/// from its virtual one, the default crop box, the capture of the real cell by the virtual
+/// sensors, and the registration settings of the cell.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "common/Progress.hpp"
+#include "common/Result.hpp"
+#include "geometry/TriangleMesh.hpp"
+#include "perception/PointCloud.hpp"
+#include "perception/Preprocess.hpp"
+#include "perception/Registration.hpp"
+#include "perception/VirtualSensor.hpp"
+#include "project/CellModel.hpp"
+
+namespace weldcell::project {
+
+/// @brief A closed box mesh of edge lengths `size` [m], centred on its frame.
+[[nodiscard]] geometry::TriangleMesh boxMesh(const Eigen::Vector3d& size);
+
+/// @brief The bench and fixtures at their world poses. Mesh fixtures use `fixtureMeshes`
+/// (CellModel::fixtureMeshes) where loaded and read their file otherwise.
+Result<std::vector<perception::SceneObject>> fixedSceneObjects(const Cell& cell,
+                                                               const std::vector<std::shared_ptr<const geometry::TriangleMesh>>& fixtureMeshes = {});
+
+/// @brief Where the real workpiece is in a simulated cell: the virtual pose turned by `yaw`
+/// [rad] about the world z axis (through the part origin) and moved by `offset` [m] in the world
+/// (the CLI's `capture --part-offset x,y,z,yaw`).
+[[nodiscard]] geometry::Pose offsetPartPose(const geometry::Pose& T_world_part, const Eigen::Vector3d& offset, double yaw);
+
+/// @brief Crop box in the work frame around the workpiece at its virtual pose: `margin` [m]
+/// around its bounds, from 5 mm over the bench top (the bench is cut away).
+[[nodiscard]] perception::CropBox defaultCropBox(const Cell& cell, const geometry::TriangleMesh& workpiece, double margin);
+
+struct CellCaptureOptions {
+  geometry::Pose T_world_part_real = geometry::Pose::Identity();  ///< where the workpiece really is
+  bool noise = true;          ///< the sensors' noise models; false: exact depth
+  std::uint64_t seed = 1;     ///< noise seed of the first sensor (+1 per sensor)
+};
+
+/// @brief Captures the real cell (fixed scene + the workpiece at T_world_part_real) with every
+/// sensor of the cell: one world-frame cloud per sensor, in the cell's order. Errors name the
+/// sensor that sees nothing.
+Result<std::vector<perception::PointCloud>> captureCell(const CellModel& model, const CellCaptureOptions& options,
+                                                        const Progress& progress = Progress::none());
+
+/// @brief Registration settings for the cell: the virtual part's rotation as the known upright
+/// rotation and defaultCropBox(margin) as the crop; everything else at its default.
+[[nodiscard]] perception::RegistrationSettings cellRegistrationSettings(const CellModel& model, double margin = 0.35);
+
+}  // namespace weldcell::project
