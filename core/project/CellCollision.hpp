@@ -24,6 +24,9 @@
 
 namespace weldcell::project {
 
+/// @brief The collision world's name of the robot's pedestal (RobotSetup::pedestal).
+inline constexpr const char* kPedestalObject = "robot_pedestal";
+
 struct CellCollisionOptions {
   int acmSamples = 5000;      ///< self-collision sampling when no stored matrix is found
   std::uint64_t acmSeed = 1;
@@ -54,6 +57,12 @@ inline Result<collision::CollisionWorld> makeCollisionWorld(const CellModel& mod
   bench.type = kinematics::Shape::Type::Box;
   bench.size = cell.workbench.size;
   if (auto st = add("workbench", bench, cell.workbench.T_world_bench); !st) return st.error();
+  if (cell.robot.pedestal) {
+    kinematics::Shape pedestal;
+    pedestal.type = kinematics::Shape::Type::Box;
+    pedestal.size = *cell.robot.pedestal;
+    if (auto st = add(kPedestalObject, pedestal, cell.robot.T_world_pedestal()); !st) return st.error();
+  }
   if (!model.workpiece.empty()) {
     kinematics::Shape wp;
     wp.type = kinematics::Shape::Type::Mesh;
@@ -87,6 +96,9 @@ inline Result<collision::CollisionWorld> makeCollisionWorld(const CellModel& mod
     }
   }
   if (!loaded) acm = world->computeAllowedCollisions(o.acmSamples, o.acmSeed);
+  // the robot stands on its pedestal: the base link touches it by design
+  if (cell.robot.pedestal && !model.robot.links.empty())
+    acm.allow(model.robot.links.front().name, kPedestalObject, collision::AllowedCollisionMatrix::Reason::User);
   world->setAllowedCollisions(std::move(acm));
   return world;
 }

@@ -20,6 +20,7 @@ Result<std::vector<perception::SceneObject>> fixedSceneObjects(const Cell& cell,
                                                                const std::vector<std::shared_ptr<const geometry::TriangleMesh>>& fixtureMeshes) {
   std::vector<perception::SceneObject> out;
   out.push_back({"workbench", boxMesh(cell.workbench.size), cell.workbench.T_world_bench});
+  if (cell.robot.pedestal) out.push_back({"robot_pedestal", boxMesh(*cell.robot.pedestal), cell.robot.T_world_pedestal()});
   for (std::size_t i = 0; i < cell.fixtures.size(); ++i) {
     const Fixture& f = cell.fixtures[i];
     if (f.shape == Fixture::Shape::Box) {

@@ -23,7 +23,7 @@ namespace weldcell::project {
 /// @brief A closed box mesh of edge lengths `size` [m], centred on its frame.
 [[nodiscard]] geometry::TriangleMesh boxMesh(const Eigen::Vector3d& size);
 
-/// @brief The bench and fixtures at their world poses. Mesh fixtures use `fixtureMeshes`
+/// @brief The bench, the robot's pedestal and the fixtures at their world poses. Mesh fixtures use `fixtureMeshes`
 /// (CellModel::fixtureMeshes) where loaded and read their file otherwise.
 Result<std::vector<perception::SceneObject>> fixedSceneObjects(const Cell& cell,
                                                                const std::vector<std::shared_ptr<const geometry::TriangleMesh>>& fixtureMeshes = {});

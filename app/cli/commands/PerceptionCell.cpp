@@ -39,16 +39,9 @@ Result<PerceptionCell> loadPerceptionCell(const std::filesystem::path& path) {
     pc.workpiece = std::move(*mesh);
   }
   if (pc.workpiece.empty()) return Error::invalid(path.string() + ": workpiece '" + wp.name + "': the mesh has no faces");
-  pc.fixed.push_back({"workbench", project::boxMesh(pc.cell.workbench.size), pc.cell.workbench.T_world_bench});
-  for (const auto& f : pc.cell.fixtures) {
-    if (f.shape == project::Fixture::Shape::Box) {
-      pc.fixed.push_back({f.name, project::boxMesh(f.boxSize), f.T_world_fixture});
-    } else {
-      auto mesh = geometry::loadMesh(f.mesh);
-      if (!mesh) return mesh.error().withContext(path.string() + ": fixture '" + f.name + "'");
-      pc.fixed.push_back({f.name, std::move(*mesh), f.T_world_fixture});
-    }
-  }
+  auto fixed = project::fixedSceneObjects(pc.cell);
+  if (!fixed) return fixed.error();
+  pc.fixed = std::move(*fixed);
   for (const auto& s : pc.cell.sensors) pc.sensors.push_back(static_cast<const perception::SensorSpec&>(s));
   if (pc.sensors.empty()) return Error::invalid(path.string() + ": the cell has no sensor");
   return pc;

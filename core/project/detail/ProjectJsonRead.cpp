@@ -43,6 +43,10 @@ RobotSetup readRobot(JsonObjectReader& r, const path& base) {
   robot.baseLink = r.string("base_link");
   robot.tipLink = r.string("tip_link");
   robot.T_world_base = r.pose("pose");
+  if (const auto pedestal = r.vector3("pedestal")) {
+    for (int i = 0; i < 3; ++i) requirePositive(r.field("pedestal") + "[" + std::to_string(i) + "]", (*pedestal)[i]);
+    robot.pedestal = *pedestal;
+  }
   return robot;
 }
 

@@ -63,6 +63,7 @@ Json cellToJson(const Cell& cell, const std::filesystem::path& base) {
   if (!cell.robot.baseLink.empty()) robot["base_link"] = cell.robot.baseLink;
   if (!cell.robot.tipLink.empty()) robot["tip_link"] = cell.robot.tipLink;
   robot["pose"] = poseToJson(cell.robot.T_world_base);
+  if (cell.robot.pedestal) robot["pedestal"] = vec3(*cell.robot.pedestal);
   j["robot"] = std::move(robot);
 
   Json tool = Json::object();
