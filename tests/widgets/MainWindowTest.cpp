@@ -9,6 +9,10 @@
 #include "shell/AboutDialog.hpp"
 #include "shell/LogDock.hpp"
 #include "shell/MainWindow.hpp"
+#include "document/CellDocument.hpp"
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QUndoStack>
 
 using weldcell::widgets::MainWindow;
 
@@ -41,6 +45,60 @@ class MainWindowTest : public QObject {
     QVERIFY(w.projectPath().isEmpty());
     QVERIFY(w.logDock()->text().contains("/nonexistent/cell.wcell"));
     QVERIFY(w.statusBar()->currentMessage().contains("/nonexistent/cell.wcell"));
+  }
+
+  void dirtyMarkerSaveAsAndReopen() {
+    MainWindow w;
+    const QString demo = QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell";
+    QVERIFY(w.openProject(demo, true));
+    QVERIFY(w.windowTitle().contains("[*]"));
+    QVERIFY(!w.isWindowModified());
+    weldcell::project::Cell c = w.cellModel()->cell;
+    c.workbench.T_world_bench.translation().x() += 0.05;
+    QVERIFY(w.document()->applyCellEdit("Move workbench", c));
+    QVERIFY(w.isWindowModified());
+    QCOMPARE(w.undoStack()->count(), 1);
+    // Edit menu: Ctrl+Z undoes, Ctrl+Shift+Z redoes
+    QAction* undo = nullptr;
+    QAction* redo = nullptr;
+    for (QAction* a : w.findChildren<QAction*>()) {
+      if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_Z)) undo = a;
+      if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)) redo = a;
+    }
+    QVERIFY(undo && redo);
+    undo->trigger();
+    QVERIFY(!w.isWindowModified());
+    redo->trigger();
+    QVERIFY(w.isWindowModified());
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath("moved.wcell");
+    QString error;
+    QVERIFY2(w.document()->saveAs(path, &error), qPrintable(error));
+    QVERIFY(!w.isWindowModified());
+    QVERIFY(w.windowTitle().contains("moved.wcell"));
+    MainWindow again;
+    QVERIFY(again.openProject(path, true));
+    QVERIFY(std::abs(again.cellModel()->cell.workbench.T_world_bench.translation().x() - c.workbench.T_world_bench.translation().x()) < 1e-9);
+  }
+
+  void importedMeshBecomesAFixtureAndCloudsAreRouted() {
+    MainWindow w;
+    QVERIFY(w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true));
+    const auto n = w.cellModel()->cell.fixtures.size();
+    const QString stl = QString(WELDCELL_SOURCE_DIR) + "/resources/tools/swan_neck_torch/meshes/swan_neck_torch.stl";
+    QVERIFY(w.importFile(stl, "fixture"));
+    QCOMPARE(w.cellModel()->cell.fixtures.size(), n + 1);
+    QCOMPARE(w.cellModel()->cell.fixtures.back().name, std::string("swan_neck_torch"));
+    QVERIFY(w.cellModel()->fixtureMeshes.back() != nullptr);
+    QCOMPARE(w.undoStack()->count(), 1);
+    QSignalSpy clouds(&w, &MainWindow::cloudDropped);
+    QVERIFY(w.importFile("/data/scene.pcd", "cloud"));
+    QCOMPARE(clouds.count(), 1);
+    QVERIFY(!w.importFile("/data/notes.txt", "fixture"));
+    QVERIFY(!w.importFile("/nonexistent/part.stl", "workpiece"));
+    QVERIFY(w.logDock()->text().contains("/nonexistent/part.stl"));
+    QCOMPARE(w.undoStack()->count(), 1);
   }
 };
 

@@ -3,6 +3,7 @@
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
 #include <vtkCellArray.h>
+#include <vtkCellPicker.h>
 #include <vtkConeSource.h>
 #include <vtkCubeSource.h>
 #include <vtkPoints.h>
@@ -10,6 +11,8 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+
+#include <algorithm>
 
 #include "geometry/Seam.hpp"
 #include "scene/RobotActors.hpp"
@@ -60,13 +63,19 @@ void CellScene::clear() {
   for (auto& [group, props] : props_)
     for (auto& p : props) renderer_->RemoveViewProp(p);
   props_.clear();
+  tagged_.clear();
+  flaggedGoals_.clear();
   if (robot_) robot_->removeFrom(renderer_);
   robot_.reset();
   model_.reset();
 }
 
-void CellScene::add(const std::string& group, vtkSmartPointer<vtkProp3D> prop) {
+void CellScene::add(const std::string& group, vtkSmartPointer<vtkProp3D> prop, ObjectRef ref) {
   renderer_->AddViewProp(prop);
+  if (auto* actor = vtkActor::SafeDownCast(prop); actor && !ref.isNone()) {
+    const double* c = actor->GetProperty()->GetColor();
+    tagged_.push_back({actor, ref, Eigen::Vector3d(c[0], c[1], c[2])});
+  }
   props_[group].push_back(std::move(prop));
 }
 
@@ -78,38 +87,107 @@ void CellScene::show(std::shared_ptr<const project::CellModel> model) {
   robot_ = std::make_unique<RobotActors>(m.robot, m.tool, m.cell.robot.T_world_base);
   robot_->setConfiguration(m.home);
   robot_->addTo(renderer_);
+  addPedestal(m);
   addWorkbench(m);
   addWorkpiece(m);
   addFixtures(m);
   addSensors(m);
   addGoals(m);
   addSeams(m);
+  if (!highlighted_.validIn(m.cell)) highlighted_ = {};
+  applyColours();
+}
+
+ObjectRef CellScene::objectOf(const void* prop) const {
+  if (!prop) return {};
+  if (robot_ && robot_->owns(prop)) return {ObjectRef::Kind::Robot, -1};
+  for (const auto& t : tagged_)
+    if (static_cast<const void*>(t.actor) == prop) return t.ref;
+  return {};
+}
+
+ObjectRef CellScene::pick(int x, int y) const {
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(0.002);
+  if (picker->Pick(x, y, 0, renderer_) == 0) return {};
+  return objectOf(picker->GetViewProp());
+}
+
+void CellScene::setHighlighted(const ObjectRef& ref) {
+  highlighted_ = ref;
+  applyColours();
+}
+
+void CellScene::setGoalFlagged(int goal, bool flagged) {
+  const auto it = std::find(flaggedGoals_.begin(), flaggedGoals_.end(), goal);
+  if (flagged == (it != flaggedGoals_.end())) return;
+  if (flagged)
+    flaggedGoals_.push_back(goal);
+  else
+    flaggedGoals_.erase(it);
+  applyColours();
+}
+
+void CellScene::applyColours() {
+  const Eigen::Vector3d highlight(1.0, 0.85, 0.25);
+  for (const auto& t : tagged_) {
+    Eigen::Vector3d c = t.base;
+    const bool flagged = t.ref.kind == ObjectRef::Kind::Goal &&
+                         std::find(flaggedGoals_.begin(), flaggedGoals_.end(), t.ref.index) != flaggedGoals_.end();
+    const bool selected = !highlighted_.isNone() && t.ref == highlighted_;
+    if (flagged)
+      c = selected ? Eigen::Vector3d(1.0, 0.35, 0.35) : Eigen::Vector3d(0.90, 0.10, 0.10);  // red stays red
+    else if (selected)
+      c = 0.45 * c + 0.55 * highlight;
+    t.actor->GetProperty()->SetColor(c.x(), c.y(), c.z());
+  }
+}
+
+Eigen::Vector3d CellScene::colourOf(const ObjectRef& ref) const {
+  for (const auto& t : tagged_)
+    if (t.ref == ref) {
+      const double* c = t.actor->GetProperty()->GetColor();
+      return {c[0], c[1], c[2]};
+    }
+  return Eigen::Vector3d::Constant(-1);
+}
+
+void CellScene::setConfiguration(const kinematics::JointVector& q) {
+  if (robot_ && model_ && q.size() == model_->robot.dof()) robot_->setConfiguration(q);
+}
+
+void CellScene::addPedestal(const project::CellModel& m) {
+  if (!m.cell.robot.pedestal) return;
+  auto a = polyActor(box(*m.cell.robot.pedestal), {0.42, 0.44, 0.47}, m.cell.robot.T_world_pedestal());
+  add("robot", a, {ObjectRef::Kind::Robot, -1});
 }
 
 void CellScene::addWorkbench(const project::CellModel& m) {
   auto a = polyActor(box(m.cell.workbench.size), {0.55, 0.50, 0.44}, m.cell.workbench.T_world_bench);
-  add("workbench", a);
+  add("workbench", a, {ObjectRef::Kind::Workbench, -1});
 }
 
 void CellScene::addWorkpiece(const project::CellModel& m) {
   if (m.workpiece.empty()) return;
-  auto a = polyActor(toPolyData(m.workpiece), {0.62, 0.66, 0.72}, m.cell.workpiece.T_world_part);
+  auto a = polyActor(cachedPolyData(m.workpiece), {0.62, 0.66, 0.72}, m.cell.workpiece.T_world_part);
   a->GetProperty()->SetSpecular(0.4);
   a->GetProperty()->SetSpecularPower(30);
-  add("workpiece", a);
+  add("workpiece", a, {ObjectRef::Kind::Workpiece, -1});
 }
 
 void CellScene::addFixtures(const project::CellModel& m) {
   for (std::size_t i = 0; i < m.cell.fixtures.size(); ++i) {
     const auto& f = m.cell.fixtures[i];
     const auto mesh = i < m.fixtureMeshes.size() ? m.fixtureMeshes[i] : nullptr;
-    auto poly = mesh ? toPolyData(*mesh) : box(f.boxSize);
-    add("fixtures", polyActor(poly, {0.85, 0.45, 0.12}, f.T_world_fixture));
+    auto poly = mesh ? cachedPolyData(*mesh) : box(f.boxSize);
+    add("fixtures", polyActor(poly, {0.85, 0.45, 0.12}, f.T_world_fixture), {ObjectRef::Kind::Fixture, static_cast<int>(i)});
   }
 }
 
 void CellScene::addSensors(const project::CellModel& m) {
-  for (const auto& s : m.cell.sensors) {
+  for (std::size_t si = 0; si < m.cell.sensors.size(); ++si) {
+    const auto& s = m.cell.sensors[si];
+    const ObjectRef ref{ObjectRef::Kind::Sensor, static_cast<int>(si)};
     const auto& in = s.intrinsics;
     const geometry::Pose& T = s.T_world_sensor;
     const double depth = 0.35;
@@ -132,15 +210,16 @@ void CellScene::addSensors(const project::CellModel& m) {
     auto frustum = polyActor(lines(seg), {0.10, 0.35, 0.75}, geometry::Pose::Identity());
     frustum->GetProperty()->SetLineWidth(2.0f);
     frustum->GetProperty()->LightingOff();
-    add("sensors", frustum);
+    add("sensors", frustum, ref);
     geometry::Pose body = T;
     body.translate(Eigen::Vector3d(0, 0, -0.03));
-    add("sensors", polyActor(box({0.25, 0.07, 0.06}), {0.12, 0.12, 0.14}, body));
+    add("sensors", polyActor(box({0.25, 0.07, 0.06}), {0.12, 0.12, 0.14}, body), ref);
   }
 }
 
 void CellScene::addGoals(const project::CellModel& m) {
-  for (const auto& g : m.cell.goals) {
+  for (std::size_t gi = 0; gi < m.cell.goals.size(); ++gi) {
+    const auto& g = m.cell.goals[gi];
     auto axes = vtkSmartPointer<vtkAxesActor>::New();
     axes->SetTotalLength(0.06, 0.06, 0.06);
     axes->AxisLabelsOff();
@@ -156,7 +235,7 @@ void CellScene::addGoals(const project::CellModel& m) {
     cone->SetDirection(0, 0, 1);
     cone->SetCenter(0, 0, -0.025);
     cone->Update();
-    add("goals", polyActor(cone->GetOutput(), {0.15, 0.75, 0.30}, g.T_world_tcp));
+    add("goals", polyActor(cone->GetOutput(), {0.15, 0.75, 0.30}, g.T_world_tcp), {ObjectRef::Kind::Goal, static_cast<int>(gi)});
   }
 }
 
@@ -189,7 +268,7 @@ std::vector<std::string> CellScene::groups() const {
 }
 
 std::size_t CellScene::propCount(const std::string& group) const {
-  if (group == "robot") return robot_ ? robot_->actorCount() : 0;
+  if (group == "robot") return (robot_ ? robot_->actorCount() : 0) + (props_.count("robot") ? props_.at("robot").size() : 0);
   auto it = props_.find(group);
   return it == props_.end() ? 0 : it->second.size();
 }

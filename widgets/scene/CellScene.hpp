@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "document/ObjectRef.hpp"
 #include "project/CellModel.hpp"
 
 class vtkActor;
@@ -32,14 +33,29 @@ class CellScene {
   void clear();
 
   [[nodiscard]] RobotActors* robot() const { return robot_.get(); }
+  /// @brief Poses the robot at q (ignored when its size is not the robot's joint count).
+  void setConfiguration(const kinematics::JointVector& q);
   /// @brief Groups of actors by object kind: "robot", "workbench", "workpiece", "fixtures",
   /// "sensors", "goals", "seams".
   void setGroupVisible(const std::string& group, bool visible);
   [[nodiscard]] std::vector<std::string> groups() const;
   [[nodiscard]] std::size_t propCount(const std::string& group) const;
 
+  /// @brief The object a prop of the scene shows (None for the grid, seams and others).
+  [[nodiscard]] ObjectRef objectOf(const void* prop) const;
+  /// @brief The object under display position (x, y) [device pixels, origin bottom left].
+  [[nodiscard]] ObjectRef pick(int x, int y) const;
+  /// @brief Tints the object's actors (None: nothing highlighted).
+  void setHighlighted(const ObjectRef& ref);
+  /// @brief Colours goal markers red (unreachable or in collision) or green.
+  void setGoalFlagged(int goal, bool flagged);
+  /// @brief The colour an actor is drawn with now (tests).
+  [[nodiscard]] Eigen::Vector3d colourOf(const ObjectRef& ref) const;
+
  private:
-  void add(const std::string& group, vtkSmartPointer<vtkProp3D> prop);
+  void add(const std::string& group, vtkSmartPointer<vtkProp3D> prop, ObjectRef ref = {});
+  void applyColours();
+  void addPedestal(const project::CellModel& m);
   void addWorkbench(const project::CellModel& m);
   void addWorkpiece(const project::CellModel& m);
   void addFixtures(const project::CellModel& m);
@@ -51,6 +67,14 @@ class CellScene {
   std::shared_ptr<const project::CellModel> model_;
   std::unique_ptr<RobotActors> robot_;
   std::map<std::string, std::vector<vtkSmartPointer<vtkProp3D>>> props_;
+  struct Tagged {
+    vtkActor* actor;  ///< owned through props_
+    ObjectRef ref;
+    Eigen::Vector3d base;
+  };
+  std::vector<Tagged> tagged_;
+  ObjectRef highlighted_;
+  std::vector<int> flaggedGoals_;
 };
 
 }  // namespace weldcell::widgets

@@ -1,6 +1,8 @@
 #include "scene/RobotActors.hpp"
 
 #include <vtkActor.h>
+
+#include <algorithm>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -64,6 +66,23 @@ void RobotActors::setLinkHighlighted(int link, bool highlighted) {
     else
       p.actor->GetProperty()->SetColor(p.rgba[0], p.rgba[1], p.rgba[2]);
   }
+}
+
+void RobotActors::setHighlightedBodies(const std::vector<std::string>& names) {
+  for (auto& p : actors_) {
+    const std::string& name = p.link < 0 ? std::string("tool") : robot_.links[static_cast<std::size_t>(p.link)].name;
+    const bool red = std::find(names.begin(), names.end(), name) != names.end();
+    if (red)
+      p.actor->GetProperty()->SetColor(0.90, 0.10, 0.10);
+    else
+      p.actor->GetProperty()->SetColor(p.rgba[0], p.rgba[1], p.rgba[2]);
+  }
+}
+
+bool RobotActors::owns(const void* prop) const {
+  for (const auto& p : actors_)
+    if (static_cast<const void*>(p.actor.Get()) == prop) return true;
+  return false;
 }
 
 void RobotActors::setVisible(bool visible) {

@@ -4,6 +4,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <string>
 #include <vector>
 
 #include "kinematics/RobotModel.hpp"
@@ -23,6 +24,10 @@ class RobotActors {
   void setConfiguration(const kinematics::JointVector& q);
   /// @brief Colours links red (e.g. in collision) or back to their own colour.
   void setLinkHighlighted(int link, bool highlighted);
+  /// @brief Colours red exactly the bodies named (link names, "tool"), the others normally.
+  void setHighlightedBodies(const std::vector<std::string>& names);
+  /// @brief Whether `prop` is one of the robot's or tool's actors.
+  [[nodiscard]] bool owns(const void* prop) const;
   void setVisible(bool visible);
   [[nodiscard]] std::size_t actorCount() const { return actors_.size(); }
 

@@ -12,6 +12,9 @@
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 
+#include <cstdint>
+#include <deque>
+
 namespace weldcell::widgets {
 namespace {
 
@@ -52,11 +55,38 @@ vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
   return normals->GetOutput();
 }
 
+vtkSmartPointer<vtkPolyData> cachedPolyData(const geometry::TriangleMesh& mesh) {
+  struct Entry {
+    std::uint64_t hash;
+    std::size_t vertices, triangles;
+    vtkSmartPointer<vtkPolyData> poly;
+  };
+  static std::deque<Entry> cache;  // most recent first
+  constexpr std::size_t kKeep = 48;  // the robot's links, tool, workpiece and fixtures of a cell or two
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the vertex and index bytes
+  const auto mix = [&h](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  if (!mesh.vertices.empty()) mix(mesh.vertices.data(), mesh.vertices.size() * sizeof(mesh.vertices[0]));
+  if (!mesh.triangles.empty()) mix(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]));
+  for (auto it = cache.begin(); it != cache.end(); ++it)
+    if (it->hash == h && it->vertices == mesh.vertices.size() && it->triangles == mesh.triangles.size()) {
+      Entry e = *it;
+      cache.erase(it);
+      cache.push_front(e);
+      return e.poly;
+    }
+  cache.push_front({h, mesh.vertices.size(), mesh.triangles.size(), toPolyData(mesh)});
+  if (cache.size() > kKeep) cache.pop_back();
+  return cache.front().poly;
+}
+
 vtkSmartPointer<vtkPolyData> toPolyData(const kinematics::Shape& shape) {
   using Type = kinematics::Shape::Type;
   switch (shape.type) {
     case Type::Mesh:
-      if (shape.mesh) return toPolyData(*shape.mesh);
+      if (shape.mesh) return cachedPolyData(*shape.mesh);
       return vtkSmartPointer<vtkPolyData>::New();
     case Type::Box: {
       auto c = vtkSmartPointer<vtkCubeSource>::New();

@@ -4,6 +4,11 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QScrollArea>
+#include <QUndoView>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -13,7 +18,13 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include "common/BlockingTask.hpp"
+#include "document/CellDocument.hpp"
+#include "goals/GoalsPanel.hpp"
+#include "properties/PropertiesPanel.hpp"
+#include "registration/RegistrationPanel.hpp"
 #include "shell/AboutDialog.hpp"
+#include "shell/FileImport.hpp"
 #include "shell/LogDock.hpp"
 #include "scene/CellScene.hpp"
 #include "shell/ProjectOpener.hpp"
@@ -44,8 +55,22 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       viewport_(new Viewport(this)),
       scene_(std::make_unique<CellScene>(viewport_->renderer())),
-      undoStack_(new QUndoStack(this)) {
+      document_(new CellDocument(this)) {
   setObjectName("MainWindow");
+  connect(document_, &CellDocument::modelReset, this, [this] {
+    showModel();
+    viewport_->setStandardView(Viewport::StandardView::Iso);
+  });
+  connect(document_, &CellDocument::modelChanged, this, &MainWindow::showModel);
+  connect(document_, &CellDocument::displayedJointsChanged, this, [this] {
+    scene_->setConfiguration(document_->displayedJoints());
+    viewport_->update();
+  });
+  connect(document_, &CellDocument::dirtyChanged, this, &MainWindow::updateTitle);
+  connect(document_, &CellDocument::filePathChanged, this, &MainWindow::updateTitle);
+  connect(document_, &CellDocument::editRejected, this, [this](const QString& reason) {
+    showError(tr("Edit refused"), reason, true);
+  });
   setCentralWidget(viewport_);
   setAcceptDrops(true);
   createDocks();
@@ -69,6 +94,19 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() { scene_.reset(); }
 
+QUndoStack* MainWindow::undoStack() const { return document_->undoStack(); }
+QString MainWindow::projectPath() const { return document_->filePath(); }
+std::shared_ptr<const project::CellModel> MainWindow::cellModel() const { return document_->model(); }
+
+void MainWindow::showModel() {
+  scene_->show(document_->model());
+  scene_->setConfiguration(document_->displayedJoints());
+  sceneDock_->setModel(document_->model());
+  sceneDock_->setCurrentObject(document_->selection()->current());
+  scene_->setHighlighted(document_->selection()->current());
+  viewport_->update();
+}
+
 void MainWindow::createDocks() {
   setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
   sceneDock_ = new SceneTreeDock(this);
@@ -77,9 +115,30 @@ void MainWindow::createDocks() {
     scene_->setGroupVisible(group.toStdString(), visible);
     viewport_->update();
   });
-  auto* props = makePlaceholderDock(tr("Properties"), "PropertiesDock", tr("Select an object to edit it."), this);
-  auto* reg = makePlaceholderDock(tr("Registration"), "RegistrationDock", tr("Real-to-virtual mapping."), this);
-  auto* goals = makePlaceholderDock(tr("Goals"), "GoalsDock", tr("Torch goals and their IK solutions."), this);
+  auto* props = new QDockWidget(tr("Properties"), this);
+  props->setObjectName("PropertiesDock");
+  props->setWidget(new PropertiesPanel(document_, props));
+  connect(sceneDock_, &SceneTreeDock::objectSelected, document_->selection(), &CellSelection::setCurrent);
+  connect(document_->selection(), &CellSelection::changed, this, [this](const ObjectRef& ref) {
+    sceneDock_->setCurrentObject(ref);
+    scene_->setHighlighted(ref);
+    viewport_->update();
+  });
+  connect(viewport_, &Viewport::clicked, this, [this](int x, int y) { document_->selection()->setCurrent(scene_->pick(x, y)); });
+  auto* reg = new QDockWidget(tr("Registration"), this);
+  reg->setObjectName("RegistrationDock");
+  auto* regPanel = new RegistrationPanel(document_, viewport_, reg);
+  auto* regScroll = new QScrollArea(reg);
+  regScroll->setWidget(regPanel);
+  regScroll->setWidgetResizable(true);
+  regScroll->setFrameShape(QFrame::NoFrame);
+  reg->setWidget(regScroll);
+  connect(regPanel, &RegistrationPanel::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+  auto* goals = new QDockWidget(tr("Goals"), this);
+  goals->setObjectName("GoalsDock");
+  auto* goalsPanel = new GoalsPanel(document_, scene_.get(), viewport_, goals);
+  goals->setWidget(goalsPanel);
+  connect(goalsPanel, &GoalsPanel::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   auto* plan = makePlaceholderDock(tr("Planning"), "PlanningDock", tr("Transitions between weld sections."), this);
   logDock_ = new LogDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, scene);
@@ -89,8 +148,16 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::RightDockWidgetArea, plan);
   tabifyDockWidget(reg, goals);
   tabifyDockWidget(goals, plan);
-  reg->raise();
+  goals->raise();
   addDockWidget(Qt::BottomDockWidgetArea, logDock_);
+  auto* history = new QDockWidget(tr("Undo History"), this);
+  history->setObjectName("UndoHistoryDock");
+  auto* undoView = new QUndoView(document_->undoStack(), history);
+  undoView->setEmptyLabel(tr("<opened>"));
+  history->setWidget(undoView);
+  addDockWidget(Qt::BottomDockWidgetArea, history);
+  tabifyDockWidget(logDock_, history);
+  logDock_->raise();
   resizeDocks({scene, reg}, {280, 320}, Qt::Horizontal);
   resizeDocks({logDock_}, {140}, Qt::Vertical);
 }
@@ -107,6 +174,21 @@ void MainWindow::createActions() {
   open->setToolTip(tr("Open a .wcell project file"));
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   updateRecentMenu();
+  QAction* save = file->addAction(tr("&Save"), this, &MainWindow::saveProject);
+  save->setShortcut(QKeySequence::Save);
+  save->setToolTip(tr("Save the project (atomically; the previous file is kept as .bak)"));
+  QAction* saveAs = file->addAction(tr("Save &As…"), this, &MainWindow::saveProjectAs);
+  saveAs->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S));
+  QAction* import = file->addAction(tr("&Import…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import"), QString(), importFilter());
+    if (!path.isEmpty()) importFile(path);
+  });
+  import->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+  import->setToolTip(tr("Import a mesh as the workpiece or a fixture, or a point cloud"));
+  for (QAction* a : {save, saveAs}) {
+    a->setEnabled(false);
+    connect(document_, &CellDocument::modelReset, a, [this, a] { a->setEnabled(document_->model() != nullptr); });
+  }
   file->addSeparator();
   QAction* shot = file->addAction(tr("Save &Screenshot…"), this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "weldcell.png", tr("PNG images (*.png)"));
@@ -119,10 +201,10 @@ void MainWindow::createActions() {
 
   // Edit
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
+  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
   edit->addAction(undo);
   edit->addAction(redo);
 
@@ -162,20 +244,93 @@ void MainWindow::createActions() {
 }
 
 bool MainWindow::openProject(const QString& path, bool quiet) {
-  const ProjectOpenResult r = openProjectFile(path);
+  if (!quiet && !maybeSave()) return false;
+  const ProjectOpenResult r = runBlocking<ProjectOpenResult>(
+      this, tr("Opening %1").arg(QFileInfo(path).fileName()), quiet,
+      [path](const Progress& progress) { return openProjectFile(path, progress); });
   if (!r.ok()) {
     showError(tr("Cannot open project"), r.message, quiet);
     return false;
   }
-  model_ = r.model;
-  scene_->show(model_);
-  sceneDock_->setModel(model_);
-  viewport_->setStandardView(Viewport::StandardView::Iso);
-  projectPath_ = QFileInfo(path).absoluteFilePath();
-  addRecentFile(projectPath_);
-  updateTitle();
+  document_->reset(r.model, path);
+  addRecentFile(document_->filePath());
   statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
   return true;
+}
+
+bool MainWindow::saveProject() {
+  if (!document_->model()) return false;
+  if (document_->filePath().isEmpty()) return saveProjectAs();
+  QString error;
+  if (!document_->save(&error)) {
+    showError(tr("Cannot save project"), error, false);
+    return false;
+  }
+  statusBar()->showMessage(tr("Saved %1").arg(document_->filePath()), 5000);
+  return true;
+}
+
+bool MainWindow::saveProjectAs() {
+  if (!document_->model()) return false;
+  QString path = QFileDialog::getSaveFileName(this, tr("Save project as"), document_->filePath(),
+                                              tr("WeldCell projects (*.wcell)"));
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".wcell";
+  QString error;
+  if (!document_->saveAs(path, &error)) {
+    showError(tr("Cannot save project"), error, false);
+    return false;
+  }
+  addRecentFile(document_->filePath());
+  statusBar()->showMessage(tr("Saved %1").arg(document_->filePath()), 5000);
+  return true;
+}
+
+bool MainWindow::maybeSave() {
+  if (!document_->isDirty()) return true;
+  const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
+                                           tr("The cell has unsaved changes. Save them?"),
+                                           QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Save) return saveProject();
+  return answer == QMessageBox::Discard;
+}
+
+bool MainWindow::importFile(const QString& path, const QString& as) {
+  const ImportKind kind = importKindOf(path);
+  if (kind == ImportKind::Project) return openProject(path, !as.isEmpty());
+  if (kind == ImportKind::Unknown) {
+    showError(tr("Cannot import"), tr("%1: not a project, mesh (STL, OBJ, PLY, DAE) or cloud (PCD, PLY)").arg(path), !as.isEmpty());
+    return false;
+  }
+  const QString role = kind == ImportKind::Cloud ? QString("cloud") : askImportRole(this, path, kind, as);
+  if (role.isEmpty()) return false;
+  if (role == "cloud") {
+    emit cloudDropped(path);
+    statusBar()->showMessage(tr("Point cloud %1").arg(QFileInfo(path).fileName()), 5000);
+    return true;
+  }
+  QString error;
+  if (!importMesh(document_, path, role, &error)) {
+    showError(tr("Cannot import"), error, !as.isEmpty());
+    return false;
+  }
+  statusBar()->showMessage(tr("Imported %1").arg(QFileInfo(path).fileName()), 5000);
+  return true;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  for (const QUrl& url : e->mimeData()->urls())
+    if (url.isLocalFile() && importKindOf(url.toLocalFile()) != ImportKind::Unknown) {
+      e->acceptProposedAction();
+      return;
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  const QList<QUrl> urls = e->mimeData()->urls();
+  e->acceptProposedAction();
+  for (const QUrl& url : urls)
+    if (url.isLocalFile()) importFile(url.toLocalFile());
 }
 
 bool MainWindow::saveScreenshot(const QString& path) {
@@ -189,6 +344,10 @@ bool MainWindow::saveScreenshot(const QString& path) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!maybeSave()) {
+    e->ignore();
+    return;
+  }
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());
@@ -214,8 +373,10 @@ void MainWindow::updateRecentMenu() {
 }
 
 void MainWindow::updateTitle() {
-  const QString name = projectPath_.isEmpty() ? tr("No project") : QFileInfo(projectPath_).fileName();
-  setWindowTitle(tr("%1 — WeldCell").arg(name));
+  const QString path = document_->filePath();
+  const QString name = path.isEmpty() ? (document_->model() ? tr("Untitled") : tr("No project")) : QFileInfo(path).fileName();
+  setWindowTitle(tr("%1[*] — WeldCell").arg(name));
+  setWindowModified(document_->isDirty());
 }
 
 void MainWindow::showError(const QString& title, const QString& message, bool quiet) {

@@ -16,6 +16,7 @@ class QUndoStack;
 namespace weldcell::widgets {
 
 class Viewport;
+class CellDocument;
 class LogDock;
 class SceneTreeDock;
 class CellScene;
@@ -29,20 +30,36 @@ class MainWindow : public QMainWindow {
 
   [[nodiscard]] Viewport* viewport() const { return viewport_; }
   [[nodiscard]] LogDock* logDock() const { return logDock_; }
-  [[nodiscard]] QUndoStack* undoStack() const { return undoStack_; }
-  [[nodiscard]] QString projectPath() const { return projectPath_; }
-  [[nodiscard]] std::shared_ptr<const project::CellModel> cellModel() const { return model_; }
+  [[nodiscard]] CellDocument* document() const { return document_; }
+  [[nodiscard]] QUndoStack* undoStack() const;
+  [[nodiscard]] QString projectPath() const;
+  [[nodiscard]] std::shared_ptr<const project::CellModel> cellModel() const;
   [[nodiscard]] CellScene* scene() const { return scene_.get(); }
   [[nodiscard]] SceneTreeDock* sceneDock() const { return sceneDock_; }
 
-  /// @brief Opens a project file; on failure shows the reason (dialog unless `quiet`) and
-  /// keeps what was open. Returns whether it opened.
+  /// @brief Opens a project file, loading it off the GUI thread (progress dialog with Cancel
+  /// unless `quiet`); on failure shows the reason (dialog unless `quiet`) and keeps what was
+  /// open. Asks to save unsaved changes first (unless `quiet`). Returns whether it opened.
   bool openProject(const QString& path, bool quiet = false);
+  /// @brief Saves to the project's file (Save As when it has none). Returns whether it saved.
+  bool saveProject();
+  bool saveProjectAs();
+  /// @brief Opens, imports or routes a dropped file by its extension (.wcell: open; mesh: ask
+  /// workpiece or fixture; .pcd: cloudDropped; .ply: ask). `as` skips the question for tests:
+  /// "workpiece", "fixture" or "cloud".
+  bool importFile(const QString& path, const QString& as = {});
+
   /// @brief Saves the current view as a PNG.
   bool saveScreenshot(const QString& path);
 
+ signals:
+  /// @brief A point cloud file was dropped or imported (for the cloud layer).
+  void cloudDropped(const QString& path);
+
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
 
  private:
   void createDocks();
@@ -51,17 +68,18 @@ class MainWindow : public QMainWindow {
   void addRecentFile(const QString& path);
   void updateTitle();
   void showError(const QString& title, const QString& message, bool quiet);
+  /// @brief Unsaved changes: asks Save/Discard/Cancel; true when it may go on.
+  bool maybeSave();
+  void showModel();
 
   Viewport* viewport_ = nullptr;
   LogDock* logDock_ = nullptr;
   SceneTreeDock* sceneDock_ = nullptr;
   std::unique_ptr<CellScene> scene_;
-  std::shared_ptr<const project::CellModel> model_;
-  QUndoStack* undoStack_ = nullptr;
+  CellDocument* document_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* fpsLabel_ = nullptr;
-  QString projectPath_;
 };
 
 }  // namespace weldcell::widgets

@@ -5,6 +5,7 @@
 #include <QString>
 #include <memory>
 
+#include "common/Progress.hpp"
 #include "project/CellModel.hpp"
 
 namespace weldcell::widgets {
@@ -16,6 +17,6 @@ struct ProjectOpenResult {
 };
 
 /// @brief Loads the project and every resource it names (robot, tool, meshes).
-ProjectOpenResult openProjectFile(const QString& path);
+ProjectOpenResult openProjectFile(const QString& path, const Progress& progress = Progress::none());
 
 }  // namespace weldcell::widgets

@@ -5,9 +5,11 @@
 #include <QDockWidget>
 #include <memory>
 
+#include "document/ObjectRef.hpp"
 #include "project/CellModel.hpp"
 
 class QTreeWidget;
+class QTreeWidgetItem;
 
 namespace weldcell::widgets {
 
@@ -18,10 +20,16 @@ class SceneTreeDock : public QDockWidget {
   explicit SceneTreeDock(QWidget* parent = nullptr);
   void setModel(const std::shared_ptr<const project::CellModel>& model);
   [[nodiscard]] QTreeWidget* tree() const { return tree_; }
+  /// @brief Selects the object's row (None: clears the selection) without emitting objectSelected.
+  void setCurrentObject(const ObjectRef& ref);
+  /// @brief The row of an object, or null.
+  [[nodiscard]] QTreeWidgetItem* itemOf(const ObjectRef& ref) const;
 
  signals:
   /// @brief A group ("robot", "fixtures", ...) was shown or hidden.
   void groupVisibilityChanged(const QString& group, bool visible);
+  /// @brief The user selected an object's row.
+  void objectSelected(const weldcell::widgets::ObjectRef& ref);
 
  private:
   QTreeWidget* tree_;

@@ -32,6 +32,9 @@ struct Viewport::Impl {
   GroundGrid grid;
   bool initialized = false;
   long long frames = 0;
+  ViewportInteraction* interaction = nullptr;
+  bool toolDrag = false;   ///< the interaction owns the current left drag
+  QPoint pressAt{-1, -1};  ///< display position of the left press, for clicks
 };
 
 QSurfaceFormat Viewport::defaultFormat() {
@@ -163,9 +166,27 @@ void setEventInfo(vtkRenderWindowInteractor* i, const QPointF& pos, Qt::Keyboard
 }
 }  // namespace
 
+void Viewport::setInteraction(ViewportInteraction* interaction) {
+  impl_->interaction = interaction;
+  impl_->toolDrag = false;
+}
+
+QPoint Viewport::displayPosition(const QPointF& pos) const {
+  const double dpr = devicePixelRatioF();
+  return {static_cast<int>(pos.x() * dpr), static_cast<int>(height() * dpr) - static_cast<int>(pos.y() * dpr) - 1};
+}
+
 void Viewport::mousePressEvent(QMouseEvent* e) {
   auto* i = impl_->interactor.Get();
   setEventInfo(i, e->position(), e->modifiers(), devicePixelRatioF());
+  if (e->button() == Qt::LeftButton) {
+    const QPoint d = displayPosition(e->position());
+    impl_->pressAt = d;
+    if (impl_->interaction && impl_->interaction->press(d.x(), d.y())) {
+      impl_->toolDrag = true;
+      return;
+    }
+  }
   switch (e->button()) {
     case Qt::LeftButton: i->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
     case Qt::MiddleButton: i->InvokeEvent(vtkCommand::MiddleButtonPressEvent); break;
@@ -183,6 +204,19 @@ void Viewport::mouseDoubleClickEvent(QMouseEvent* e) {
 void Viewport::mouseReleaseEvent(QMouseEvent* e) {
   auto* i = impl_->interactor.Get();
   setEventInfo(i, e->position(), e->modifiers(), devicePixelRatioF());
+  if (e->button() == Qt::LeftButton) {
+    const QPoint d = displayPosition(e->position());
+    const bool click = (d - impl_->pressAt).manhattanLength() <= 3;
+    impl_->pressAt = {-1, -1};
+    if (impl_->toolDrag) {
+      impl_->toolDrag = false;
+      if (impl_->interaction) impl_->interaction->release(d.x(), d.y());
+      return;
+    }
+    i->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+    if (click) emit clicked(d.x(), d.y());
+    return;
+  }
   switch (e->button()) {
     case Qt::LeftButton: i->InvokeEvent(vtkCommand::LeftButtonReleaseEvent); break;
     case Qt::MiddleButton: i->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent); break;
@@ -194,6 +228,14 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   auto* i = impl_->interactor.Get();
   setEventInfo(i, e->position(), e->modifiers(), devicePixelRatioF());
+  if (impl_->interaction) {
+    const QPoint d = displayPosition(e->position());
+    if (impl_->toolDrag) {
+      impl_->interaction->drag(d.x(), d.y());
+      return;
+    }
+    if (e->buttons() == Qt::NoButton) impl_->interaction->hover(d.x(), d.y());
+  }
   i->InvokeEvent(vtkCommand::MouseMoveEvent);
 }
 

@@ -17,6 +17,19 @@ class vtkRenderWindowInteractor;
 
 namespace weldcell::widgets {
 
+/// @brief A tool that takes over left-button drags that start on it (e.g. a 3D handle).
+/// Positions are VTK display coordinates: device pixels, origin bottom left.
+class ViewportInteraction {
+ public:
+  virtual ~ViewportInteraction() = default;
+  /// @brief True when the press is the tool's (the camera then does not move until release).
+  virtual bool press(int x, int y) = 0;
+  virtual void drag(int x, int y) = 0;
+  virtual void release(int x, int y) = 0;
+  /// @brief Mouse moved with no button held (hover feedback).
+  virtual void hover(int /*x*/, int /*y*/) {}
+};
+
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
 
@@ -38,6 +51,8 @@ class Viewport : public QOpenGLWidget {
   void fitToView();
   void setGridVisible(bool visible);
   void setAxesVisible(bool visible);
+  /// @brief Installs a tool that may take over left drags (null: none). Not owned.
+  void setInteraction(ViewportInteraction* interaction);
   /// @brief Frames rendered since construction (for FPS measurement).
   [[nodiscard]] long long framesRendered() const;
 
@@ -46,6 +61,8 @@ class Viewport : public QOpenGLWidget {
  signals:
   /// @brief Emitted after each rendered frame with its render time [s].
   void frameRendered(double seconds);
+  /// @brief A left click (press and release without moving) at VTK display position (x, y).
+  void clicked(int x, int y);
 
  protected:
   void initializeGL() override;
@@ -62,6 +79,7 @@ class Viewport : public QOpenGLWidget {
   void leaveEvent(QEvent* e) override;
 
  private:
+  [[nodiscard]] QPoint displayPosition(const QPointF& pos) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

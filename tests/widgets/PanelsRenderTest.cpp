@@ -1,0 +1,148 @@
+// Render tests of the main states against baselines (tests/data/baselines, with a tolerance):
+// the demo cell on its pedestal, a goal in collision in red with the robot at it, and the
+// registration before/after views. Picking in the view selects in the tree and the properties.
+#include <QDockWidget>
+#include <vtkRenderer.h>
+#include <QTreeWidget>
+#include <QUndoStack>
+
+#include "PanelTestSupport.hpp"
+#include "QtTestMain.hpp"
+#include "RenderBaseline.hpp"
+#include "document/CellDocument.hpp"
+#include "goals/GoalHandle.hpp"
+#include "goals/GoalsPanel.hpp"
+#include "project/CellEdits.hpp"
+#include "properties/PropertiesPanel.hpp"
+#include "registration/RegistrationPanel.hpp"
+#include "scene/CellScene.hpp"
+#include "shell/MainWindow.hpp"
+#include "shell/SceneTreeDock.hpp"
+#include "viewport/Viewport.hpp"
+
+using namespace weldcell::widgets;
+using Kind = ObjectRef::Kind;
+
+namespace {
+
+struct Window {
+  MainWindow w;
+  Window() {
+    w.resize(1400, 900);
+    if (!w.openProject(weldcell::test::demoPath(), true)) qFatal("cannot open the demo");
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) qFatal("not exposed");
+    w.viewport()->setStandardView(Viewport::StandardView::Iso);
+    w.viewport()->fitToView();
+  }
+  QImage view() {
+    QCoreApplication::processEvents();
+    return w.viewport()->grabFramebuffer();
+  }
+};
+
+}  // namespace
+
+class PanelsRenderTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void demoCellMatchesTheBaseline() {
+    Window win;
+    QVERIFY(win.w.scene()->propCount("robot") > win.w.scene()->robot()->actorCount());  // the pedestal is drawn
+    const QString why = weldcell::test::baselineMismatch(win.view(), "demo-cell");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+
+  void goalInCollisionIsRed() {
+    Window win;
+    CellDocument* doc = win.w.document();
+    auto T = doc->model()->cell.goals[0].T_world_tcp;
+    T.translation().z() -= 0.25;  // into the workpiece and the bench
+    auto edited = weldcell::project::setGoalPose(doc->model()->cell, 0, T);
+    QVERIFY(edited.ok());
+    QVERIFY(doc->applyCellEdit("sink goal", *edited));
+    doc->selection()->setCurrent({Kind::Goal, 0});
+    auto* goals = win.w.findChild<GoalsPanel*>();
+    QVERIFY(goals);
+    QVERIFY(!goals->reachOf(0).reachable());
+    const Eigen::Vector3d c = win.w.scene()->colourOf({Kind::Goal, 0});
+    QVERIFY2(c.x() > 0.8 && c.y() < 0.5 && c.z() < 0.5, "the goal marker is red");
+    QVERIFY2(goals->statusText().contains("collision") || goals->statusText().contains("unreachable"), qPrintable(goals->statusText()));
+    const QString why = weldcell::test::baselineMismatch(win.view(), "goal-unreachable");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+
+  void pickingSelectsInTreeAndProperties() {
+    Window win;
+    CellDocument* doc = win.w.document();
+    // the workbench's centre projected into the view is on the bench (or the part lying on it)
+    vtkRenderer* r = win.w.viewport()->renderer();
+    const Eigen::Vector3d p = doc->model()->cell.workbench.T_world_bench.translation() + Eigen::Vector3d(0, 0.5, 0.3);
+    r->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+    r->WorldToDisplay();
+    const double* d = r->GetDisplayPoint();
+    const ObjectRef picked = win.w.scene()->pick(static_cast<int>(d[0]), static_cast<int>(d[1]));
+    QVERIFY2(picked.kind == Kind::Workbench || picked.kind == Kind::Workpiece || picked.kind == Kind::Fixture,
+             qPrintable(QString::number(static_cast<int>(picked.kind))));
+    emit win.w.viewport()->clicked(static_cast<int>(d[0]), static_cast<int>(d[1]));
+    QCOMPARE(doc->selection()->current(), picked);
+    QVERIFY(win.w.sceneDock()->tree()->currentItem() == win.w.sceneDock()->itemOf(picked));
+    auto* props = win.w.findChild<PropertiesPanel*>();
+    QVERIFY(props && !props->title().contains("Select an object"));
+    // and the tree selects in 3D: the fixture is tinted
+    const Eigen::Vector3d before = win.w.scene()->colourOf({Kind::Fixture, 0});
+    win.w.sceneDock()->itemOf({Kind::Fixture, 0})->setSelected(true);
+    QCOMPARE(doc->selection()->current(), (ObjectRef{Kind::Fixture, 0}));
+    QVERIFY(!win.w.scene()->colourOf({Kind::Fixture, 0}).isApprox(before));
+  }
+
+  void handleDragMovesTheGoalInOneUndoStep() {
+    Window win;
+    CellDocument* doc = win.w.document();
+    doc->selection()->setCurrent({Kind::Goal, 1});
+    auto* goals = win.w.findChild<GoalsPanel*>();
+    GoalHandle* handle = goals->handle();
+    QVERIFY(handle);
+    win.view();
+    const auto grab = handle->grabPoint(GoalHandle::Part::MoveZ);
+    QCOMPARE(handle->partAt(grab[0], grab[1]), GoalHandle::Part::MoveZ);
+    const Eigen::Vector3d p0 = doc->model()->cell.goals[1].T_world_tcp.translation();
+    const Eigen::Vector3d z = doc->model()->cell.goals[1].T_world_tcp.linear().col(2);
+    QVERIFY(handle->press(grab[0], grab[1]));
+    for (int k = 1; k <= 5; ++k) handle->drag(grab[0], grab[1] + 4 * k);
+    handle->release(grab[0], grab[1] + 20);
+    QCOMPARE(doc->undoStack()->count(), 1);
+    const Eigen::Vector3d moved = doc->model()->cell.goals[1].T_world_tcp.translation() - p0;
+    QVERIFY2(moved.norm() > 0.005, "the goal moved");
+    QVERIFY2((moved - moved.dot(z) * z).norm() < 1e-6, "along its z axis only");
+    // IK followed: the robot shows the goal's solution
+    if (goals->reachOf(1).reachable())
+      QVERIFY(doc->model()->tcpInWorld(doc->displayedJoints()).isApprox(doc->model()->cell.goals[1].T_world_tcp, 1e-6));
+    doc->undoStack()->undo();
+    QVERIFY(doc->model()->cell.goals[1].T_world_tcp.translation().isApprox(p0));
+  }
+
+  void registrationBeforeAndAfter() {
+    Window win;
+    auto* reg = win.w.findChild<RegistrationPanel*>();
+    QVERIFY(reg);
+    win.w.findChild<QDockWidget*>("RegistrationDock")->raise();
+    reg->capture();
+    reg->waitForJob();
+    reg->runRegistration();
+    reg->waitForJob();
+    QVERIFY2(reg->result() && reg->result()->converged, qPrintable(reg->errorText()));
+    win.w.viewport()->setStandardView(Viewport::StandardView::Top);
+    win.w.viewport()->fitToView();
+    reg->setShowAfter(false);
+    QString why = weldcell::test::baselineMismatch(win.view(), "registration-before");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    reg->setShowAfter(true);
+    why = weldcell::test::baselineMismatch(win.view(), "registration-after");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+};
+
+WELDCELL_QTEST_MAIN(PanelsRenderTest)
+#include "PanelsRenderTest.moc"

@@ -1,0 +1,87 @@
+// The registration panel: capture of the simulated real cell (workpiece displaced), registration
+// off the GUI thread, Apply as one undo step, cancel, the sweep and its plot.
+#include <QLabel>
+#include <QUndoStack>
+
+#include "PanelTestSupport.hpp"
+#include "QtTestMain.hpp"
+#include "document/CellDocument.hpp"
+#include "registration/RegistrationPanel.hpp"
+
+using namespace weldcell::widgets;
+using weldcell::test::demoCell;
+
+class RegistrationPanelTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void captureRegisterApplyUndo() {
+    CellDocument doc;
+    RegistrationPanel panel(&doc, nullptr);
+    doc.reset(demoCell(), {});
+    panel.setPartOffset(150.0, -40.0, 0.0, 4.0);
+    panel.capture();
+    panel.waitForJob();
+    QVERIFY2(panel.errorText().isEmpty(), qPrintable(panel.errorText()));
+    QCOMPARE(panel.sceneClouds().size(), demoCell()->cell.sensors.size());
+    QVERIFY(panel.truePose().has_value());
+
+    panel.runRegistration();
+    panel.waitForJob();
+    QVERIFY2(panel.result().has_value(), qPrintable(panel.errorText()));
+    QVERIFY2(panel.result()->converged, qPrintable(panel.resultText()));
+    const auto e = weldcell::geometry::poseError(panel.result()->T_scene_model, *panel.truePose());
+    QVERIFY2(e.translation < 0.005 && e.rotation < 0.01, qPrintable(panel.resultText()));
+    for (const char* shown : {"fitness", "RMSE", "inliers", "error to the true pose"})
+      QVERIFY2(panel.resultText().contains(shown), shown);
+    QCOMPARE(doc.undoStack()->count(), 0);  // registering does not edit the cell
+
+    panel.apply();
+    QCOMPARE(doc.undoStack()->count(), 1);
+    QCOMPARE(doc.undoStack()->undoText(), QString("Apply registration"));
+    QVERIFY(doc.model()->cell.workpiece.T_world_part.isApprox(panel.result()->T_scene_model, 1e-12));
+    doc.undoStack()->undo();
+    QVERIFY(doc.model()->cell.workpiece.T_world_part.isApprox(demoCell()->cell.workpiece.T_world_part, 1e-12));
+  }
+
+  void cancelLeavesTheCellAsItWas() {
+    CellDocument doc;
+    RegistrationPanel panel(&doc, nullptr);
+    doc.reset(demoCell(), {});
+    panel.capture();
+    panel.waitForJob();
+    panel.runRegistration();
+    panel.cancel();
+    panel.waitForJob();
+    // cancelled, or done before the token was seen: either way nothing was applied
+    QVERIFY(panel.errorText().contains("cancelled") || panel.result().has_value());
+    QCOMPARE(doc.undoStack()->count(), 0);
+    QCOMPARE(doc.model(), demoCell());
+  }
+
+  void missingCloudFileIsReported() {
+    CellDocument doc;
+    RegistrationPanel panel(&doc, nullptr);
+    doc.reset(demoCell(), {});
+    QVERIFY(!panel.loadClouds({"/nonexistent/scene.pcd"}));
+    QVERIFY(panel.errorText().contains("/nonexistent/scene.pcd"));
+    QVERIFY(panel.sceneClouds().empty());
+  }
+
+  void sweepDrawsItsPlot() {
+    CellDocument doc;
+    RegistrationPanel panel(&doc, nullptr);
+    doc.reset(demoCell(), {});
+    panel.setSweep(weldcell::perception::SweepAxis::X, 100.0, 2);
+    panel.runSweep();
+    panel.waitForJob();
+    QVERIFY2(panel.errorText().isEmpty(), qPrintable(panel.errorText()));
+    QCOMPARE(panel.sweepRows().size(), static_cast<std::size_t>(2));
+    auto* plot = panel.findChild<QLabel*>("SweepPlot");
+    QVERIFY(plot);
+    QVERIFY(!plot->pixmap().isNull());
+  }
+};
+
+WELDCELL_QTEST_MAIN(RegistrationPanelTest)
+#include "RegistrationPanelTest.moc"

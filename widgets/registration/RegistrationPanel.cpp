@@ -1,0 +1,607 @@
+#include "registration/RegistrationPanel.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QImageReader>
+#include <QTemporaryDir>
+#include <QVBoxLayout>
+#include <sstream>
+
+#include "common/BackgroundJob.hpp"
+#include "common/Units.hpp"
+#include "document/CellDocument.hpp"
+#include "perception/CloudIO.hpp"
+#include "perception/ModelCloud.hpp"
+#include "project/CellPerception.hpp"
+#include "project/WorkpiecePose.hpp"
+#include "registration/CropBoxActor.hpp"
+#include "scene/CloudActor.hpp"
+#include "viewport/Viewport.hpp"
+
+namespace weldcell::widgets {
+namespace {
+
+const Eigen::Vector3d kSceneColour(0.25, 0.55, 0.95);  // scene: blue
+const Eigen::Vector3d kModelColour(1.00, 0.45, 0.05);  // model: orange
+
+QDoubleSpinBox* spin(QWidget* parent, double min, double max, int decimals, double value, const QString& suffix, double step) {
+  auto* s = new QDoubleSpinBox(parent);
+  s->setRange(min, max);
+  s->setDecimals(decimals);
+  s->setValue(value);
+  s->setSuffix(suffix);
+  s->setSingleStep(step);
+  s->setKeyboardTracking(false);
+  return s;
+}
+
+std::string meshKey(const geometry::TriangleMesh& m) {
+  std::ostringstream o;
+  o.precision(17);
+  o << m.vertexCount() << '/' << m.triangleCount();
+  if (!m.vertices.empty()) o << '/' << m.vertices.front().transpose() << '/' << m.vertices.back().transpose();
+  return o.str();
+}
+
+QString poseText(const geometry::Pose& T) {
+  const Eigen::Vector3d p = T.translation() * 1e3;
+  const Eigen::Vector3d r = geometry::rpyFromRotation(T.linear()) * units::radToDeg(1.0);
+  return QObject::tr("x %1, y %2, z %3 mm; roll %4°, pitch %5°, yaw %6°")
+      .arg(p.x(), 0, 'f', 1).arg(p.y(), 0, 'f', 1).arg(p.z(), 0, 'f', 1)
+      .arg(r.x(), 0, 'f', 2).arg(r.y(), 0, 'f', 2).arg(r.z(), 0, 'f', 2);
+}
+
+}  // namespace
+
+RegistrationPanel::RegistrationPanel(CellDocument* doc, Viewport* viewport, QWidget* parent)
+    : QWidget(parent), doc_(doc), viewport_(viewport), job_(new BackgroundJob(this)) {
+  setObjectName("RegistrationPanel");
+  if (viewport_) {
+    sceneActor_ = std::make_unique<CloudActor>(viewport_->renderer(), kSceneColour, 2.0);
+    modelActor_ = std::make_unique<CloudActor>(viewport_->renderer(), kModelColour, 2.0);
+    cropActor_ = std::make_unique<CropBoxActor>(viewport_->renderer());
+    sceneActor_->setVisible(false);
+    modelActor_->setVisible(false);
+  }
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(buildCapture());
+  layout->addWidget(buildSettings());
+  layout->addWidget(buildResult());
+  layout->addWidget(buildSweep());
+  layout->addStretch(1);
+
+  connect(job_, &BackgroundJob::progressed, this, [this](double f, const QString& stage) {
+    progress_->setValue(static_cast<int>(f * 1000));
+    progress_->setFormat(stage + "  %p%");
+  });
+  connect(doc_, &CellDocument::modelReset, this, [this] {
+    job_->cancel();
+    scenes_.clear();
+    result_.reset();
+    truePose_.reset();
+    sweepRows_.clear();
+    modelCloud_.reset();
+    modelCloudKey_.clear();
+    plot_->clear();
+    resetCrop();
+    showResult();
+    cloudsLabel_->setText(tr("No scene clouds yet."));
+  });
+  connect(doc_, &CellDocument::modelChanged, this, &RegistrationPanel::updateView);
+  resetCrop();
+  setBusy(false, {});
+  showResult();
+}
+
+RegistrationPanel::~RegistrationPanel() = default;
+
+QWidget* RegistrationPanel::buildCapture() {
+  auto* box = new QGroupBox(tr("Scene clouds"), this);
+  auto* form = new QFormLayout(box);
+  auto* offsets = new QHBoxLayout;
+  const QString tips[4] = {tr("Real workpiece offset along world x"), tr("along world y"), tr("along world z"),
+                           tr("Real workpiece turn about world z")};
+  const double defaults[4] = {200.0, 0.0, 0.0, 3.0};  // the demo's displacement
+  for (int k = 0; k < 4; ++k) {
+    offset_[k] = spin(box, k < 3 ? -2000 : -180, k < 3 ? 2000 : 180, k < 3 ? 0 : 1, defaults[k], k < 3 ? tr(" mm") : tr("°"),
+                      k < 3 ? 10 : 1);
+    offset_[k]->setToolTip(tips[k]);
+    offsets->addWidget(offset_[k]);
+  }
+  form->addRow(tr("Real offset x y z, yaw"), offsets);
+  noise_ = new QCheckBox(tr("Sensor noise (Kinect model)"), box);
+  noise_->setChecked(true);
+  form->addRow(noise_);
+  auto* buttons = new QHBoxLayout;
+  captureButton_ = new QPushButton(tr("Capture"), box);
+  captureButton_->setToolTip(tr("Capture the simulated real cell (workpiece at the offset) with the cell's virtual sensors"));
+  loadButton_ = new QPushButton(tr("Load Clouds…"), box);
+  loadButton_->setToolTip(tr("Load scene clouds (PCD or PLY, world frame)"));
+  buttons->addWidget(captureButton_);
+  buttons->addWidget(loadButton_);
+  form->addRow(buttons);
+  cloudsLabel_ = new QLabel(tr("No scene clouds yet."), box);
+  cloudsLabel_->setWordWrap(true);
+  form->addRow(cloudsLabel_);
+  connect(captureButton_, &QPushButton::clicked, this, &RegistrationPanel::capture);
+  connect(loadButton_, &QPushButton::clicked, this, [this] {
+    const QStringList files = QFileDialog::getOpenFileNames(this, tr("Load scene clouds"), QString(), tr("Point clouds (*.pcd *.ply)"));
+    if (!files.isEmpty()) loadClouds(files);
+  });
+  return box;
+}
+
+QWidget* RegistrationPanel::buildSettings() {
+  auto* box = new QGroupBox(tr("Crop, filter and method"), this);
+  auto* form = new QFormLayout(box);
+  showCrop_ = new QCheckBox(tr("Show crop box"), box);
+  showCrop_->setChecked(true);
+  auto* reset = new QPushButton(tr("Reset"), box);
+  reset->setToolTip(tr("The default crop: 350 mm around the virtual workpiece, above the bench"));
+  auto* cropHead = new QHBoxLayout;
+  cropHead->addWidget(showCrop_, 1);
+  cropHead->addWidget(reset);
+  form->addRow(cropHead);
+  const QString axes[3] = {tr("x"), tr("y"), tr("z")};
+  for (int k = 0; k < 3; ++k) {
+    auto* row = new QHBoxLayout;
+    crop_[2 * k] = spin(box, -1e4, 1e4, 0, 0, tr(" mm"), 10);
+    crop_[2 * k + 1] = spin(box, -1e4, 1e4, 0, 0, tr(" mm"), 10);
+    row->addWidget(crop_[2 * k]);
+    row->addWidget(new QLabel(tr("to"), box));
+    row->addWidget(crop_[2 * k + 1]);
+    form->addRow(tr("%1 (work frame)").arg(axes[k]), row);
+    for (int e = 0; e < 2; ++e) connect(crop_[2 * k + e], &QDoubleSpinBox::valueChanged, this, &RegistrationPanel::updateCrop);
+  }
+  connect(showCrop_, &QCheckBox::toggled, this, &RegistrationPanel::updateCrop);
+  connect(reset, &QPushButton::clicked, this, &RegistrationPanel::resetCrop);
+
+  donOn_ = new QCheckBox(tr("Difference of Normals"), box);
+  donOn_->setChecked(true);
+  donOn_->setToolTip(tr("Keep the points where the normals at two scales differ: edges and the weld region"));
+  form->addRow(donOn_);
+  const perception::DonSettings don = *perception::RegistrationSettings{}.don;
+  donR1_ = spin(box, 1, 200, 1, don.r1 * 1e3, tr(" mm"), 1);
+  donR2_ = spin(box, 2, 500, 1, don.r2 * 1e3, tr(" mm"), 5);
+  donThreshold_ = spin(box, 0.0, 1.0, 2, don.threshold, QString(), 0.01);
+  auto* donRow = new QHBoxLayout;
+  donRow->addWidget(donR1_);
+  donRow->addWidget(donR2_);
+  donRow->addWidget(donThreshold_);
+  form->addRow(tr("r1, r2, threshold"), donRow);
+  connect(donOn_, &QCheckBox::toggled, this, [this](bool on) {
+    for (QWidget* w : {static_cast<QWidget*>(donR1_), static_cast<QWidget*>(donR2_), static_cast<QWidget*>(donThreshold_)}) w->setEnabled(on);
+  });
+  const perception::RegistrationSettings defaults;
+  voxel_ = spin(box, 0, 50, 1, defaults.voxel * 1e3, tr(" mm"), 0.5);
+  form->addRow(tr("Scene voxel"), voxel_);
+  method_ = new QComboBox(box);
+  method_->addItem(tr("Global guess + ICP (point-to-plane)"), static_cast<int>(perception::RegistrationMethod::GlobalIcp));
+  method_->addItem(tr("ICP point-to-point (paper)"), static_cast<int>(perception::RegistrationMethod::Icp));
+  method_->addItem(tr("ICP point-to-plane"), static_cast<int>(perception::RegistrationMethod::IcpPlane));
+  method_->setToolTip(tr("ICP alone starts at the virtual pose; the global stage searches yaw and position first"));
+  form->addRow(tr("Method"), method_);
+  iterations_ = new QSpinBox(box);
+  iterations_->setRange(1, 500);
+  iterations_->setValue(defaults.maxIterations);
+  maxDistance_ = spin(box, 1, 1000, 0, defaults.maxCorrespondenceDistance * 1e3, tr(" mm"), 5);
+  auto* icpRow = new QHBoxLayout;
+  icpRow->addWidget(iterations_);
+  icpRow->addWidget(new QLabel(tr("max distance"), box));
+  icpRow->addWidget(maxDistance_);
+  form->addRow(tr("Iterations"), icpRow);
+  return box;
+}
+
+QWidget* RegistrationPanel::buildResult() {
+  auto* box = new QGroupBox(tr("Registration"), this);
+  auto* layout = new QVBoxLayout(box);
+  auto* run = new QHBoxLayout;
+  registerButton_ = new QPushButton(tr("Register"), box);
+  registerButton_->setToolTip(tr("Find the workpiece in the scene clouds (off the GUI thread)"));
+  cancelButton_ = new QPushButton(tr("Cancel"), box);
+  progress_ = new QProgressBar(box);
+  progress_->setRange(0, 1000);
+  progress_->setTextVisible(true);
+  run->addWidget(registerButton_);
+  run->addWidget(cancelButton_);
+  run->addWidget(progress_, 1);
+  layout->addLayout(run);
+  resultLabel_ = new QLabel(box);
+  resultLabel_->setObjectName("RegistrationResult");
+  resultLabel_->setWordWrap(true);
+  resultLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(resultLabel_);
+  error_ = new QLabel(box);
+  error_->setWordWrap(true);
+  error_->setStyleSheet("color: #c01010");
+  layout->addWidget(error_);
+  auto* view = new QHBoxLayout;
+  before_ = new QRadioButton(tr("Before"), box);
+  after_ = new QRadioButton(tr("After"), box);
+  before_->setToolTip(tr("The model cloud (orange) at the virtual workpiece pose, over the scene (blue)"));
+  after_->setToolTip(tr("The model cloud (orange) at the registered pose, over the scene (blue)"));
+  before_->setChecked(true);
+  applyButton_ = new QPushButton(tr("Apply"), box);
+  applyButton_->setToolTip(tr("Move the virtual workpiece (and its seam goals) to the registered pose: one undo step"));
+  view->addWidget(new QLabel(tr("View:"), box));
+  view->addWidget(before_);
+  view->addWidget(after_);
+  view->addStretch(1);
+  view->addWidget(applyButton_);
+  layout->addLayout(view);
+  connect(registerButton_, &QPushButton::clicked, this, &RegistrationPanel::runRegistration);
+  connect(cancelButton_, &QPushButton::clicked, this, &RegistrationPanel::cancel);
+  connect(applyButton_, &QPushButton::clicked, this, &RegistrationPanel::apply);
+  connect(after_, &QRadioButton::toggled, this, &RegistrationPanel::updateView);
+  return box;
+}
+
+QWidget* RegistrationPanel::buildSweep() {
+  auto* box = new QGroupBox(tr("Robustness sweep"), this);
+  auto* layout = new QVBoxLayout(box);
+  auto* row = new QHBoxLayout;
+  sweepAxis_ = new QComboBox(box);
+  for (const char* a : {"x", "y", "z", "yaw"}) sweepAxis_->addItem(a);
+  sweepMax_ = spin(box, 1, 2000, 0, 600, tr(" mm / °"), 10);
+  sweepMax_->setToolTip(tr("Largest offset: millimetres for x, y, z; degrees for yaw"));
+  sweepSteps_ = new QSpinBox(box);
+  sweepSteps_->setRange(2, 50);
+  sweepSteps_->setValue(7);
+  sweepButton_ = new QPushButton(tr("Run Sweep"), box);
+  sweepButton_->setToolTip(tr("Offset the real workpiece step by step, capture, register, and plot the errors (paper Fig. 4)"));
+  row->addWidget(sweepAxis_);
+  row->addWidget(sweepMax_);
+  row->addWidget(sweepSteps_);
+  row->addWidget(sweepButton_);
+  layout->addLayout(row);
+  plot_ = new QLabel(box);
+  plot_->setObjectName("SweepPlot");
+  plot_->setAlignment(Qt::AlignCenter);
+  plot_->setMinimumHeight(40);
+  layout->addWidget(plot_);
+  connect(sweepButton_, &QPushButton::clicked, this, &RegistrationPanel::runSweep);
+  return box;
+}
+
+perception::CropBox RegistrationPanel::crop() const {
+  perception::CropBox c;
+  if (const auto model = doc_->model()) c.T_world_work = model->cell.T_world_work;
+  c.box = Eigen::AlignedBox3d(Eigen::Vector3d(crop_[0]->value(), crop_[2]->value(), crop_[4]->value()) * 1e-3,
+                              Eigen::Vector3d(crop_[1]->value(), crop_[3]->value(), crop_[5]->value()) * 1e-3);
+  return c;
+}
+
+void RegistrationPanel::resetCrop() {
+  const auto model = doc_->model();
+  if (!model) {
+    updateCrop();
+    return;
+  }
+  const auto box = project::defaultCropBox(model->cell, model->workpiece, 0.35).box;
+  for (int k = 0; k < 3; ++k) {
+    const QSignalBlocker b0(crop_[2 * k]);
+    const QSignalBlocker b1(crop_[2 * k + 1]);
+    crop_[2 * k]->setValue(box.min()[k] * 1e3);
+    crop_[2 * k + 1]->setValue(box.max()[k] * 1e3);
+  }
+  updateCrop();
+}
+
+void RegistrationPanel::updateCrop() {
+  if (!cropActor_) return;
+  cropActor_->setVisible(doc_->model() && showCrop_->isChecked());
+  if (doc_->model()) cropActor_->setBox(crop());
+  if (viewport_) viewport_->update();
+}
+
+perception::RegistrationSettings RegistrationPanel::settings() const {
+  perception::RegistrationSettings s;
+  if (const auto model = doc_->model()) s = project::cellRegistrationSettings(*model);
+  s.crop = crop();
+  s.method = static_cast<perception::RegistrationMethod>(method_->currentData().toInt());
+  s.maxIterations = iterations_->value();
+  s.maxCorrespondenceDistance = maxDistance_->value() * 1e-3;
+  s.voxel = voxel_->value() * 1e-3;
+  if (donOn_->isChecked())
+    s.don = perception::DonSettings{donR1_->value() * 1e-3, donR2_->value() * 1e-3, donThreshold_->value()};
+  else
+    s.don.reset();
+  // ICP alone starts from the virtual pose (the global stage runs whenever there is no guess)
+  if (s.method != perception::RegistrationMethod::GlobalIcp)
+    if (const auto model = doc_->model()) s.initialGuess = model->cell.workpiece.T_world_part;
+  return s;
+}
+
+void RegistrationPanel::setBusy(bool busy, const QString& what) {
+  for (QWidget* w : {static_cast<QWidget*>(captureButton_), static_cast<QWidget*>(loadButton_),
+                     static_cast<QWidget*>(registerButton_), static_cast<QWidget*>(sweepButton_)})
+    w->setEnabled(!busy && doc_->model() != nullptr);
+  registerButton_->setEnabled(!busy && !scenes_.empty());
+  cancelButton_->setEnabled(busy);
+  applyButton_->setEnabled(!busy && result_ && result_->converged);
+  progress_->setValue(0);
+  progress_->setFormat(busy ? what + "  %p%" : QString());
+}
+
+void RegistrationPanel::fail(const QString& message) {
+  error_->setText(message);
+  emit statusMessage(message);
+}
+
+void RegistrationPanel::capture() {
+  const auto model = doc_->model();
+  if (!model || job_->running()) return;
+  project::CellCaptureOptions o;
+  o.T_world_part_real = project::offsetPartPose(
+      model->cell.workpiece.T_world_part, Eigen::Vector3d(offset_[0]->value(), offset_[1]->value(), offset_[2]->value()) * 1e-3,
+      units::degToRad(offset_[3]->value()));
+  o.noise = noise_->isChecked();
+  auto out = std::make_shared<Result<std::vector<perception::PointCloud>>>(Error::failed("not run"));
+  error_->clear();
+  setBusy(true, tr("Capturing"));
+  job_->start([model, o, out](const Progress& p) { *out = project::captureCell(*model, o, p); },
+              [this, out, T = o.T_world_part_real] {
+                setBusy(false, {});
+                if (!*out) {
+                  fail(tr("Capture failed: %1").arg(QString::fromStdString(out->error().message)));
+                } else {
+                  scenes_ = std::move(**out);
+                  truePose_ = T;
+                  result_.reset();
+                  std::size_t n = 0;
+                  for (const auto& c : scenes_) n += c.size();
+                  cloudsLabel_->setText(tr("%n cloud(s) captured, %1 points; true pose %2", "", static_cast<int>(scenes_.size()))
+                                            .arg(n)
+                                            .arg(poseText(T)));
+                  showResult();
+                  setShowAfter(false);
+                }
+                setBusy(false, {});
+                emit jobFinished();
+              });
+}
+
+bool RegistrationPanel::loadClouds(const QStringList& files) {
+  std::vector<perception::PointCloud> loaded;
+  std::size_t n = 0;
+  for (const QString& f : files) {
+    auto c = perception::loadCloud(std::filesystem::path(f.toStdString()), "world");
+    if (!c) {
+      fail(QString::fromStdString(c.error().message));
+      return false;
+    }
+    n += c->size();
+    loaded.push_back(std::move(*c));
+  }
+  scenes_ = std::move(loaded);
+  truePose_.reset();
+  result_.reset();
+  error_->clear();
+  cloudsLabel_->setText(tr("%n cloud(s) loaded, %1 points", "", static_cast<int>(scenes_.size())).arg(n));
+  showResult();
+  setShowAfter(false);
+  setBusy(false, {});
+  return true;
+}
+
+void RegistrationPanel::runRegistration() {
+  const auto model = doc_->model();
+  if (!model || scenes_.empty() || job_->running()) return;
+  const perception::RegistrationSettings s = settings();
+  const auto scenes = std::make_shared<const std::vector<perception::PointCloud>>(scenes_);
+  const std::string key = meshKey(model->workpiece);
+  auto cached = key == modelCloudKey_ ? modelCloud_ : nullptr;
+  struct Out {
+    Result<perception::RegistrationResult> result = Error::failed("not run");
+    std::shared_ptr<const perception::PointCloud> modelCloud;
+  };
+  auto out = std::make_shared<Out>();
+  T_before_ = model->cell.workpiece.T_world_part;
+  error_->clear();
+  setBusy(true, tr("Registering"));
+  job_->start(
+      [model, s, scenes, cached, out](const Progress& p) {
+        out->modelCloud = cached;
+        if (!out->modelCloud) {
+          p.report(0.0, "model cloud");
+          auto m = perception::makeModelCloud(model->workpiece);
+          if (!m) {
+            out->result = m.error();
+            return;
+          }
+          out->modelCloud = std::make_shared<const perception::PointCloud>(std::move(*m));
+        }
+        if (p.cancelled()) {
+          out->result = Error::cancelled();
+          return;
+        }
+        out->result = perception::registerModel(*out->modelCloud, *scenes, s, p);
+      },
+      [this, out, key] {
+        if (out->modelCloud) {
+          modelCloud_ = out->modelCloud;
+          modelCloudKey_ = key;
+        }
+        if (!out->result) {
+          fail(out->result.error().code == Error::Code::Cancelled
+                   ? tr("Registration cancelled; the cell is unchanged.")
+                   : tr("Registration failed: %1").arg(QString::fromStdString(out->result.error().message)));
+        } else {
+          result_ = *out->result;
+          if (!result_->converged) fail(tr("Not converged: %1").arg(QString::fromStdString(result_->message)));
+          emit statusMessage(result_->converged ? tr("Registered: RMSE %1 mm").arg(result_->rmse * 1e3, 0, 'f', 2)
+                                                : tr("Registration did not converge"));
+        }
+        showResult();
+        setBusy(false, {});
+        setShowAfter(result_.has_value());
+        emit jobFinished();
+      });
+}
+
+void RegistrationPanel::cancel() { job_->cancel(); }
+
+void RegistrationPanel::apply() {
+  const auto model = doc_->model();
+  if (!model || !result_ || !result_->converged) return;
+  project::Cell cell = model->cell;
+  project::setWorkpiecePose(cell, result_->T_scene_model);
+  if (doc_->applyCellEdit(tr("Apply registration"), std::move(cell)))
+    emit statusMessage(tr("The virtual workpiece moved to the registered pose"));
+}
+
+void RegistrationPanel::runSweep() {
+  const auto model = doc_->model();
+  if (!model || job_->running()) return;
+  auto fixed = project::fixedSceneObjects(model->cell, model->fixtureMeshes);
+  if (!fixed) {
+    fail(QString::fromStdString(fixed.error().message));
+    return;
+  }
+  auto scene = std::make_shared<perception::SweepScene>();
+  scene->workpiece = model->workpiece;
+  scene->T_world_part = model->cell.workpiece.T_world_part;
+  scene->fixed = std::move(*fixed);
+  for (const auto& s : model->cell.sensors) scene->sensors.push_back(s);
+  perception::SweepSettings ss;
+  ss.axis = *perception::sweepAxisFromString(sweepAxis_->currentText().toStdString());
+  const bool yaw = ss.axis == perception::SweepAxis::Yaw;
+  ss.maxOffset = yaw ? units::degToRad(sweepMax_->value()) : sweepMax_->value() * 1e-3;
+  ss.steps = sweepSteps_->value();
+  ss.registration = settings();
+  ss.registration.initialGuess.reset();
+  if (!yaw) ss.registration.crop = project::defaultCropBox(model->cell, model->workpiece, 0.3 + ss.maxOffset);
+  const QString title = tr("Registration (%1) vs offset in %2").arg(method_->currentText(), sweepAxis_->currentText());
+  auto out = std::make_shared<Result<std::vector<perception::SweepRow>>>(Error::failed("not run"));
+  auto cached = modelCloudKey_ == meshKey(model->workpiece) ? modelCloud_ : nullptr;
+  error_->clear();
+  setBusy(true, tr("Sweep"));
+  job_->start(
+      [scene, ss, out, cached](const Progress& p) {
+        if (cached) {
+          scene->modelCloud = *cached;
+        } else {
+          auto m = perception::makeModelCloud(scene->workpiece);
+          if (!m) {
+            *out = m.error();
+            return;
+          }
+          scene->modelCloud = std::move(*m);
+        }
+        *out = perception::runSweep(*scene, ss, p);
+      },
+      [this, out, ss, title] {
+        setBusy(false, {});
+        if (!*out) {
+          fail(out->error().code == Error::Code::Cancelled ? tr("Sweep cancelled.")
+                                                            : tr("Sweep failed: %1").arg(QString::fromStdString(out->error().message)));
+        } else {
+          sweepRows_ = std::move(**out);
+          QTemporaryDir dir;
+          const QString svg = dir.filePath("sweep.svg");
+          const Status st = perception::writeSweepSvg(std::filesystem::path(svg.toStdString()), sweepRows_, ss.axis, title.toStdString());
+          // Qt's SVG image plugin (qt6-svg) reads it: no link to QtSvg, whose CMake package
+          // names the versionless Qt targets this build must not create.
+          QImageReader reader(svg, "svg");
+          const int w = std::max(320, plot_->width() - 8);
+          const QSize native = reader.size();
+          if (native.isValid()) reader.setScaledSize(native.scaled(w, 10000, Qt::KeepAspectRatio));
+          const QImage image = reader.read();
+          if (!st || image.isNull()) {
+            fail(tr("The sweep plot could not be drawn: %1").arg(st ? reader.errorString() : QString::fromStdString(st.error().message)));
+          } else {
+            plot_->setPixmap(QPixmap::fromImage(image));
+          }
+          emit statusMessage(tr("Sweep done: %n offset(s)", "", static_cast<int>(sweepRows_.size())));
+        }
+        emit jobFinished();
+      });
+}
+
+void RegistrationPanel::waitForJob() { job_->waitForFinished(); }
+
+QString RegistrationPanel::resultText() const { return resultLabel_->text(); }
+QString RegistrationPanel::errorText() const { return error_->text(); }
+
+void RegistrationPanel::setShowAfter(bool after) {
+  (after ? after_ : before_)->setChecked(true);
+  updateView();
+}
+
+void RegistrationPanel::setPartOffset(double xMm, double yMm, double zMm, double yawDeg) {
+  offset_[0]->setValue(xMm);
+  offset_[1]->setValue(yMm);
+  offset_[2]->setValue(zMm);
+  offset_[3]->setValue(yawDeg);
+}
+
+void RegistrationPanel::setMethod(perception::RegistrationMethod method) {
+  method_->setCurrentIndex(method_->findData(static_cast<int>(method)));
+}
+
+void RegistrationPanel::setIterations(int iterations) { iterations_->setValue(iterations); }
+
+void RegistrationPanel::setDonEnabled(bool enabled) { donOn_->setChecked(enabled); }
+
+void RegistrationPanel::setSweep(perception::SweepAxis axis, double max, int steps) {
+  sweepAxis_->setCurrentText(QString::fromStdString(perception::toString(axis)));
+  sweepMax_->setValue(max);
+  sweepSteps_->setValue(steps);
+}
+
+void RegistrationPanel::showResult() {
+  if (!result_) {
+    resultLabel_->setText(scenes_.empty() ? tr("Capture or load the scene clouds, then register.") : tr("Ready to register."));
+  } else {
+    const auto& r = *result_;
+    QString text = tr("<b>%1</b> after %2 iterations, %3 s<br>fitness %4 mm², RMSE %5 mm, inliers %6 %<br>T_world_part: %7")
+                       .arg(r.converged ? tr("Converged") : tr("Not converged"))
+                       .arg(r.iterations)
+                       .arg(r.time_s, 0, 'f', 2)
+                       .arg(r.fitness * 1e6, 0, 'f', 2)
+                       .arg(r.rmse * 1e3, 0, 'f', 2)
+                       .arg(r.inlierRatio * 100, 0, 'f', 1)
+                       .arg(poseText(r.T_scene_model));
+    if (truePose_) {
+      const auto e = geometry::poseError(r.T_scene_model, *truePose_);
+      text += tr("<br>error to the true pose: %1 mm, %2°").arg(e.translation * 1e3, 0, 'f', 2).arg(units::radToDeg(e.rotation), 0, 'f', 3);
+    }
+    resultLabel_->setText(text);
+  }
+  applyButton_->setEnabled(result_ && result_->converged && !job_->running());
+  registerButton_->setEnabled(!scenes_.empty() && !job_->running());
+  updateView();
+}
+
+void RegistrationPanel::updateView() {
+  if (!sceneActor_) return;
+  const auto model = doc_->model();
+  perception::PointCloud merged;
+  for (const auto& c : scenes_) merged.append(c);
+  sceneActor_->setCloud(merged);
+  sceneActor_->setVisible(!scenes_.empty());
+  const bool after = after_->isChecked() && result_;
+  if (modelCloud_ && model) {
+    modelActor_->setCloud(*modelCloud_);
+    modelActor_->setPose(after ? result_->T_scene_model : model->cell.workpiece.T_world_part);
+    modelActor_->setVisible(!scenes_.empty());
+  } else {
+    modelActor_->setVisible(false);
+  }
+  updateCrop();
+}
+
+}  // namespace weldcell::widgets

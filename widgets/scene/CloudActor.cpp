@@ -1,0 +1,67 @@
+#include "scene/CloudActor.hpp"
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "scene/VtkConvert.hpp"
+
+namespace weldcell::widgets {
+
+CloudActor::CloudActor(vtkRenderer* renderer, const Eigen::Vector3d& rgb, double pointSize)
+    : renderer_(renderer), actor_(vtkSmartPointer<vtkActor>::New()) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  actor_->SetMapper(mapper);
+  actor_->PickableOff();
+  actor_->GetProperty()->SetPointSize(static_cast<float>(pointSize));
+  actor_->GetProperty()->LightingOff();
+  setColour(rgb);
+  renderer_->AddActor(actor_);
+}
+
+CloudActor::~CloudActor() { renderer_->RemoveActor(actor_); }
+
+void CloudActor::setCloud(const perception::PointCloud& cloud) {
+  const auto n = static_cast<vtkIdType>(cloud.size());
+  auto coords = vtkSmartPointer<vtkFloatArray>::New();
+  coords->SetNumberOfComponents(3);
+  coords->SetNumberOfTuples(n);
+  if (n > 0) std::memcpy(coords->GetPointer(0), cloud.points.data(), sizeof(float) * 3 * static_cast<std::size_t>(n));
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coords);
+  // One poly-vertex cell holding every point: connectivity 0..n-1, offsets {0, n}.
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  connectivity->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) connectivity->SetValue(i, i);
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfTuples(2);
+  offsets->SetValue(0, 0);
+  offsets->SetValue(1, n);
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  if (n > 0) verts->SetData(offsets, connectivity);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetVerts(verts);
+  static_cast<vtkPolyDataMapper*>(actor_->GetMapper())->SetInputData(poly);
+  points_ = cloud.size();
+}
+
+void CloudActor::setPose(const geometry::Pose& T_world_cloud) { actor_->SetUserMatrix(toVtkMatrix(T_world_cloud)); }
+
+vtkActor* CloudActor::actor() const { return actor_; }
+
+void CloudActor::setVisible(bool visible) { actor_->SetVisibility(visible); }
+
+void CloudActor::setColour(const Eigen::Vector3d& rgb) { actor_->GetProperty()->SetColor(rgb.x(), rgb.y(), rgb.z()); }
+
+}  // namespace weldcell::widgets

@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// @brief One point cloud as a VTK point actor: a single colour, a point size, a pose. Flat
+/// float arrays and one poly-vertex cell, so a million points is one upload.
+
+#include <vtkSmartPointer.h>
+
+#include <Eigen/Core>
+
+#include "geometry/Pose.hpp"
+#include "perception/PointCloud.hpp"
+
+class vtkActor;
+class vtkRenderer;
+
+namespace weldcell::widgets {
+
+class CloudActor {
+ public:
+  CloudActor(vtkRenderer* renderer, const Eigen::Vector3d& rgb, double pointSize = 2.0);
+  ~CloudActor();
+  CloudActor(const CloudActor&) = delete;
+  CloudActor& operator=(const CloudActor&) = delete;
+
+  /// @brief Shows `cloud` (points in its own frame), replacing what was shown.
+  void setCloud(const perception::PointCloud& cloud);
+  /// @brief Where the cloud's frame is in the world (identity for world-frame clouds).
+  void setPose(const geometry::Pose& T_world_cloud);
+  void setVisible(bool visible);
+  void setColour(const Eigen::Vector3d& rgb);
+  [[nodiscard]] std::size_t pointCount() const { return points_; }
+  [[nodiscard]] vtkActor* actor() const;
+
+ private:
+  vtkRenderer* renderer_;
+  vtkSmartPointer<vtkActor> actor_;
+  std::size_t points_ = 0;
+};
+
+}  // namespace weldcell::widgets
