@@ -16,6 +16,7 @@
 #include "properties/PropertiesPanel.hpp"
 #include "registration/RegistrationPanel.hpp"
 #include "scene/CellScene.hpp"
+#include "scene/RobotActors.hpp"
 #include "shell/MainWindow.hpp"
 #include "shell/SceneTreeDock.hpp"
 #include "viewport/Viewport.hpp"
@@ -39,6 +40,11 @@ struct Window {
     QCoreApplication::processEvents();
     return w.viewport()->grabFramebuffer();
   }
+  /// The whole window, for looking at the panels (not compared).
+  void saveWindow(const QString& name) {
+    QCoreApplication::processEvents();
+    w.grab().save(QDir::temp().filePath("weldcell-window-" + name + ".png"));
+  }
 };
 
 }  // namespace
@@ -54,11 +60,11 @@ class PanelsRenderTest : public QObject {
     QVERIFY2(why.isEmpty(), qPrintable(why));
   }
 
-  void goalInCollisionIsRed() {
+  void unreachableGoalIsRed() {
     Window win;
     CellDocument* doc = win.w.document();
     auto T = doc->model()->cell.goals[0].T_world_tcp;
-    T.translation().z() -= 0.25;  // into the workpiece and the bench
+    T.translation().y() -= 1.6;  // beside the bench, beyond the arm's reach
     auto edited = weldcell::project::setGoalPose(doc->model()->cell, 0, T);
     QVERIFY(edited.ok());
     QVERIFY(doc->applyCellEdit("sink goal", *edited));
@@ -69,6 +75,7 @@ class PanelsRenderTest : public QObject {
     const Eigen::Vector3d c = win.w.scene()->colourOf({Kind::Goal, 0});
     QVERIFY2(c.x() > 0.8 && c.y() < 0.5 && c.z() < 0.5, "the goal marker is red");
     QVERIFY2(goals->statusText().contains("collision") || goals->statusText().contains("unreachable"), qPrintable(goals->statusText()));
+    win.saveWindow("goal-unreachable");
     const QString why = weldcell::test::baselineMismatch(win.view(), "goal-unreachable");
     QVERIFY2(why.isEmpty(), qPrintable(why));
   }
@@ -77,11 +84,13 @@ class PanelsRenderTest : public QObject {
     Window win;
     CellDocument* doc = win.w.document();
     // the workbench's centre projected into the view is on the bench (or the part lying on it)
+    win.view();
     vtkRenderer* r = win.w.viewport()->renderer();
     const Eigen::Vector3d p = doc->model()->cell.workbench.T_world_bench.translation() + Eigen::Vector3d(0, 0.5, 0.3);
     r->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
     r->WorldToDisplay();
-    const double* d = r->GetDisplayPoint();
+    const double* dp = r->GetDisplayPoint();  // the renderer's own array: picking overwrites it
+    const double d[2] = {dp[0], dp[1]};
     const ObjectRef picked = win.w.scene()->pick(static_cast<int>(d[0]), static_cast<int>(d[1]));
     QVERIFY2(picked.kind == Kind::Workbench || picked.kind == Kind::Workpiece || picked.kind == Kind::Fixture,
              qPrintable(QString::number(static_cast<int>(picked.kind))));
@@ -90,9 +99,10 @@ class PanelsRenderTest : public QObject {
     QVERIFY(win.w.sceneDock()->tree()->currentItem() == win.w.sceneDock()->itemOf(picked));
     auto* props = win.w.findChild<PropertiesPanel*>();
     QVERIFY(props && !props->title().contains("Select an object"));
+    win.saveWindow("picked");
     // and the tree selects in 3D: the fixture is tinted
     const Eigen::Vector3d before = win.w.scene()->colourOf({Kind::Fixture, 0});
-    win.w.sceneDock()->itemOf({Kind::Fixture, 0})->setSelected(true);
+    win.w.sceneDock()->tree()->setCurrentItem(win.w.sceneDock()->itemOf({Kind::Fixture, 0}));  // as a click does
     QCOMPARE(doc->selection()->current(), (ObjectRef{Kind::Fixture, 0}));
     QVERIFY(!win.w.scene()->colourOf({Kind::Fixture, 0}).isApprox(before));
   }
@@ -101,6 +111,7 @@ class PanelsRenderTest : public QObject {
     Window win;
     CellDocument* doc = win.w.document();
     doc->selection()->setCurrent({Kind::Goal, 1});
+    win.saveWindow("goal-handle");
     auto* goals = win.w.findChild<GoalsPanel*>();
     GoalHandle* handle = goals->handle();
     QVERIFY(handle);
@@ -139,6 +150,7 @@ class PanelsRenderTest : public QObject {
     QString why = weldcell::test::baselineMismatch(win.view(), "registration-before");
     QVERIFY2(why.isEmpty(), qPrintable(why));
     reg->setShowAfter(true);
+    win.saveWindow("registration-after");
     why = weldcell::test::baselineMismatch(win.view(), "registration-after");
     QVERIFY2(why.isEmpty(), qPrintable(why));
   }

@@ -2,6 +2,8 @@
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCellPicker.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPropCollection.h>
@@ -89,11 +91,16 @@ GoalHandle::GoalHandle(CellDocument* doc, Viewport* viewport)
     actors_[static_cast<std::size_t>(i)] = actor;
   }
   viewport_->setInteraction(this);
+  auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
+  observer->SetClientData(this);
+  observer->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<GoalHandle*>(self)->updateScale(); });
+  renderObserver_ = viewport_->renderer()->AddObserver(vtkCommand::StartEvent, observer);
   QObject::connect(doc_, &CellDocument::modelChanged, viewport_, [this] { follow(); });
   QObject::connect(doc_, &CellDocument::modelReset, viewport_, [this] { setGoal(-1); });
 }
 
 GoalHandle::~GoalHandle() {
+  viewport_->renderer()->RemoveObserver(renderObserver_);
   viewport_->setInteraction(nullptr);
   for (auto& a : actors_) viewport_->renderer()->RemoveActor(a);
 }
@@ -108,11 +115,22 @@ void GoalHandle::follow() {
   const auto model = doc_->model();
   const bool visible = model && goal_ >= 0 && static_cast<std::size_t>(goal_) < model->cell.goals.size();
   if (visible) T_world_handle_ = model->cell.goals[static_cast<std::size_t>(goal_)].T_world_tcp;
-  for (auto& a : actors_) {
-    a->SetVisibility(visible);
-    if (visible) a->SetUserMatrix(toVtkMatrix(T_world_handle_));
-  }
+  for (auto& a : actors_) a->SetVisibility(visible);
+  updateScale();
   viewport_->update();
+}
+
+void GoalHandle::updateScale() {
+  if (!actors_[0]->GetVisibility()) return;
+  vtkCamera* camera = viewport_->renderer()->GetActiveCamera();
+  const double* eye = camera->GetPosition();
+  const double distance = (Eigen::Vector3d(eye[0], eye[1], eye[2]) - T_world_handle_.translation()).norm();
+  const double halfHeight = camera->GetParallelProjection() ? camera->GetParallelScale()
+                                                            : distance * std::tan(camera->GetViewAngle() * 3.14159265358979 / 360.0);
+  scale_ = std::max(1e-3, 0.2 * halfHeight / kArrowLength);  // the arrows: a tenth of the view's height
+  geometry::Pose T = T_world_handle_;
+  T.linear() *= scale_;  // a similarity: rotation times a uniform scale
+  for (auto& a : actors_) a->SetUserMatrix(toVtkMatrix(T));
 }
 
 GoalHandle::Ray GoalHandle::rayAt(int x, int y) const {
@@ -175,8 +193,8 @@ GoalHandle::Part GoalHandle::partAt(int x, int y) const {
 
 std::array<int, 2> GoalHandle::grabPoint(Part part) const {
   const int k = axisIndex(part);
-  const Eigen::Vector3d local = isTurn(part) ? Eigen::Vector3d(T_world_handle_.linear().col((k + 1) % 3) * kRingRadius)
-                                             : Eigen::Vector3d(T_world_handle_.linear().col(k) * kArrowLength * 0.6);
+  const Eigen::Vector3d local = isTurn(part) ? Eigen::Vector3d(T_world_handle_.linear().col((k + 1) % 3) * kRingRadius * scale_)
+                                             : Eigen::Vector3d(T_world_handle_.linear().col(k) * kArrowLength * 0.6 * scale_);
   const Eigen::Vector3d d = worldToDisplay(T_world_handle_.translation() + local);
   return {static_cast<int>(std::lround(d.x())), static_cast<int>(std::lround(d.y()))};
 }

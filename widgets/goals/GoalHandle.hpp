@@ -52,6 +52,8 @@ class GoalHandle : public ViewportInteraction {
   [[nodiscard]] double parameterAt(Part part, int x, int y) const;
   [[nodiscard]] Eigen::Vector3d axisOf(Part part) const;
   void setHot(Part part);
+  /// Scales the handle to a constant size on screen (a fifth of the view's height).
+  void updateScale();
 
   CellDocument* doc_;
   Viewport* viewport_;
@@ -64,6 +66,8 @@ class GoalHandle : public ViewportInteraction {
   geometry::Pose startPose_ = geometry::Pose::Identity();
   double startParameter_ = 0.0;
   int mergeId_ = -1;
+  double scale_ = 1.0;  ///< handle size factor, from the camera distance
+  unsigned long renderObserver_ = 0;
 };
 
 }  // namespace weldcell::widgets

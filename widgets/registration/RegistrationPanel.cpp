@@ -147,7 +147,7 @@ QWidget* RegistrationPanel::buildSettings() {
   auto* box = new QGroupBox(tr("Crop, filter and method"), this);
   auto* form = new QFormLayout(box);
   showCrop_ = new QCheckBox(tr("Show crop box"), box);
-  showCrop_->setChecked(true);
+  showCrop_->setChecked(false);  // ticked by the first capture or load: the cell's view stays clean until then
   auto* reset = new QPushButton(tr("Reset"), box);
   reset->setToolTip(tr("The default crop: 350 mm around the virtual workpiece, above the bench"));
   auto* cropHead = new QHBoxLayout;
@@ -302,7 +302,7 @@ void RegistrationPanel::resetCrop() {
 
 void RegistrationPanel::updateCrop() {
   if (!cropActor_) return;
-  cropActor_->setVisible(doc_->model() && showCrop_->isChecked());
+  cropActor_->setVisible(doc_->model() && showCrop_->isChecked() && isVisible());
   if (doc_->model()) cropActor_->setBox(crop());
   if (viewport_) viewport_->update();
 }
@@ -367,6 +367,7 @@ void RegistrationPanel::capture() {
                                             .arg(n)
                                             .arg(poseText(T)));
                   showResult();
+                  showCrop_->setChecked(true);
                   setShowAfter(false);
                 }
                 setBusy(false, {});
@@ -392,6 +393,7 @@ bool RegistrationPanel::loadClouds(const QStringList& files) {
   error_->clear();
   cloudsLabel_->setText(tr("%n cloud(s) loaded, %1 points", "", static_cast<int>(scenes_.size())).arg(n));
   showResult();
+  showCrop_->setChecked(true);
   setShowAfter(false);
   setBusy(false, {});
   return true;
@@ -533,6 +535,16 @@ void RegistrationPanel::runSweep() {
 
 void RegistrationPanel::waitForJob() { job_->waitForFinished(); }
 
+void RegistrationPanel::showEvent(QShowEvent* e) {
+  QWidget::showEvent(e);
+  updateView();
+}
+
+void RegistrationPanel::hideEvent(QHideEvent* e) {
+  QWidget::hideEvent(e);
+  updateView();
+}
+
 QString RegistrationPanel::resultText() const { return resultLabel_->text(); }
 QString RegistrationPanel::errorText() const { return error_->text(); }
 
@@ -592,12 +604,12 @@ void RegistrationPanel::updateView() {
   perception::PointCloud merged;
   for (const auto& c : scenes_) merged.append(c);
   sceneActor_->setCloud(merged);
-  sceneActor_->setVisible(!scenes_.empty());
+  sceneActor_->setVisible(!scenes_.empty() && isVisible());
   const bool after = after_->isChecked() && result_;
   if (modelCloud_ && model) {
     modelActor_->setCloud(*modelCloud_);
     modelActor_->setPose(after ? result_->T_scene_model : model->cell.workpiece.T_world_part);
-    modelActor_->setVisible(!scenes_.empty());
+    modelActor_->setVisible(!scenes_.empty() && isVisible());
   } else {
     modelActor_->setVisible(false);
   }

@@ -74,6 +74,11 @@ class RegistrationPanel : public QWidget {
   /// @brief A capture, registration or sweep finished (ok or not).
   void jobFinished();
 
+ protected:
+  /// The clouds and the crop box are drawn while the panel is shown (its dock tab raised).
+  void showEvent(QShowEvent* e) override;
+  void hideEvent(QHideEvent* e) override;
+
  private:
   QWidget* buildCapture();
   QWidget* buildSettings();

@@ -107,8 +107,13 @@ ObjectRef CellScene::objectOf(const void* prop) const {
 }
 
 ObjectRef CellScene::pick(int x, int y) const {
+  // Only the cell's objects: the grid, the axes, clouds and handles are not selectable.
   auto picker = vtkSmartPointer<vtkCellPicker>::New();
   picker->SetTolerance(0.002);
+  picker->PickFromListOn();
+  for (const auto& t : tagged_) picker->AddPickList(t.actor);
+  if (robot_)
+    for (vtkActor* a : robot_->actors()) picker->AddPickList(a);
   if (picker->Pick(x, y, 0, renderer_) == 0) return {};
   return objectOf(picker->GetViewProp());
 }

@@ -85,6 +85,12 @@ bool RobotActors::owns(const void* prop) const {
   return false;
 }
 
+std::vector<vtkActor*> RobotActors::actors() const {
+  std::vector<vtkActor*> out;
+  for (const auto& p : actors_) out.push_back(p.actor);
+  return out;
+}
+
 void RobotActors::setVisible(bool visible) {
   for (auto& p : actors_) p.actor->SetVisibility(visible);
 }

@@ -28,6 +28,8 @@ class RobotActors {
   void setHighlightedBodies(const std::vector<std::string>& names);
   /// @brief Whether `prop` is one of the robot's or tool's actors.
   [[nodiscard]] bool owns(const void* prop) const;
+  /// @brief Every actor of the robot and tool (for picking).
+  [[nodiscard]] std::vector<vtkActor*> actors() const;
   void setVisible(bool visible);
   [[nodiscard]] std::size_t actorCount() const { return actors_.size(); }
 
