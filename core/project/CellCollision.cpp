@@ -50,6 +50,12 @@ Status addEnvironment(collision::CollisionWorld& world, const CellModel& model) 
   bench.type = kinematics::Shape::Type::Box;
   bench.size = cell.workbench.size;
   if (auto st = add("workbench", bench, cell.workbench.T_world_bench); !st) return st.error();
+  if (cell.robot.pedestal) {
+    kinematics::Shape pedestal;
+    pedestal.type = kinematics::Shape::Type::Box;
+    pedestal.size = *cell.robot.pedestal;
+    if (auto st = add(kPedestalObject, pedestal, cell.robot.T_world_pedestal()); !st) return st.error();
+  }
   if (cell.workpiece.joint) {
     // the parametric joint as its solid tubes: exact cylinders (the mesh's facets lie within
     // them), bores closed — a few primitives instead of a BVH over thousands of triangles
@@ -142,6 +148,9 @@ Result<collision::CollisionWorld> makeCollisionWorld(const CellModel& model, con
   auto stored = storedRobotMatrix(model);
   auto acm = stored ? world->completeAllowedCollisions(*stored, o.acmSamples, o.acmSeed)
                     : world->computeAllowedCollisions(o.acmSamples, o.acmSeed);
+  // the robot stands on its pedestal: the base link touches it by design
+  if (cell.robot.pedestal && !model.robot.links.empty())
+    acm.allow(model.robot.links.front().name, kPedestalObject, collision::AllowedCollisionMatrix::Reason::User);
   world->setAllowedCollisions(std::move(acm));
   return world;
 }

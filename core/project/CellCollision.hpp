@@ -22,6 +22,9 @@
 
 namespace weldcell::project {
 
+/// @brief The collision world's name of the robot's pedestal (RobotSetup::pedestal).
+inline constexpr const char* kPedestalObject = "robot_pedestal";
+
 struct CellCollisionOptions {
   int acmSamples = 5000;  ///< self-collision sampling (the tool's pairs; all pairs when no stored matrix is usable)
   std::uint64_t acmSeed = 1;

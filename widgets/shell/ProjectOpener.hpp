@@ -5,6 +5,7 @@
 #include <QString>
 #include <memory>
 
+#include "common/Progress.hpp"
 #include "project/CellModel.hpp"
 
 namespace weldcell::widgets {
@@ -16,7 +17,7 @@ struct ProjectOpenResult {
 };
 
 /// @brief Loads the project and every resource it names (robot, tool, meshes).
-ProjectOpenResult openProjectFile(const QString& path);
+ProjectOpenResult openProjectFile(const QString& path, const Progress& progress = Progress::none());
 
 /// @brief Loads the resources of a cell recovered from its autosave (project/Recovery.hpp).
 ProjectOpenResult openRecoveredProject(const project::Cell& cell);
