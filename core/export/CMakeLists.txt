@@ -1,4 +1,4 @@
 weldcell_add_module(export
-  SOURCES TrajectoryDocument.cpp RapidWriter.cpp CsvWriter.cpp JsonTrajectory.cpp
+  SOURCES TrajectoryDocument.cpp RapidWriter.cpp CsvWriter.cpp JsonTrajectory.cpp SequenceDocument.cpp
   DEPENDS weldcell_planning
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -17,6 +17,7 @@
 #include "export/CsvWriter.hpp"
 #include "export/JsonTrajectory.hpp"
 #include "export/RapidWriter.hpp"
+#include "export/SequenceDocument.hpp"
 #include "perception/ModelCloud.hpp"
 #include "perception/Registration.hpp"
 #include "perception/VirtualSensor.hpp"
@@ -133,18 +134,8 @@ int run(const Options& o, const Context& ctx) {
     if (ec) return ctx.fail(Error::io(o.out + ": cannot create folder: " + ec.message()));
     exporting::ToolInfo tool;
     tool.T_flange_tcp = cellModel->tool.T_flange_tcp;
-    auto doc = exporting::makeDocument(cellModel->robot, tool, seq.trajectory);
-    doc.costs.planner = planning::toString(sr.base.planner);
-    doc.costs.objective = planning::toString(sr.base.objective);
-    for (const auto& l : seq.legs) {
-      doc.costs.planning_time_s += l.planning_time_s;
-      doc.costs.ic_pos += l.ic_pos;
-      doc.costs.ic_orient += l.ic_orient;
-      doc.costs.joint_path_length += l.joint_path_length;
-      doc.costs.tcp_path_length += l.tcp_path_length;
-    }
-    doc.costs.duration_s = seq.trajectory.duration();
-    doc.check = {true, seq.check.passed, seq.check.summary()};
+    const auto doc = exporting::makeSequenceDocument(cellModel->robot, tool, seq, planning::toString(sr.base.planner),
+                                                     planning::toString(sr.base.objective));
     const fs::path dir(o.out);
     struct Out {
       fs::path path;
