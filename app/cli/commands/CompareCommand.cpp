@@ -5,6 +5,7 @@
 #include "PlanningCli.hpp"
 #include "common/AtomicFile.hpp"
 #include "planning/ComparisonReport.hpp"
+#include "project/CellComparison.hpp"
 
 namespace weldcell::cli {
 namespace {
@@ -63,17 +64,9 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     spec.base.timeLimit_s = o->time;
     spec.base.seed = static_cast<std::uint32_t>(o->seed);
     spec.trials = o->trials;
-    std::vector<std::string> names = splitList(o->goals);
-    if (names.empty())
-      for (const auto& g : p->model.cell.goals) names.push_back(g.name);
-    if (names.empty()) return ctx.fail(o->project + ": the cell has no goals");
-    planning::NamedGoal prev{"home", {p->model.home}};
-    for (const auto& n : names) {
-      auto g = resolveStop(*p, n);
-      if (!g) return ctx.fail(g.error());
-      spec.transitions.push_back({prev.name + "->" + g->name, prev.configurations.front(), g->configurations});
-      prev = *g;
-    }
+    auto transitions = project::comparisonTransitions(p->model, *p->world, splitList(o->goals));
+    if (!transitions) return ctx.fail(transitions.error());
+    spec.transitions = std::move(*transitions);
     const auto result = planning::runComparison(*p->world, p->model.tool.T_flange_tcp, spec);
     if (auto st = writeFileAtomically(o->csv, planning::trialsCsv(result)); !st) return ctx.fail(st.error());
     if (auto st = writeFileAtomically(sibling(o->csv, "_summary"), planning::summaryCsv(result)); !st) return ctx.fail(st.error());

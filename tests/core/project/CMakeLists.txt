@@ -1,4 +1,4 @@
 weldcell_add_gtest(weldcell_project_tests
-  SOURCES ProjectFileTest.cpp MigrationTest.cpp AtomicSaveTest.cpp CellModelTest.cpp
+  SOURCES ProjectFileTest.cpp MigrationTest.cpp AtomicSaveTest.cpp CellModelTest.cpp CellComparisonTest.cpp
   LABELS core
   LIBS weldcell_project weldcell_collision nlohmann_json::nlohmann_json)
