@@ -11,8 +11,12 @@
 #include <iostream>
 
 #include "common/Version.hpp"
+#include "flow/FlowDocks.hpp"
+#include "scene/CloudLayer.hpp"
+#include "shell/Appearance.hpp"
 #include "shell/MainWindow.hpp"
 #include "shell/Translations.hpp"
+#include "viewport/FpsBenchmark.hpp"
 #include "viewport/Viewport.hpp"
 
 int main(int argc, char** argv) {
@@ -31,11 +35,20 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("project", "A .wcell project file to open");
   QCommandLineOption screenshot("screenshot", "Render, save the view to FILE (PNG) and quit", "FILE");
   QCommandLineOption language("language", "User-interface language (en, de); default: system or setting", "LANG");
+  QCommandLineOption benchmark("benchmark-fps",
+                               "Orbit the view N frames with a point cloud of the cell's virtual sensors in it, "
+                               "print frames per second and quit",
+                               "N");
+  QCommandLineOption benchmarkPoints("benchmark-points", "Points of the --benchmark-fps cloud (default 1000000)", "M",
+                                     "1000000");
   parser.addOption(screenshot);
   parser.addOption(language);
+  parser.addOption(benchmark);
+  parser.addOption(benchmarkPoints);
   parser.process(app);
 
   installTranslations(app, parser.value(language));
+  applyDarkPalette(darkPaletteSetting());
 
   MainWindow window;
   window.show();
@@ -45,6 +58,30 @@ int main(int argc, char** argv) {
       std::cerr << "weldcell: cannot open " << args.first().toStdString() << '\n';
       return 1;
     }
+  }
+  if (parser.isSet(benchmark)) {
+    const int frames = parser.value(benchmark).toInt();
+    const auto points = parser.value(benchmarkPoints).toULongLong();
+    if (frames < 1 || points < 1 || !window.cellModel()) {
+      std::cerr << "weldcell: --benchmark-fps needs N >= 1, M >= 1 and a project to open\n";
+      return 2;
+    }
+    auto cloud = sensorCloudOfSize(*window.cellModel(), static_cast<std::size_t>(points));
+    if (!cloud) {
+      std::cerr << "weldcell: " << cloud.error().message << '\n';
+      return 1;
+    }
+    window.flowDocks()->cloudLayer()->add("benchmark", *cloud);
+    window.flowDocks()->cloudLayer()->setColourMode(CloudLayer::ColourMode::ByHeight);
+    QTimer::singleShot(500, &window, [&window, frames] {
+      const auto r = measureOrbitFps(*window.viewport(), frames);
+      const QSize size = window.viewport()->size() * window.viewport()->devicePixelRatioF();
+      std::cout << "benchmark-fps: " << r.frames << " frames in " << r.seconds << " s = " << r.fps
+                << " frames/s (" << r.meanPaintMs << " ms/frame in paintGL), "
+                << window.flowDocks()->cloudLayer()->totalPoints() << " cloud points, view " << size.width() << 'x'
+                << size.height() << '\n';
+      QApplication::exit(0);
+    });
   }
   if (parser.isSet(screenshot)) {
     const QString out = parser.value(screenshot);

@@ -24,3 +24,7 @@ foreach(src IN LISTS _qtests)
   endif()
   weldcell_add_qtest(widgets_${_n} SOURCES ${src} LABELS ${_labels})
 endforeach()
+
+# Tests that plan for real or render a million points: more time on a loaded machine.
+set_tests_properties(widgets_PlanningPanelTest PROPERTIES TIMEOUT 600 LABELS "widgets;slow")
+set_tests_properties(widgets_TrajectoryRenderTest PROPERTIES TIMEOUT 400)

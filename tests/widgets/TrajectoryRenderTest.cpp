@@ -1,0 +1,128 @@
+// Render test: the demo cell with a trajectory mid-play — the timeline moves the robot (through
+// the document's displayed joints) and the TCP trail is drawn up to the marker — compared with
+// tests/data/baselines/trajectory-midplay.png; and a 1M-point cloud in the view, with the frame
+// rate of an orbit logged (not asserted: speed is measured, never a pass condition).
+#include <QImage>
+
+#include "FlowTestSupport.hpp"
+#include "QtTestMain.hpp"
+#include "document/CellDocument.hpp"
+#include "planning/PlanJob.hpp"
+#include "scene/CellScene.hpp"
+#include "scene/CloudLayer.hpp"
+#include "scene/RobotActors.hpp"
+#include "scene/TrailLayer.hpp"
+#include "timeline/TimelinePanel.hpp"
+#include "viewport/FpsBenchmark.hpp"
+#include "viewport/Viewport.hpp"
+
+using namespace weldcell;
+using namespace weldcell::widgets;
+
+namespace {
+
+/// A view of the cell alone (no docks), so the baseline does not depend on the window layout.
+struct View {
+  Viewport viewport;
+  CellScene scene{viewport.renderer()};
+  TrailLayer trail{viewport.renderer()};
+  CellDocument doc;
+  TimelinePanel timeline{&doc};
+
+  View() {
+    doc.reset(test::demoCellModel(), test::demoProjectPath());
+    scene.show(doc.model());
+    QObject::connect(&doc, &CellDocument::displayedJointsChanged, &viewport, [this] {
+      scene.robot()->setConfiguration(doc.displayedJoints());
+      viewport.update();
+    });
+    QObject::connect(&timeline, &TimelinePanel::timeChanged, &viewport, [this](double t) {
+      trail.setTime(t);
+      viewport.update();
+    });
+    viewport.resize(800, 600);
+    viewport.show();
+  }
+  void showPath(const std::shared_ptr<const PlannedPath>& p) {
+    std::vector<double> t;
+    std::vector<bool> failing;
+    for (const auto& pt : p->trajectory().points) {
+      t.push_back(pt.t);
+      failing.push_back(false);
+    }
+    trail.setPath(p->tcpWorld, t, failing);
+    timeline.setPath(p);
+  }
+};
+
+int countNear(const QImage& image, const QColor& c, int tolerance) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor p = image.pixelColor(x, y);
+      n += std::abs(p.red() - c.red()) < tolerance && std::abs(p.green() - c.green()) < tolerance &&
+           std::abs(p.blue() - c.blue()) < tolerance;
+    }
+  return n;
+}
+
+}  // namespace
+
+class TrajectoryRenderTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void trajectoryMidPlayMatchesTheBaseline() {
+    View v;
+    QVERIFY(QTest::qWaitForWindowExposed(&v.viewport));
+    const auto model = v.doc.model();
+    QVERIFY(!model->cell.goals.empty());
+    // a known motion (no planner: the image must not depend on a random tree): home, a point
+    // above the first goal, the goal
+    kinematics::JointVector q1 = model->home, q2 = model->home;
+    q1[0] += units::degToRad(-35.0);
+    q1[1] += units::degToRad(15.0);
+    q2[0] += units::degToRad(-60.0);
+    q2[1] += units::degToRad(25.0);
+    q2[2] += units::degToRad(-15.0);
+    const auto path = std::make_shared<const PlannedPath>(pathThroughWaypoints(model, {model->home, q1, q2}, "home", "preview"));
+    QVERIFY(path->hasTrajectory());
+    v.showPath(path);
+    v.viewport.setStandardView(Viewport::StandardView::Iso);
+    v.timeline.setTime(0.0);
+    const QImage start = v.viewport.grabFramebuffer();
+    v.timeline.setTime(0.5 * path->trajectory().duration());
+    const QImage mid = v.viewport.grabFramebuffer();
+    QVERIFY(!mid.isNull());
+    // the robot moved and the travelled trail (blue) is drawn
+    QVERIFY(test::compareImages(start, mid).fractionDiffering > 0.002);
+    QVERIFY2(countNear(mid, QColor(20, 120, 255), 40) > 30, "no travelled TCP trail in the image");
+    const QString why = test::matchesBaseline(mid, "trajectory-midplay");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+
+  void millionPointCloudRendersAndLogsItsFrameRate() {
+    View v;
+    QVERIFY(QTest::qWaitForWindowExposed(&v.viewport));
+    auto cloud = sensorCloudOfSize(*v.doc.model(), 1'000'000);
+    QVERIFY2(cloud.ok(), cloud.ok() ? "" : cloud.error().message.c_str());
+    QCOMPARE(cloud->size(), std::size_t{1'000'000});
+    CloudLayer layer(v.viewport.renderer());
+    const QImage without = v.viewport.grabFramebuffer();
+    layer.add("sensors", *cloud);
+    QCOMPARE(layer.totalPoints(), std::size_t{1'000'000});
+    layer.setPointSize(2.0);
+    const QImage bySource = v.viewport.grabFramebuffer();
+    QVERIFY(test::compareImages(without, bySource).fractionDiffering > 0.01);
+    layer.setColourMode(CloudLayer::ColourMode::ByHeight);
+    QVERIFY(layer.heightRange().y() > layer.heightRange().x());
+    const QImage byHeight = v.viewport.grabFramebuffer();
+    QVERIFY(test::compareImages(bySource, byHeight).fractionDiffering > 0.01);
+    const auto fps = measureOrbitFps(v.viewport, 60);
+    QCOMPARE(fps.frames, 60);
+    qInfo("orbit, demo cell + 1M points, 800x600: %.1f frames/s (%.1f ms in paintGL)", fps.fps, fps.meanPaintMs);
+  }
+};
+
+WELDCELL_QTEST_MAIN(TrajectoryRenderTest)
+#include "TrajectoryRenderTest.moc"

@@ -1,0 +1,87 @@
+#include "plots/TrajectoryPlotsPanel.hpp"
+
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include "common/Units.hpp"
+#include "plots/PlotWidget.hpp"
+
+namespace weldcell::widgets {
+
+TrajectoryPlotsPanel::TrajectoryPlotsPanel(QWidget* parent)
+    : QWidget(parent),
+      tabs_(new QTabWidget(this)),
+      positions_(new PlotWidget(this)),
+      velocities_(new PlotWidget(this)),
+      cPos_(new PlotWidget(this)),
+      cOrient_(new PlotWidget(this)) {
+  setObjectName("TrajectoryPlotsPanel");
+  positions_->setTitle(tr("Joint positions"));
+  positions_->setAxisLabels(tr("time [s]"), tr("angle [deg]"));
+  velocities_->setTitle(tr("Joint velocities"));
+  velocities_->setAxisLabels(tr("time [s]"), tr("velocity [deg/s]"));
+  cPos_->setTitle(tr("c_pos: TCP distance to the transition's target"));
+  cPos_->setAxisLabels(tr("time [s]"), tr("c_pos [mm]"));
+  cOrient_->setTitle(tr("c_orient: TCP orientation distance to the target"));
+  cOrient_->setAxisLabels(tr("time [s]"), tr("c_orient [-]"));
+  auto* costs = new QWidget(this);
+  auto* costLayout = new QVBoxLayout(costs);
+  costLayout->setContentsMargins(0, 0, 0, 0);
+  costLayout->addWidget(cPos_);
+  costLayout->addWidget(cOrient_);
+  tabs_->addTab(positions_, tr("Positions"));
+  tabs_->addTab(velocities_, tr("Velocities"));
+  tabs_->addTab(costs, tr("TCP costs"));
+  tabs_->setTabToolTip(0, tr("Joint angles of the planned trajectory over time"));
+  tabs_->setTabToolTip(1, tr("Joint velocities over time (time-parameterised within the limits)"));
+  tabs_->setTabToolTip(2, tr("c_pos and c_orient along the path, per transition (paper eq. 3-4)"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->addWidget(tabs_);
+}
+
+void TrajectoryPlotsPanel::setPath(std::shared_ptr<const PlannedPath> path) {
+  if (!path || !path->hasTrajectory()) {
+    for (auto* p : {positions_, velocities_, cPos_, cOrient_}) p->clear();
+    return;
+  }
+  const auto& traj = path->trajectory();
+  const auto dof = traj.points.front().q.size();
+  std::vector<PlotWidget::Series> q(static_cast<std::size_t>(dof)), qd(static_cast<std::size_t>(dof));
+  for (Eigen::Index j = 0; j < dof; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const QString name = k < traj.jointNames.size() ? QString::fromStdString(traj.jointNames[k]) : tr("joint %1").arg(j + 1);
+    q[k] = {name, PlotWidget::seriesColour(static_cast<int>(j)), {}, {}};
+    qd[k] = q[k];
+    for (const auto& p : traj.points) {
+      q[k].x.push_back(p.t);
+      q[k].y.push_back(units::radToDeg(p.q[j]));
+      qd[k].x.push_back(p.t);
+      qd[k].y.push_back(p.qd.size() == dof ? units::radToDeg(p.qd[j]) : 0.0);
+    }
+  }
+  positions_->setSeries(std::move(q));
+  velocities_->setSeries(std::move(qd));
+  PlotWidget::Series pos{tr("c_pos"), PlotWidget::seriesColour(0), {}, {}};
+  PlotWidget::Series orient{tr("c_orient"), PlotWidget::seriesColour(1), {}, {}};
+  std::size_t leg = 0;
+  for (const auto& l : path->result.legs) {
+    if (l.trajectory.empty()) continue;
+    const double t0 = leg < path->legStart.size() ? path->legStart[leg] : 0.0;
+    ++leg;
+    for (const auto& c : l.costCurve) {
+      pos.x.push_back(t0 + c.t);
+      pos.y.push_back(c.cPos * 1e3);
+      orient.x.push_back(t0 + c.t);
+      orient.y.push_back(c.cOrient);
+    }
+  }
+  cPos_->setSeries({pos});
+  cOrient_->setSeries({orient});
+}
+
+void TrajectoryPlotsPanel::setTime(double t) {
+  for (auto* p : {positions_, velocities_, cPos_, cOrient_}) p->setMarker(t);
+}
+
+}  // namespace weldcell::widgets

@@ -1,0 +1,73 @@
+#pragma once
+/// @file
+/// @brief Point clouds in the 3D view: one VTK point actor per cloud, coloured by source (one
+/// colour per cloud) or by height (a blue-to-red map over z of every cloud), with a point
+/// size. Built for millions of points (flat float arrays, no per-point cells built one by one).
+
+#include <vtkSmartPointer.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "perception/PointCloud.hpp"
+
+class vtkActor;
+class vtkLookupTable;
+class vtkPolyData;
+class vtkRenderer;
+
+namespace weldcell::widgets {
+
+class CloudLayer {
+ public:
+  enum class ColourMode { BySource, ByHeight };
+
+  explicit CloudLayer(vtkRenderer* renderer);
+  ~CloudLayer();
+  CloudLayer(const CloudLayer&) = delete;
+  CloudLayer& operator=(const CloudLayer&) = delete;
+
+  /// @brief Adds a cloud (points in the world frame [m]); returns its index.
+  int add(const std::string& name, const perception::PointCloud& cloud);
+  void remove(int index);
+  void clear();
+  void setVisible(int index, bool visible);
+  [[nodiscard]] bool isVisible(int index) const;
+  void setColourMode(ColourMode mode);
+  [[nodiscard]] ColourMode colourMode() const { return mode_; }
+  /// @brief Point size in pixels.
+  void setPointSize(double pixels);
+  [[nodiscard]] double pointSize() const { return pointSize_; }
+
+  [[nodiscard]] int count() const { return static_cast<int>(clouds_.size()); }
+  [[nodiscard]] const std::string& name(int index) const;
+  [[nodiscard]] std::size_t pointCount(int index) const;
+  [[nodiscard]] std::size_t totalPoints() const;
+  /// @brief The colour of cloud `index` in BySource mode (RGB in [0, 1]).
+  [[nodiscard]] Eigen::Vector3d sourceColour(int index) const;
+  /// @brief [min z, max z] over every cloud (the height colour range).
+  [[nodiscard]] Eigen::Vector2d heightRange() const { return range_; }
+
+ private:
+  struct Entry {
+    std::string name;
+    std::size_t points = 0;
+    vtkSmartPointer<vtkPolyData> poly;
+    vtkSmartPointer<vtkActor> actor;
+    Eigen::Vector3d colour;
+    float zmin = 0, zmax = 0;
+  };
+  void apply(Entry& e) const;
+  void updateRange();
+
+  vtkRenderer* renderer_;
+  std::vector<Entry> clouds_;
+  vtkSmartPointer<vtkLookupTable> lut_;
+  ColourMode mode_ = ColourMode::BySource;
+  double pointSize_ = 2.0;
+  Eigen::Vector2d range_{0.0, 1.0};
+  int added_ = 0;
+};
+
+}  // namespace weldcell::widgets

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// @brief The TCP trail in the 3D view: the planned TCP path as a polyline (red where the
+/// dense check fails), the part already travelled drawn thicker, and a marker at the TCP.
+
+#include <vtkSmartPointer.h>
+
+#include <Eigen/Core>
+#include <vector>
+
+class vtkActor;
+class vtkRenderer;
+class vtkPolyData;
+class vtkSphereSource;
+
+namespace weldcell::widgets {
+
+class TrailLayer {
+ public:
+  explicit TrailLayer(vtkRenderer* renderer);
+  ~TrailLayer();
+  TrailLayer(const TrailLayer&) = delete;
+  TrailLayer& operator=(const TrailLayer&) = delete;
+
+  /// @brief The path: TCP positions [m, world] at times `t` [s]; `failing[i]` marks points
+  /// inside a failing span. Empty clears the trail.
+  void setPath(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& t, const std::vector<bool>& failing);
+  /// @brief Moves the marker to time t and thickens the trail up to it.
+  void setTime(double t);
+  void setVisible(bool visible);
+  [[nodiscard]] bool visible() const { return visible_; }
+  [[nodiscard]] std::size_t pointCount() const { return points_.size(); }
+  /// @brief The marker's position [m, world].
+  [[nodiscard]] Eigen::Vector3d markerPosition() const { return marker_; }
+
+ private:
+  vtkRenderer* renderer_;
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<double> t_;
+  std::vector<bool> failing_;
+  vtkSmartPointer<vtkPolyData> full_;
+  vtkSmartPointer<vtkPolyData> travelled_;
+  vtkSmartPointer<vtkActor> fullActor_;
+  vtkSmartPointer<vtkActor> travelledActor_;
+  vtkSmartPointer<vtkSphereSource> sphere_;
+  vtkSmartPointer<vtkActor> markerActor_;
+  Eigen::Vector3d marker_ = Eigen::Vector3d::Zero();
+  bool visible_ = true;
+};
+
+}  // namespace weldcell::widgets
