@@ -20,10 +20,11 @@ class MainWindowTest : public QObject {
     MainWindow w;
     QStringList menus;
     for (QAction* a : w.menuBar()->actions()) menus << a->text().remove('&');
-    QCOMPARE(menus, (QStringList{"File", "Edit", "View", "Help"}));
+    QCOMPARE(menus, (QStringList{"File", "Edit", "View", "Planning", "Help"}));
     QStringList docks;
     for (QDockWidget* d : w.findChildren<QDockWidget*>()) docks << d->objectName();
-    for (const char* name : {"SceneDock", "PropertiesDock", "RegistrationDock", "GoalsDock", "PlanningDock", "LogDock"})
+    for (const char* name : {"SceneDock", "PropertiesDock", "RegistrationDock", "GoalsDock", "PlanningDock", "LogDock",
+                             "TimelineDock", "PlotsDock", "ComparisonDock", "CloudsDock"})
       QVERIFY2(docks.contains(name), name);
     QVERIFY(w.viewport() != nullptr);
     QVERIFY(w.statusBar() != nullptr);

@@ -58,8 +58,8 @@ FlowDocks::FlowDocks(QMainWindow* window, CellDocument* document, Viewport* view
   window->addDockWidget(Qt::RightDockWidgetArea, cloudsDock_);
   window->tabifyDockWidget(planningDock_, comparisonDock_);
   window->tabifyDockWidget(comparisonDock_, cloudsDock_);
-  window->addDockWidget(Qt::BottomDockWidgetArea, timelineDock_);
-  window->addDockWidget(Qt::BottomDockWidgetArea, plotsDock_);
+  window->addDockWidget(Qt::BottomDockWidgetArea, timelineDock_, Qt::Vertical);
+  window->addDockWidget(Qt::BottomDockWidgetArea, plotsDock_, Qt::Vertical);
   planningDock_->raise();
 
   connect(planning_, &PlanningPanel::pathPlanned, this, &FlowDocks::showPath);
@@ -79,6 +79,17 @@ FlowDocks::FlowDocks(QMainWindow* window, CellDocument* document, Viewport* view
 }
 
 FlowDocks::~FlowDocks() = default;
+
+void FlowDocks::arrange(QDockWidget* tabWith, QDockWidget* besidePlots) {
+  if (tabWith != nullptr) {
+    window_->tabifyDockWidget(tabWith, planningDock_);
+    window_->tabifyDockWidget(planningDock_, comparisonDock_);
+    window_->tabifyDockWidget(comparisonDock_, cloudsDock_);
+  }
+  if (besidePlots != nullptr) window_->splitDockWidget(plotsDock_, besidePlots, Qt::Horizontal);
+  window_->resizeDocks({timelineDock_, plotsDock_}, {50, 240}, Qt::Vertical);
+  planningDock_->raise();
+}
 
 void FlowDocks::followDisplayedJoints(CellScene* scene) {
   connect(document_, &CellDocument::displayedJointsChanged, this, [this, scene] {

@@ -33,6 +33,9 @@ class FlowDocks : public QObject {
   FlowDocks(QMainWindow* window, CellDocument* document, Viewport* viewport);
   ~FlowDocks() override;
 
+  /// @brief Tabs the planning, comparison and clouds docks with `tabWith` (a right-hand dock)
+  /// and puts the plots beside `besidePlots` (the log) under the timeline.
+  void arrange(QDockWidget* tabWith, QDockWidget* besidePlots);
   /// @brief Adds the Planning menu and the View entries (dark palette, trail).
   void addMenus(QMenu* viewMenu);
   /// @brief Moves the robot of `scene` whenever the document's displayed joints change.

@@ -13,6 +13,8 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include "document/CellDocument.hpp"
+#include "flow/FlowDocks.hpp"
 #include "shell/AboutDialog.hpp"
 #include "shell/LogDock.hpp"
 #include "scene/CellScene.hpp"
@@ -44,7 +46,8 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       viewport_(new Viewport(this)),
       scene_(std::make_unique<CellScene>(viewport_->renderer())),
-      undoStack_(new QUndoStack(this)) {
+      undoStack_(new QUndoStack(this)),
+      document_(new CellDocument(this)) {
   setObjectName("MainWindow");
   setCentralWidget(viewport_);
   setAcceptDrops(true);
@@ -80,19 +83,17 @@ void MainWindow::createDocks() {
   auto* props = makePlaceholderDock(tr("Properties"), "PropertiesDock", tr("Select an object to edit it."), this);
   auto* reg = makePlaceholderDock(tr("Registration"), "RegistrationDock", tr("Real-to-virtual mapping."), this);
   auto* goals = makePlaceholderDock(tr("Goals"), "GoalsDock", tr("Torch goals and their IK solutions."), this);
-  auto* plan = makePlaceholderDock(tr("Planning"), "PlanningDock", tr("Transitions between weld sections."), this);
+  flow_ = new FlowDocks(this, document_, viewport_);
+  flow_->followDisplayedJoints(scene_.get());
   logDock_ = new LogDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, scene);
   addDockWidget(Qt::LeftDockWidgetArea, props);
   addDockWidget(Qt::RightDockWidgetArea, reg);
   addDockWidget(Qt::RightDockWidgetArea, goals);
-  addDockWidget(Qt::RightDockWidgetArea, plan);
   tabifyDockWidget(reg, goals);
-  tabifyDockWidget(goals, plan);
-  reg->raise();
   addDockWidget(Qt::BottomDockWidgetArea, logDock_);
+  flow_->arrange(goals, logDock_);
   resizeDocks({scene, reg}, {280, 320}, Qt::Horizontal);
-  resizeDocks({logDock_}, {140}, Qt::Vertical);
 }
 
 void MainWindow::createActions() {
@@ -154,6 +155,7 @@ void MainWindow::createActions() {
   connect(axes, &QAction::toggled, viewport_, &Viewport::setAxesVisible);
   viewMenu_->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu_->addAction(dock->toggleViewAction());
+  flow_->addMenus(viewMenu_);
 
   // Help
   QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -169,6 +171,7 @@ bool MainWindow::openProject(const QString& path, bool quiet) {
   }
   model_ = r.model;
   scene_->show(model_);
+  document_->reset(model_, QFileInfo(path).absoluteFilePath());
   sceneDock_->setModel(model_);
   viewport_->setStandardView(Viewport::StandardView::Iso);
   projectPath_ = QFileInfo(path).absoluteFilePath();

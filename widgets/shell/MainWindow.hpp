@@ -19,6 +19,8 @@ class Viewport;
 class LogDock;
 class SceneTreeDock;
 class CellScene;
+class CellDocument;
+class FlowDocks;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -34,6 +36,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] std::shared_ptr<const project::CellModel> cellModel() const { return model_; }
   [[nodiscard]] CellScene* scene() const { return scene_.get(); }
   [[nodiscard]] SceneTreeDock* sceneDock() const { return sceneDock_; }
+  [[nodiscard]] CellDocument* document() const { return document_; }
+  /// @brief Planning, timeline, plots, comparison, clouds and export.
+  [[nodiscard]] FlowDocks* flowDocks() const { return flow_; }
 
   /// @brief Opens a project file; on failure shows the reason (dialog unless `quiet`) and
   /// keeps what was open. Returns whether it opened.
@@ -58,6 +63,8 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<CellScene> scene_;
   std::shared_ptr<const project::CellModel> model_;
   QUndoStack* undoStack_ = nullptr;
+  CellDocument* document_ = nullptr;
+  FlowDocks* flow_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* fpsLabel_ = nullptr;
