@@ -12,6 +12,8 @@
 
 #include "common/Version.hpp"
 #include "flow/FlowDocks.hpp"
+#include "planning/PlanningPanel.hpp"
+#include "timeline/TimelinePanel.hpp"
 #include "scene/CloudLayer.hpp"
 #include "shell/Appearance.hpp"
 #include "shell/MainWindow.hpp"
@@ -43,8 +45,10 @@ int main(int argc, char** argv) {
                                      "1000000");
   parser.addOption(screenshot);
   parser.addOption(language);
+  QCommandLineOption planAtStart("plan", "Plan the whole sequence (home -> goal 1 -> ... -> home) once the project is open");
   parser.addOption(benchmark);
   parser.addOption(benchmarkPoints);
+  parser.addOption(planAtStart);
   parser.process(app);
 
   installTranslations(app, parser.value(language));
@@ -58,6 +62,14 @@ int main(int argc, char** argv) {
       std::cerr << "weldcell: cannot open " << args.first().toStdString() << '\n';
       return 1;
     }
+  }
+  if (parser.isSet(planAtStart) && window.cellModel()) {
+    // show the robot part-way along the result, as a preview would
+    QObject::connect(window.flowDocks()->planning(), &PlanningPanel::pathPlanned, &window,
+                     [&window](const std::shared_ptr<const PlannedPath>& path) {
+                       if (path && path->hasTrajectory()) window.flowDocks()->timeline()->setTime(0.4 * path->trajectory().duration());
+                     });
+    window.flowDocks()->planning()->planSequence();
   }
   if (parser.isSet(benchmark)) {
     const int frames = parser.value(benchmark).toInt();
