@@ -13,6 +13,7 @@ using namespace weldcell;
 using weldcell::widgets::CellDocument;
 using weldcell::widgets::PlannedPath;
 using weldcell::widgets::TimelinePanel;
+using TimelineBarSpan = weldcell::widgets::TimelineBar::Span;
 
 namespace {
 
@@ -102,9 +103,13 @@ class TimelinePanelTest : public QObject {
     const auto& spans = timeline.bar()->failing();
     QCOMPARE(spans.size(), path->spans.size());
     const double T = path->trajectory().duration();
-    QVERIFY(spans.back().t1 > 0.9 * T);  // it ends beyond the limit
-    QVERIFY(spans.front().t0 > 0.0);     // and starts within it
-    QVERIFY(spans.front().text.contains("position_limit"));
+    const TimelineBarSpan* limit = nullptr;
+    for (const auto& s : spans)
+      if (s.text.startsWith("position_limit")) limit = &s;
+    QVERIFY(limit != nullptr);
+    QVERIFY(limit->t1 > 0.99 * T);  // it ends beyond the limit
+    QVERIFY(limit->t0 > 0.0);       // and starts within it
+    QVERIFY(limit->text.contains("joint"));
   }
 };
 
