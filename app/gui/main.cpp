@@ -14,7 +14,7 @@
 #include "flow/FlowDocks.hpp"
 #include "planning/PlanningPanel.hpp"
 #include "timeline/TimelinePanel.hpp"
-#include "scene/CloudLayer.hpp"
+#include "clouds/CloudPanel.hpp"
 #include "shell/Appearance.hpp"
 #include "shell/MainWindow.hpp"
 #include "shell/Translations.hpp"
@@ -83,14 +83,14 @@ int main(int argc, char** argv) {
       std::cerr << "weldcell: " << cloud.error().message << '\n';
       return 1;
     }
-    window.flowDocks()->cloudLayer()->add("benchmark", *cloud);
-    window.flowDocks()->cloudLayer()->setColourMode(CloudLayer::ColourMode::ByHeight);
+    window.flowDocks()->clouds()->addCloud("benchmark", *cloud);
+    window.flowDocks()->clouds()->setColourByHeight(true);
     QTimer::singleShot(500, &window, [&window, frames] {
       const auto r = measureOrbitFps(*window.viewport(), frames);
       const QSize size = window.viewport()->size() * window.viewport()->devicePixelRatioF();
       std::cout << "benchmark-fps: " << r.frames << " frames in " << r.seconds << " s = " << r.fps
                 << " frames/s (" << r.meanPaintMs << " ms/frame in paintGL), "
-                << window.flowDocks()->cloudLayer()->totalPoints() << " cloud points, view " << size.width() << 'x'
+                << window.flowDocks()->clouds()->totalPoints() << " cloud points, view " << size.width() << 'x'
                 << size.height() << '\n';
       QApplication::exit(0);
     });

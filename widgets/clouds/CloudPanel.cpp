@@ -100,11 +100,22 @@ bool CloudPanel::loadFile(const QString& path, QString* error) {
     if (error) *error = QString::fromStdString(cloud.error().message);
     return false;
   }
-  layer_->add(QFileInfo(path).fileName().toStdString(), *cloud);
-  rebuildList();
-  emit changed();
+  addCloud(QFileInfo(path).fileName().toStdString(), *cloud);
   return true;
 }
+
+void CloudPanel::addCloud(const std::string& name, const perception::PointCloud& cloud) {
+  layer_->add(name, cloud);
+  rebuildList();
+  emit changed();
+}
+
+void CloudPanel::setColourByHeight(bool byHeight) {
+  colour_->setCurrentIndex(colour_->findData(static_cast<int>(byHeight ? CloudLayer::ColourMode::ByHeight
+                                                                        : CloudLayer::ColourMode::BySource)));
+}
+
+std::size_t CloudPanel::totalPoints() const { return layer_->totalPoints(); }
 
 void CloudPanel::loadWithDialog() {
   QSettings settings;

@@ -5,6 +5,9 @@
 /// or by height, point size.
 
 #include <QWidget>
+#include <string>
+
+#include "perception/PointCloud.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -26,6 +29,12 @@ class CloudPanel : public QWidget {
 
   /// @brief Loads a .pcd or .ply cloud; false with the reason (naming the file) in `error`.
   bool loadFile(const QString& path, QString* error);
+  /// @brief Adds a cloud (world frame) to the view and the list.
+  void addCloud(const std::string& name, const perception::PointCloud& cloud);
+  /// @brief Colour by height (true) or by source.
+  void setColourByHeight(bool byHeight);
+  /// @brief Points in every cloud.
+  [[nodiscard]] std::size_t totalPoints() const;
   /// @brief Captures from every sensor of the cell in the background.
   bool capture();
   /// @brief Asks for a file and loads it (errors in the panel and through problem()).
