@@ -99,7 +99,11 @@ std::vector<CheckSpan> failingSpans(const collision::CollisionWorld& worldIn, co
   };
   const auto& first = traj.points.front();
   checkSample(first.t, first.t, first);
-  if (const auto hit = world.firstCollision(first.q)) out.mark(Kind::Collision, first.t, first.t, "collision " + hit->first + "-" + hit->second);
+  bool colliding = false;
+  if (const auto hit = world.firstCollision(first.q)) {
+    out.mark(Kind::Collision, first.t, first.t, "collision " + hit->first + "-" + hit->second);
+    colliding = true;
+  }
   for (std::size_t k = 1; k < traj.points.size(); ++k) {
     const auto& a = traj.points[k - 1];
     const auto& b = traj.points[k];
@@ -117,7 +121,18 @@ std::vector<CheckSpan> failingSpans(const collision::CollisionWorld& worldIn, co
                    limitMessage(i, "acceleration", units::radToDeg(acc), units::radToDeg(l.acceleration), "deg/s^2"));
       }
     }
-    if (auto hit = sweepCollision(world, robot, T_flange_tcp, a.q, b.q, s); !hit.empty()) out.mark(Kind::Collision, a.t, b.t, hit);
+    // Free so far: sweep densely to find where a collision starts. Inside a collision only the
+    // samples are queried to find where it ends (queries in deep contact are the slow ones).
+    if (!colliding) {
+      if (auto hit = sweepCollision(world, robot, T_flange_tcp, a.q, b.q, s); !hit.empty()) {
+        out.mark(Kind::Collision, a.t, b.t, hit);
+        colliding = true;
+      }
+    } else if (const auto hit = world.firstCollision(b.q)) {
+      out.mark(Kind::Collision, a.t, b.t, "collision " + hit->first + "-" + hit->second);
+    } else {
+      colliding = false;
+    }
   }
   return out.take();
 }

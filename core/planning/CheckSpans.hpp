@@ -23,7 +23,8 @@ struct CheckSpan {
 /// @brief Every span where the trajectory fails, sorted by start time; spans of one kind that
 /// touch are merged. The same tests and step bounds as checkTrajectory (joint steps <=
 /// settings.maxJointStep and TCP steps <= settings.maxTcpStep between samples), but every
-/// failing sample interval is recorded instead of the first of each kind. A trajectory
+/// failing sample interval is recorded instead of the first of each kind. Inside a collision
+/// span only the samples are queried (its end is found at sample resolution). A trajectory
 /// whose format is invalid (sizes, time order) gives one Format span over its whole length.
 [[nodiscard]] std::vector<CheckSpan> failingSpans(const collision::CollisionWorld& world, const geometry::Pose& T_flange_tcp,
                                                   const Trajectory& trajectory, const CheckSettings& settings = {});

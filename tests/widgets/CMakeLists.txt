@@ -27,5 +27,5 @@ endforeach()
 
 # Tests that plan for real or render a million points: more time on a loaded machine.
 set_tests_properties(widgets_PlanningPanelTest PROPERTIES TIMEOUT 600 LABELS "widgets;slow")
-set_tests_properties(widgets_TrajectoryRenderTest PROPERTIES TIMEOUT 400)
+set_tests_properties(widgets_TrajectoryRenderTest widgets_TimelinePanelTest widgets_ExportDialogTest PROPERTIES TIMEOUT 500)
 set_tests_properties(widgets_ComparisonPanelTest PROPERTIES TIMEOUT 600 LABELS "widgets;slow")

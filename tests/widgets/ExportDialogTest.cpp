@@ -22,10 +22,12 @@ namespace {
 
 std::shared_ptr<const PlannedPath> path(double j2) {
   const auto model = test::demoCellModel();
-  kinematics::JointVector q = model->home;
+  kinematics::JointVector back = model->home;  // tilted back, away from the workpiece
+  back[1] -= units::degToRad(35.0);
+  kinematics::JointVector q = back;
   q[0] += units::degToRad(30.0);
   q[1] += units::degToRad(j2);
-  return std::make_shared<const PlannedPath>(widgets::pathThroughWaypoints(model, {model->home, q}, "home", "g1"));
+  return std::make_shared<const PlannedPath>(widgets::pathThroughWaypoints(model, {model->home, back, q}, "home", "g1"));
 }
 
 std::string read(const std::filesystem::path& p) { return readFile(p).value(); }
@@ -70,7 +72,7 @@ class ExportDialogTest : public QObject {
 
   void refusesAFailingTrajectoryUnlessOverridden() {
     const auto model = test::demoCellModel();
-    const auto p = path(units::radToDeg(model->robot.limits(1).upper - model->home[1]) + 10.0);
+    const auto p = path(units::radToDeg(model->robot.limits(1).upper - (model->home[1] - units::degToRad(35.0))) + 10.0);
     QVERIFY(!p->passed());
     test::TempDir dir;
     ExportDialog dialog(p);

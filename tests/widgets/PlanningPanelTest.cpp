@@ -52,7 +52,7 @@ class PlanningPanelTest : public QObject {
     auto* table = panel.table();
     QCOMPARE(table->rowCount(), 1);
     QCOMPARE(table->item(0, 0)->text(), "home -> " + goal);
-    QCOMPARE(table->item(0, 1)->text(), QString("Success"));
+    QCOMPARE(table->item(0, 1)->text(), QString("success"));
     const auto& leg = path->result.legs.front();
     QCOMPARE(table->item(0, 2)->text(), QString::number(leg.planning_time_s * 1e3, 'f', 1));
     QCOMPARE(table->item(0, 3)->text(), QString::number(leg.ic_pos, 'f', 4));

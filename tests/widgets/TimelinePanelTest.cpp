@@ -17,12 +17,16 @@ using TimelineBarSpan = weldcell::widgets::TimelineBar::Span;
 
 namespace {
 
+/// Home, the arm tilted back (away from the workpiece), then joint 1 turned by `j1` [deg] and
+/// joint 2 moved by `j2` [deg] more.
 std::shared_ptr<const PlannedPath> swing(double j1, double j2) {
   const auto model = test::demoCellModel();
-  kinematics::JointVector q = model->home;
+  kinematics::JointVector back = model->home;
+  back[1] -= units::degToRad(35.0);
+  kinematics::JointVector q = back;
   q[0] += units::degToRad(j1);
   q[1] += units::degToRad(j2);
-  return std::make_shared<const PlannedPath>(widgets::pathThroughWaypoints(model, {model->home, q}, "home", "swing"));
+  return std::make_shared<const PlannedPath>(widgets::pathThroughWaypoints(model, {model->home, back, q}, "home", "swing"));
 }
 
 }  // namespace
@@ -95,7 +99,7 @@ class TimelinePanelTest : public QObject {
     TimelinePanel timeline(&doc);
     // joint 2 driven past its upper limit (+155 deg)
     const auto model = test::demoCellModel();
-    const double over = units::radToDeg(model->robot.limits(1).upper - model->home[1]) + 10.0;
+    const double over = units::radToDeg(model->robot.limits(1).upper - (model->home[1] - units::degToRad(35.0))) + 10.0;
     const auto path = swing(0.0, over);
     QVERIFY(!path->passed());
     QVERIFY(!path->spans.empty());

@@ -28,8 +28,11 @@ void finish(PlannedPath& path, const collision::CollisionWorld& world, const pla
     t += leg.trajectory.duration();
   }
   if (!path.hasTrajectory() || progress.cancelled()) return;
-  progress.report(0.97, "locating check failures");
-  path.spans = planning::failingSpans(world, m.tool.T_flange_tcp, path.result.trajectory, check);
+  // failingSpans applies the dense check's tests: a trajectory that passed has none
+  if (path.checkPerformed && !path.result.check.passed) {
+    progress.report(0.97, "locating check failures");
+    path.spans = planning::failingSpans(world, m.tool.T_flange_tcp, path.result.trajectory, check);
+  }
   path.tcpWorld.reserve(path.result.trajectory.points.size());
   for (const auto& p : path.result.trajectory.points) path.tcpWorld.push_back(m.tcpInWorld(p.q).translation());
 }
