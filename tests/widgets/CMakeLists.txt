@@ -24,3 +24,8 @@ foreach(src IN LISTS _qtests)
   endif()
   weldcell_add_qtest(widgets_${_n} SOURCES ${src} LABELS ${_labels})
 endforeach()
+
+# Tests that plan for real or render a million points: more time on a loaded machine.
+set_tests_properties(widgets_PlanningPanelTest PROPERTIES TIMEOUT 600 LABELS "widgets;slow")
+set_tests_properties(widgets_TrajectoryRenderTest widgets_TimelinePanelTest widgets_ExportDialogTest PROPERTIES TIMEOUT 500)
+set_tests_properties(widgets_ComparisonPanelTest PROPERTIES TIMEOUT 600 LABELS "widgets;slow")

@@ -23,6 +23,8 @@
 #include "goals/GoalsPanel.hpp"
 #include "properties/PropertiesPanel.hpp"
 #include "registration/RegistrationPanel.hpp"
+#include "clouds/CloudPanel.hpp"
+#include "flow/FlowDocks.hpp"
 #include "shell/AboutDialog.hpp"
 #include "shell/AutosaveController.hpp"
 #include "shell/FileImport.hpp"
@@ -36,19 +38,6 @@ namespace weldcell::widgets {
 namespace {
 
 constexpr int kMaxRecent = 8;
-
-QDockWidget* makePlaceholderDock(const QString& title, const QString& objectName, const QString& hint,
-                                 QWidget* parent) {
-  auto* dock = new QDockWidget(title, parent);
-  dock->setObjectName(objectName);
-  auto* label = new QLabel(hint, dock);
-  label->setAlignment(Qt::AlignCenter);
-  label->setWordWrap(true);
-  label->setEnabled(false);
-  label->setMargin(12);
-  dock->setWidget(label);
-  return dock;
-}
 
 }  // namespace
 
@@ -150,15 +139,17 @@ void MainWindow::createDocks() {
   auto* goalsPanel = new GoalsPanel(document_, scene_.get(), viewport_, goals);
   goals->setWidget(goalsPanel);
   connect(goalsPanel, &GoalsPanel::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
-  auto* plan = makePlaceholderDock(tr("Planning"), "PlanningDock", tr("Transitions between weld sections."), this);
+  flow_ = new FlowDocks(this, document_, viewport_);  // planning, comparison, clouds, timeline, plots, export
+  connect(this, &MainWindow::cloudDropped, this, [this](const QString& path) {
+    QString error;
+    if (!flow_->clouds()->loadFile(path, &error)) showError(tr("Cannot load cloud"), error, false);
+  });
   logDock_ = new LogDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, scene);
   addDockWidget(Qt::LeftDockWidgetArea, props);
   addDockWidget(Qt::RightDockWidgetArea, reg);
   addDockWidget(Qt::RightDockWidgetArea, goals);
-  addDockWidget(Qt::RightDockWidgetArea, plan);
   tabifyDockWidget(reg, goals);
-  tabifyDockWidget(goals, plan);
   goals->raise();
   addDockWidget(Qt::BottomDockWidgetArea, logDock_);
   auto* history = new QDockWidget(tr("Undo History"), this);
@@ -169,6 +160,7 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::BottomDockWidgetArea, history);
   tabifyDockWidget(logDock_, history);
   logDock_->raise();
+  flow_->arrange(goals, logDock_);
   resizeDocks({scene, reg}, {280, 320}, Qt::Horizontal);
   resizeDocks({logDock_}, {140}, Qt::Vertical);
 }
@@ -247,6 +239,7 @@ void MainWindow::createActions() {
   connect(axes, &QAction::toggled, viewport_, &Viewport::setAxesVisible);
   viewMenu_->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu_->addAction(dock->toggleViewAction());
+  flow_->addMenus(viewMenu_);
 
   // Help
   QMenu* help = menuBar()->addMenu(tr("&Help"));

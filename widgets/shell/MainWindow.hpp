@@ -18,6 +18,7 @@ namespace weldcell::widgets {
 class Viewport;
 class AutosaveController;
 class CellDocument;
+class FlowDocks;
 class LogDock;
 class SceneTreeDock;
 class CellScene;
@@ -33,6 +34,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] LogDock* logDock() const { return logDock_; }
   [[nodiscard]] CellDocument* document() const { return document_; }
   [[nodiscard]] AutosaveController* autosave() const { return autosave_; }
+  /// @brief Planning, timeline, plots, comparison, clouds and export.
+  [[nodiscard]] FlowDocks* flowDocks() const { return flow_; }
   [[nodiscard]] QUndoStack* undoStack() const;
   [[nodiscard]] QString projectPath() const;
   [[nodiscard]] std::shared_ptr<const project::CellModel> cellModel() const;
@@ -80,6 +83,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<CellScene> scene_;
   CellDocument* document_ = nullptr;
   AutosaveController* autosave_ = nullptr;
+  FlowDocks* flow_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* fpsLabel_ = nullptr;
