@@ -46,6 +46,94 @@
         <source>About WeldCell</source>
         <translation>Über WeldCell</translation>
     </message>
+    <message>
+        <location filename="../widgets/common/BlockingTask.cpp" line="+14"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/goals/GoalHandle.cpp" line="+226"/>
+        <source>Turn goal %1</source>
+        <translation>Ziel %1 drehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Move goal %1</source>
+        <translation>Ziel %1 verschieben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+60"/>
+        <source>x %1, y %2, z %3 mm; roll %4°, pitch %5°, yaw %6°</source>
+        <translation>x %1, y %2, z %3 mm; Rollen %4°, Nicken %5°, Gieren %6°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/shell/FileImport.cpp" line="+22"/>
+        <source>Projects, meshes and clouds (*.wcell *.stl *.obj *.dae *.ply *.pcd);;All files (*)</source>
+        <translation>Projekte, Netze und Punktwolken (*.wcell *.stl *.obj *.dae *.ply *.pcd);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Workpiece (replaces the current one)</source>
+        <translation>Werkstück (ersetzt das aktuelle)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Fixture</source>
+        <translation>Vorrichtung</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Point cloud</source>
+        <translation>Punktwolke</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Import %1</source>
+        <translation>%1 importieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Import the file as:</source>
+        <translation>Datei importieren als:</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Open a project before importing %1</source>
+        <translation>Vor dem Import von %1 ein Projekt öffnen</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Import workpiece %1</source>
+        <translation>Werkstück %1 importieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Import fixture %1</source>
+        <translation>Vorrichtung %1 importieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/shell/ProjectOpener.cpp" line="+10"/>
+        <source>Opening %1 was cancelled</source>
+        <translation>Öffnen von %1 abgebrochen</translation>
+    </message>
+</context>
+<context>
+    <name>weldcell::widgets::AutosaveController</name>
+    <message>
+        <location filename="../widgets/shell/AutosaveController.cpp" line="+48"/>
+        <source>Recover unsaved changes?</source>
+        <translation>Nicht gespeicherte Änderungen wiederherstellen?</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 has unsaved changes from an earlier session (autosaved in %2, newer than the project). Recover them?</source>
+        <translation>%1 hat nicht gespeicherte Änderungen aus einer früheren Sitzung (automatisch gespeichert in %2, neuer als das Projekt). Wiederherstellen?</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Cannot recover</source>
+        <translation>Wiederherstellung nicht möglich</translation>
+    </message>
 </context>
 <context>
     <name>weldcell::widgets::BoxPlotWidget</name>
@@ -65,17 +153,17 @@
     <message>
         <location filename="../widgets/document/CellDocument.cpp" line="+34"/>
         <source>The cell has no file yet: use Save As.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Zelle hat noch keine Datei: „Speichern unter“ verwenden.</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>No cell is open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Zelle geöffnet.</translation>
     </message>
     <message>
         <location line="+16"/>
         <source>%1: no cell is open</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine Zelle geöffnet</translation>
     </message>
 </context>
 <context>
@@ -151,7 +239,7 @@
         <translation>Punktgröße</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+62"/>
         <source>Load point cloud</source>
         <translation>Punktwolke laden</translation>
     </message>
@@ -448,6 +536,49 @@
     </message>
 </context>
 <context>
+    <name>weldcell::widgets::FieldForm</name>
+    <message>
+        <location filename="../widgets/properties/FieldForm.cpp" line="+70"/>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>roll</source>
+        <translation>Rollen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>pitch</source>
+        <translation>Nicken</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>yaw</source>
+        <translation>Gieren</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+</context>
+<context>
     <name>weldcell::widgets::FlowDocks</name>
     <message>
         <location filename="../widgets/flow/FlowDocks.cpp" line="+50"/>
@@ -527,7 +658,7 @@
     <message>
         <location line="+2"/>
         <source>&amp;Play / Pause</source>
-        <translation>&amp;Abspielen / Pause</translation>
+        <translation>Abspielen / &amp;Pause</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -596,6 +727,211 @@
     </message>
 </context>
 <context>
+    <name>weldcell::widgets::GoalsPanel</name>
+    <message>
+        <location filename="../widgets/goals/GoalsPanel.cpp" line="+55"/>
+        <source>From Seams</source>
+        <translation>Aus Nähten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add at TCP</source>
+        <translation>Am TCP anlegen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Up</source>
+        <translation>Nach oben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Down</source>
+        <translation>Nach unten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Prefer</source>
+        <translation>Bevorzugen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Torch goals in their welding order; double-click to rename</source>
+        <translation>Brennerziele in Schweißreihenfolge; Doppelklick zum Umbenennen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Add a goal at each weld section start of the seams that has none</source>
+        <translation>Ein Ziel am Anfang jedes Schweißabschnitts der Nähte anlegen, der noch keines hat</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add a goal at the robot&apos;s current TCP pose</source>
+        <translation>Ein Ziel an der aktuellen TCP-Pose des Roboters anlegen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move the goal earlier in the sequence</source>
+        <translation>Das Ziel in der Reihenfolge nach vorn verschieben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move the goal later in the sequence</source>
+        <translation>Das Ziel in der Reihenfolge nach hinten verschieben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Delete the selected goal</source>
+        <translation>Das gewählte Ziel löschen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>IK solution</source>
+        <translation>IK-Lösung</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Every IK solution of the selected goal: within limits first, nearest the preferred one</source>
+        <translation>Alle IK-Lösungen des gewählten Ziels: zuerst die innerhalb der Grenzen, nach Nähe zur bevorzugten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Make the shown solution the goal&apos;s preferred one (saved with the cell)</source>
+        <translation>Die angezeigte Lösung zur bevorzugten des Ziels machen (wird mit der Zelle gespeichert)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Jog</source>
+        <translation>Handverfahren</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Rename goal %1</source>
+        <translation>Ziel %1 umbenennen</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Collisions are not checked: %1</source>
+        <translation>Kollisionen werden nicht geprüft: %1</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>Reachable, collision-free</source>
+        <translation>Erreichbar, kollisionsfrei</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Select a goal to see its IK solutions.</source>
+        <translation>Wählen Sie ein Ziel, um seine IK-Lösungen zu sehen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>collides</source>
+        <translation>kollidiert</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>outside limits</source>
+        <translation>außerhalb der Grenzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: %2 (%3°)</source>
+        <translation>%1: %2 (%3°)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>&lt;span style=&apos;color:#c01010&apos;&gt;%1 is unreachable: %2&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#c01010&apos;&gt;%1 ist nicht erreichbar: %2&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+13"/>
+        <source>%1 is unreachable: %2</source>
+        <translation>%1 ist nicht erreichbar: %2</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>%1: this solution is outside the joint limits</source>
+        <translation>%1: diese Lösung liegt außerhalb der Gelenkgrenzen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: in collision: %2</source>
+        <translation>%1: Kollision: %2</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: reachable, collision-free (%2 of %3 solutions usable)</source>
+        <translation>%1: erreichbar, kollisionsfrei (%2 von %3 Lösungen nutzbar)</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The workpiece has no weld sections (it is not a parametric joint)</source>
+        <translation>Das Werkstück hat keine Schweißabschnitte (es ist kein parametrischer Rohrknoten)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Every weld section has its goal already</source>
+        <translation>Jeder Schweißabschnitt hat bereits sein Ziel</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>Add %n goal(s) from the seams</source>
+        <translation>
+            <numerusform>%n Ziel aus den Nähten anlegen</numerusform>
+            <numerusform>%n Ziele aus den Nähten anlegen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Add goal %1</source>
+        <translation>Ziel %1 anlegen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Reorder goal %1</source>
+        <translation>Ziel %1 umsortieren</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Delete goal %1</source>
+        <translation>Ziel %1 löschen</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Prefer IK solution %1 for %2</source>
+        <translation>IK-Lösung %1 für %2 bevorzugen</translation>
+    </message>
+</context>
+<context>
+    <name>weldcell::widgets::JogPanel</name>
+    <message>
+        <location filename="../widgets/goals/JogPanel.cpp" line="+65"/>
+        <source>Jog %1 between its limits %2° and %3°</source>
+        <translation>%1 zwischen den Grenzen %2° und %3° verfahren</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>TCP %1, %2, %3 mm</source>
+        <translation>TCP %1, %2, %3 mm</translation>
+    </message>
+</context>
+<context>
     <name>weldcell::widgets::LogDock</name>
     <message>
         <location filename="../widgets/shell/LogDock.cpp" line="+12"/>
@@ -611,7 +947,7 @@
 <context>
     <name>weldcell::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/shell/MainWindow.cpp" line="+61"/>
+        <location filename="../widgets/shell/MainWindow.cpp" line="+73"/>
         <source>%1 ms/frame</source>
         <translation>%1 ms/Bild</translation>
     </message>
@@ -621,37 +957,22 @@
         <translation>Bereit</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+42"/>
         <source>Properties</source>
         <translation>Eigenschaften</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Select an object to edit it.</source>
-        <translation>Wählen Sie ein Objekt zum Bearbeiten.</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+10"/>
         <source>Registration</source>
         <translation>Registrierung</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Real-to-virtual mapping.</source>
-        <translation>Abgleich von realer und virtueller Zelle.</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+9"/>
         <source>Goals</source>
         <translation>Ziele</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Torch goals and their IK solutions.</source>
-        <translation>Brennerziele und ihre IK-Lösungen.</translation>
-    </message>
-    <message>
-        <location line="+16"/>
+        <location line="+33"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -681,9 +1002,39 @@
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save the project (atomically; the previous file is kept as .bak)</source>
+        <translation>Das Projekt speichern (atomar; die vorherige Datei bleibt als .bak erhalten)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save &amp;As…</source>
+        <translation>Speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Import…</source>
+        <translation>&amp;Importieren…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Import</source>
+        <translation>Importieren</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Import a mesh as the workpiece or a fixture, or a point cloud</source>
+        <translation>Ein Netz als Werkstück oder Vorrichtung oder eine Punktwolke importieren</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Save &amp;Screenshot…</source>
-        <translation>&amp;Bildschirmfoto speichern…</translation>
+        <translation>Bildschirm&amp;foto speichern…</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -748,7 +1099,7 @@
     <message>
         <location line="+3"/>
         <source>&amp;Grid</source>
-        <translation>&amp;Raster</translation>
+        <translation>Ras&amp;ter</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -771,17 +1122,74 @@
         <translation>Über &amp;Qt</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
+        <source>Opening %1</source>
+        <translation>%1 wird geöffnet</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Cannot open project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+5"/>
+        <source>Recover autosaved changes</source>
+        <translation>Automatisch gespeicherte Änderungen wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
+        <location line="+9"/>
+        <location line="+15"/>
+        <source>Cannot save project</source>
+        <translation>Projekt kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>Save project as</source>
+        <translation>Projekt speichern unter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>WeldCell projects (*.wcell)</source>
+        <translation>WeldCell-Projekte (*.wcell)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Unsaved changes</source>
+        <translation>Nicht gespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The cell has unsaved changes. Save them?</source>
+        <translation>Die Zelle hat nicht gespeicherte Änderungen. Jetzt speichern?</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+12"/>
+        <source>Cannot import</source>
+        <translation>Import nicht möglich</translation>
+    </message>
+    <message>
+        <location line="-12"/>
+        <source>%1: not a project, mesh (STL, OBJ, PLY, DAE) or cloud (PCD, PLY)</source>
+        <translation>%1: weder Projekt noch Netz (STL, OBJ, PLY, DAE) noch Punktwolke (PCD, PLY)</translation>
+    </message>
+    <message>
         <location line="+7"/>
+        <source>Point cloud %1</source>
+        <translation>Punktwolke %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Imported %1</source>
+        <translation>%1 importiert</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Cannot save screenshot</source>
         <translation>Bildschirmfoto kann nicht gespeichert werden</translation>
     </message>
@@ -791,19 +1199,46 @@
         <translation>%1: das Bild konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+38"/>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1[*] — WeldCell</source>
+        <translation>%1[*] — WeldCell</translation>
+    </message>
+    <message>
+        <location line="-109"/>
+        <location line="+16"/>
+        <location line="+57"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location line="+30"/>
-        <source>No project</source>
-        <translation>Kein Projekt</translation>
+        <location line="-289"/>
+        <source>Edit refused</source>
+        <translation>Änderung abgelehnt</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>%1 — WeldCell</source>
-        <translation>%1 — WeldCell</translation>
+        <location line="+83"/>
+        <source>Cannot load cloud</source>
+        <translation>Punktwolke kann nicht geladen werden</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Undo History</source>
+        <translation>Änderungsverlauf</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;geöffnet&gt;</translation>
+    </message>
+    <message>
+        <location line="+228"/>
+        <source>No project</source>
+        <translation>Kein Projekt</translation>
     </message>
 </context>
 <context>
@@ -1009,81 +1444,829 @@
     </message>
 </context>
 <context>
+    <name>weldcell::widgets::PropertiesPanel</name>
+    <message>
+        <location filename="../widgets/properties/PropertiesPanel.cpp" line="+70"/>
+        <source>Select an object in the scene tree or the 3D view.</source>
+        <translation>Wählen Sie ein Objekt im Szenenbaum oder in der 3D-Ansicht.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Open a project to edit its cell.</source>
+        <translation>Öffnen Sie ein Projekt, um seine Zelle zu bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&lt;b&gt;Robot&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Roboter&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Base pose</source>
+        <translation>Pose der Basis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move robot base</source>
+        <translation>Roboterbasis verschieben</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pedestal</source>
+        <translation>Sockel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+15"/>
+        <source>length x</source>
+        <translation>Länge x</translation>
+    </message>
+    <message>
+        <location line="-15"/>
+        <location line="+15"/>
+        <source>width y</source>
+        <translation>Breite y</translation>
+    </message>
+    <message>
+        <location line="-15"/>
+        <location line="+15"/>
+        <source>height z</source>
+        <translation>Höhe z</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <location line="+15"/>
+        <location line="+36"/>
+        <location line="+14"/>
+        <location line="+1"/>
+        <location line="+1"/>
+        <location line="+2"/>
+        <location line="+12"/>
+        <location line="+18"/>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <location line="-95"/>
+        <source>Resize pedestal</source>
+        <translation>Sockelgröße ändern</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&lt;b&gt;Workbench&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Werktisch&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pose of the box centre</source>
+        <translation>Pose der Quadermitte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move workbench</source>
+        <translation>Werktisch verschieben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Resize workbench</source>
+        <translation>Werktischgröße ändern</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&lt;b&gt;Goal&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Ziel&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>From</source>
+        <translation>Herkunft</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>brace %1, section %2</source>
+        <translation>Strebe %1, Abschnitt %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>TCP pose</source>
+        <translation>TCP-Pose</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move goal</source>
+        <translation>Ziel verschieben</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&lt;b&gt;Workpiece&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Werkstück&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+50"/>
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <location line="-49"/>
+        <source>Move workpiece</source>
+        <translation>Werkstück verschieben</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+50"/>
+        <source>Mesh</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <location line="-46"/>
+        <source>Tubular %1 joint: chord</source>
+        <translation>%1-Rohrknoten: Gurtrohr</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit joint parameters</source>
+        <translation>Knotenparameter ändern</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>outer diameter D</source>
+        <translation>Außendurchmesser D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>wall T</source>
+        <translation>Wanddicke T</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>length L</source>
+        <translation>Länge L</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>gap g</source>
+        <translation>Spalt g</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Brace %1</source>
+        <translation>Strebe %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>outer diameter d</source>
+        <translation>Außendurchmesser d</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>wall t</source>
+        <translation>Wanddicke t</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>angle θ</source>
+        <translation>Winkel θ</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+14"/>
+        <location line="+1"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="-14"/>
+        <source>position x</source>
+        <translation>Position x</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Weld sections</source>
+        <translation>Schweißabschnitte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit weld sections</source>
+        <translation>Schweißabschnitte ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sections per brace</source>
+        <translation>Abschnitte je Strebe</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>stand-off</source>
+        <translation>Brennerabstand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>work angle</source>
+        <translation>Anstellwinkel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>travel angle</source>
+        <translation>Stechwinkel</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&lt;b&gt;Fixture&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Vorrichtung&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move fixture</source>
+        <translation>Vorrichtung verschieben</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Box size</source>
+        <translation>Quadergröße</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>size x</source>
+        <translation>Größe x</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>size y</source>
+        <translation>Größe y</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>size z</source>
+        <translation>Größe z</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Resize fixture</source>
+        <translation>Vorrichtungsgröße ändern</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&lt;b&gt;Sensor&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Sensor&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pose (optical frame: z forward, y down)</source>
+        <translation>Pose (optisches System: z nach vorn, y nach unten)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move sensor</source>
+        <translation>Sensor verschieben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Intrinsics</source>
+        <translation>Intrinsische Parameter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit sensor intrinsics</source>
+        <translation>Intrinsische Sensorparameter ändern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+4"/>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>width</source>
+        <translation>Breite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>height</source>
+        <translation>Höhe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>fx</source>
+        <translation>fx</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>fy</source>
+        <translation>fy</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>cx</source>
+        <translation>cx</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>cy</source>
+        <translation>cy</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>min range</source>
+        <translation>min. Messabstand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>max range</source>
+        <translation>max. Messabstand</translation>
+    </message>
+</context>
+<context>
+    <name>weldcell::widgets::RegistrationPanel</name>
+    <message>
+        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+40"/>
+        <location line="+35"/>
+        <source>No scene clouds yet.</source>
+        <translation>Noch keine Szenen-Punktwolken.</translation>
+    </message>
+    <message>
+        <location line="-24"/>
+        <source>Scene clouds</source>
+        <translation>Szenen-Punktwolken</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Real workpiece offset along world x</source>
+        <translation>Versatz des realen Werkstücks entlang Welt-x</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>along world y</source>
+        <translation>entlang Welt-y</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>along world z</source>
+        <translation>entlang Welt-z</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Real workpiece turn about world z</source>
+        <translation>Drehung des realen Werkstücks um Welt-z</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+42"/>
+        <location line="+1"/>
+        <location line="+15"/>
+        <location line="+1"/>
+        <location line="+11"/>
+        <location line="+11"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location line="-81"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Real offset x y z, yaw</source>
+        <translation>Realer Versatz x y z, Gieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor noise (Kinect model)</source>
+        <translation>Sensorrauschen (Kinect-Modell)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Capture</source>
+        <translation>Aufnehmen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Capture the simulated real cell (workpiece at the offset) with the cell&apos;s virtual sensors</source>
+        <translation>Die simulierte reale Zelle (Werkstück mit Versatz) mit den virtuellen Sensoren der Zelle aufnehmen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Load Clouds…</source>
+        <translation>Punktwolken laden…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Load scene clouds (PCD or PLY, world frame)</source>
+        <translation>Szenen-Punktwolken laden (PCD oder PLY, Weltkoordinaten)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Load scene clouds</source>
+        <translation>Szenen-Punktwolken laden</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Point clouds (*.pcd *.ply)</source>
+        <translation>Punktwolken (*.pcd *.ply)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Crop, filter and method</source>
+        <translation>Zuschnitt, Filter und Verfahren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show crop box</source>
+        <translation>Zuschnittquader zeigen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reset</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The default crop: 350 mm around the virtual workpiece, above the bench</source>
+        <translation>Standardzuschnitt: 350 mm um das virtuelle Werkstück, oberhalb des Werktischs</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 (work frame)</source>
+        <translation>%1 (Werkstücksystem)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Difference of Normals</source>
+        <translation>Normalendifferenz (DoN)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Keep the points where the normals at two scales differ: edges and the weld region</source>
+        <translation>Die Punkte behalten, an denen die Normalen zweier Skalen abweichen: Kanten und der Nahtbereich</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>r1, r2, threshold</source>
+        <translation>r1, r2, Schwelle</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Scene voxel</source>
+        <translation>Szenen-Voxel</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Global guess + ICP (point-to-plane)</source>
+        <translation>Globale Schätzung + ICP (Punkt-zu-Ebene)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ICP point-to-point (paper)</source>
+        <translation>ICP Punkt-zu-Punkt (Veröffentlichung)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ICP point-to-plane</source>
+        <translation>ICP Punkt-zu-Ebene</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ICP alone starts at the virtual pose; the global stage searches yaw and position first</source>
+        <translation>ICP allein startet an der virtuellen Pose; die globale Stufe sucht zuerst Gierwinkel und Position</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Method</source>
+        <translation>Verfahren</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>max distance</source>
+        <translation>max. Abstand</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Iterations</source>
+        <translation>Iterationen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Registration</source>
+        <translation>Registrierung</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Register</source>
+        <translation>Registrieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Find the workpiece in the scene clouds (off the GUI thread)</source>
+        <translation>Das Werkstück in den Szenen-Punktwolken finden (außerhalb des GUI-Threads)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Before</source>
+        <translation>Vorher</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After</source>
+        <translation>Nachher</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The model cloud (orange) at the virtual workpiece pose, over the scene (blue)</source>
+        <translation>Die Modellwolke (orange) in der virtuellen Werkstückpose, über der Szene (blau)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The model cloud (orange) at the registered pose, over the scene (blue)</source>
+        <translation>Die Modellwolke (orange) in der registrierten Pose, über der Szene (blau)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move the virtual workpiece (and its seam goals) to the registered pose: one undo step</source>
+        <translation>Das virtuelle Werkstück (samt seinen Nahtzielen) in die registrierte Pose verschieben: ein Rückgängig-Schritt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>View:</source>
+        <translation>Ansicht:</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Robustness sweep</source>
+        <translation>Robustheitstest</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> mm / °</source>
+        <translation> mm / °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest offset: millimetres for x, y, z; degrees for yaw</source>
+        <translation>Größter Versatz: Millimeter für x, y, z; Grad für Gieren</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Run Sweep</source>
+        <translation>Test starten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Offset the real workpiece step by step, capture, register, and plot the errors (paper Fig. 4)</source>
+        <translation>Das reale Werkstück schrittweise versetzen, aufnehmen, registrieren und die Fehler auftragen (Abb. 4 der Veröffentlichung)</translation>
+    </message>
+    <message>
+        <location line="+90"/>
+        <source>Capturing</source>
+        <translation>Aufnahme läuft</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Capture failed: %1</source>
+        <translation>Aufnahme fehlgeschlagen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>%n cloud(s) captured, %1 points; true pose %2</source>
+        <translation>
+            <numerusform>%n Punktwolke aufgenommen, %1 Punkte; wahre Pose %2</numerusform>
+            <numerusform>%n Punktwolken aufgenommen, %1 Punkte; wahre Pose %2</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+28"/>
+        <source>%n cloud(s) loaded, %1 points</source>
+        <translation>
+            <numerusform>%n Punktwolke geladen, %1 Punkte</numerusform>
+            <numerusform>%n Punktwolken geladen, %1 Punkte</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Registering</source>
+        <translation>Registrierung läuft</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Registration cancelled; the cell is unchanged.</source>
+        <translation>Registrierung abgebrochen; die Zelle ist unverändert.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Registration failed: %1</source>
+        <translation>Registrierung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Not converged: %1</source>
+        <translation>Nicht konvergiert: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Registered: RMSE %1 mm</source>
+        <translation>Registriert: RMSE %1 mm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Registration did not converge</source>
+        <translation>Registrierung nicht konvergiert</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Apply registration</source>
+        <translation>Registrierung übernehmen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The virtual workpiece moved to the registered pose</source>
+        <translation>Das virtuelle Werkstück wurde in die registrierte Pose verschoben</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Registration (%1) vs offset in %2</source>
+        <translation>Registrierung (%1) über Versatz in %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Sweep</source>
+        <translation>Test läuft</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Sweep cancelled.</source>
+        <translation>Test abgebrochen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sweep failed: %1</source>
+        <translation>Test fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The sweep plot could not be drawn: %1</source>
+        <translation>Das Testdiagramm konnte nicht gezeichnet werden: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>Sweep done: %n offset(s)</source>
+        <translation>
+            <numerusform>Test fertig: %n Versatz</numerusform>
+            <numerusform>Test fertig: %n Versätze</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>Capture or load the scene clouds, then register.</source>
+        <translation>Szenen-Punktwolken aufnehmen oder laden, dann registrieren.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ready to register.</source>
+        <translation>Bereit zum Registrieren.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;b&gt;%1&lt;/b&gt; after %2 iterations, %3 s&lt;br&gt;fitness %4 mm², RMSE %5 mm, inliers %6 %&lt;br&gt;T_world_part: %7</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; nach %2 Iterationen, %3 s&lt;br&gt;Fitness %4 mm², RMSE %5 mm, Inlier %6 %&lt;br&gt;T_world_part: %7</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Converged</source>
+        <translation>Konvergiert</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Not converged</source>
+        <translation>Nicht konvergiert</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&lt;br&gt;error to the true pose: %1 mm, %2°</source>
+        <translation>&lt;br&gt;Fehler zur wahren Pose: %1 mm, %2°</translation>
+    </message>
+</context>
+<context>
     <name>weldcell::widgets::SceneTreeDock</name>
     <message>
-        <location filename="../widgets/shell/SceneTreeDock.cpp" line="+17"/>
+        <location filename="../widgets/shell/SceneTreeDock.cpp" line="+32"/>
         <source>Scene</source>
-        <translation type="unfinished">Szene</translation>
+        <translation>Szene</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Object</source>
-        <translation type="unfinished"></translation>
+        <translation>Objekt</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Details</source>
-        <translation type="unfinished"></translation>
+        <translation>Details</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Objects of the cell; untick a group to hide it in the 3D view</source>
-        <translation type="unfinished"></translation>
+        <translation>Objekte der Zelle; Haken einer Gruppe entfernen, um sie in der 3D-Ansicht auszublenden</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+33"/>
         <source>Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1° … %2°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1° … %2°</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Tool</source>
-        <translation type="unfinished"></translation>
+        <translation>Werkzeug</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Workbench</source>
-        <translation type="unfinished"></translation>
+        <translation>Werktisch</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Workpiece</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Fixtures</source>
-        <translation type="unfinished"></translation>
+        <translation>Werkstück</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>Fixtures</source>
+        <translation>Vorrichtungen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Sensors</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensoren</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>%1×%2 px</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Goals</source>
-        <translation type="unfinished">Ziele</translation>
+        <translation>%1×%2 px</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>Goals</source>
+        <translation>Ziele</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Seams</source>
-        <translation type="unfinished"></translation>
+        <translation>Schweißnähte</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>sections</source>
-        <translation type="unfinished"></translation>
+        <translation>Abschnitte</translation>
     </message>
 </context>
 <context>
