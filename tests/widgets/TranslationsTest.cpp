@@ -15,7 +15,7 @@ class TranslationsTest : public QObject {
     weldcell::widgets::MainWindow w;
     QStringList menus;
     for (QAction* a : w.menuBar()->actions()) menus << a->text().remove('&');
-    QCOMPARE(menus, (QStringList{"Datei", "Bearbeiten", "Ansicht", "Hilfe"}));
+    QCOMPARE(menus, (QStringList{"Datei", "Bearbeiten", "Ansicht", "Planung", "Hilfe"}));
   }
 
   void unknownLanguageFallsBackToEnglish() {
