@@ -26,6 +26,14 @@ struct Captured {
 };
 
 /// makeCollisionWorld with the diagnostics it reports.
+/// What the cell's world must allow: the sampled matrix plus the robot standing on its pedestal.
+collision::AllowedCollisionMatrix expectedMatrix(const collision::CollisionWorld& world, const project::CellModel& m) {
+  auto acm = world.computeAllowedCollisions(5000, 1);
+  if (m.cell.robot.pedestal)
+    acm.allow(m.robot.links.front().name, project::kPedestalObject, collision::AllowedCollisionMatrix::Reason::User);
+  return acm;
+}
+
 collision::CollisionWorld worldOf(const project::CellModel& m, Captured& c) {
   diagnostics::ScopedHandler h([&c](const Diagnostic& d) { c.messages.push_back(d); });
   auto w = project::makeCollisionWorld(m);
@@ -51,7 +59,7 @@ TEST_F(StoredAcm, MissingIsComputedAndSaidSo) {
   const auto world = worldOf(model_, c);
   EXPECT_NE(c.find("no stored allowed-collision matrix"), "");
   EXPECT_NE(c.find("weldcell-cli acm"), "") << "the message says how to store one";
-  EXPECT_EQ(world.allowedCollisions(), world.computeAllowedCollisions(5000, 1));
+  EXPECT_EQ(world.allowedCollisions(), expectedMatrix(world, model_));
 }
 
 TEST_F(StoredAcm, AStoredMatrixForThisRobotIsUsedAndCompletedWithTheTool) {
@@ -67,7 +75,7 @@ TEST_F(StoredAcm, AStoredMatrixForThisRobotIsUsedAndCompletedWithTheTool) {
   EXPECT_NE(c.find("loaded from"), "");
   EXPECT_EQ(c.find("recomputed"), "");
   const auto& acm = world.allowedCollisions();
-  EXPECT_EQ(acm, world.computeAllowedCollisions(5000, 1));
+  EXPECT_EQ(acm, expectedMatrix(world, model_));
   ASSERT_NE(acm.reason("tool", "link_6"), nullptr);
   EXPECT_EQ(*acm.reason("tool", "link_6"), collision::AllowedCollisionMatrix::Reason::Adjacent);
 }
@@ -85,7 +93,7 @@ TEST_F(StoredAcm, AMatrixForOtherGeometryIsRecomputedAndSaidSo) {
   EXPECT_NE(message, "");
   EXPECT_NE(message.find(project::acmPathFor(model_.cell.robot.urdf).string()), std::string::npos) << message;
   EXPECT_FALSE(world.allowedCollisions().isAllowed("link_1", "link_6"));
-  EXPECT_EQ(world.allowedCollisions(), world.computeAllowedCollisions(5000, 1));
+  EXPECT_EQ(world.allowedCollisions(), expectedMatrix(world, model_));
 }
 
 TEST_F(StoredAcm, AnUnreadableMatrixIsRecomputedNamingTheFile) {
@@ -94,7 +102,7 @@ TEST_F(StoredAcm, AnUnreadableMatrixIsRecomputedNamingTheFile) {
   const auto world = worldOf(model_, c);
   const auto message = c.find("recomputed by sampling");
   EXPECT_NE(message.find(project::acmPathFor(model_.cell.robot.urdf).string()), std::string::npos) << message;
-  EXPECT_EQ(world.allowedCollisions(), world.computeAllowedCollisions(5000, 1));
+  EXPECT_EQ(world.allowedCollisions(), expectedMatrix(world, model_));
 }
 
 TEST(StoredAcmOfTheDemoRobot, IsCurrentForItsUrdf) {
