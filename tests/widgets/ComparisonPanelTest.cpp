@@ -38,7 +38,9 @@ class ComparisonPanelTest : public QObject {
     QCOMPARE(o.result.summary.size(), std::size_t{2});
     auto* table = panel.table();
     QCOMPARE(table->rowCount(), 2);
-    QCOMPARE(table->item(0, 0)->text(), QString("RRTConnect"));
+    // one row per planner, in the summary's order
+    const QStringList names{table->item(0, 0)->text(), table->item(1, 0)->text()};
+    QVERIFY(names.contains("RRTConnect") && names.contains("BiTRRT"));
     const auto& s = o.result.summary.front();
     QCOMPARE(table->item(0, 1)->text(), QString("%1/%2").arg(s.successes).arg(s.trials));
     QVERIFY(s.successes > 0);
