@@ -104,19 +104,30 @@ geometry::Pose CellModel::tcpInBase(const geometry::Pose& T_world_tcp) const {
   return cell.robot.T_world_base.inverse() * T_world_tcp;
 }
 
+namespace {
+
+/// The cell's robot from its URDF; errors name the cell's robot.urdf field.
+Result<kinematics::RobotModel> loadCellRobot(const Cell& cell, bool loadMeshes, const std::string& name) {
+  kinematics::UrdfLoadOptions urdf;
+  urdf.packagePaths = cell.robot.packagePaths;
+  urdf.baseLink = cell.robot.baseLink;
+  urdf.tipLink = cell.robot.tipLink;
+  urdf.loadMeshes = loadMeshes;
+  auto robot = kinematics::loadUrdf(cell.robot.urdf, urdf);
+  if (!robot) return robot.error().withContext(name + ": robot.urdf");
+  return robot;
+}
+
+}  // namespace
+
 Result<CellModel> loadCellModel(const Cell& cell, const CellModelOptions& options, const Progress& progress) {
   CellModel m;
   m.cell = cell;
   const std::string name = cellName(cell);
 
   progress.report(0.0, "loading the robot");
-  kinematics::UrdfLoadOptions urdf;
-  urdf.packagePaths = cell.robot.packagePaths;
-  urdf.baseLink = cell.robot.baseLink;
-  urdf.tipLink = cell.robot.tipLink;
-  urdf.loadMeshes = options.loadMeshes;
-  auto robot = kinematics::loadUrdf(cell.robot.urdf, urdf);
-  if (!robot) return robot.error().withContext(name + ": robot.urdf");
+  auto robot = loadCellRobot(cell, options.loadMeshes, name);
+  if (!robot) return robot.error();
   m.robot = std::move(*robot);
   if (progress.cancelled()) return Error::cancelled();
 
@@ -170,13 +181,8 @@ Result<CellModel> rebuildCellModel(const CellModel& previous, const Cell& cell, 
   if (sameRobot) {
     m.robot = previous.robot;
   } else {
-    kinematics::UrdfLoadOptions urdf;
-    urdf.packagePaths = cell.robot.packagePaths;
-    urdf.baseLink = cell.robot.baseLink;
-    urdf.tipLink = cell.robot.tipLink;
-    urdf.loadMeshes = options.loadMeshes;
-    auto robot = kinematics::loadUrdf(cell.robot.urdf, urdf);
-    if (!robot) return robot.error().withContext(name + ": robot.urdf");
+    auto robot = loadCellRobot(cell, options.loadMeshes, name);
+    if (!robot) return robot.error();
     m.robot = std::move(*robot);
   }
 
