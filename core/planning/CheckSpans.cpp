@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "common/Units.hpp"
@@ -34,14 +35,24 @@ class SpanCollector {
   std::vector<CheckSpan> spans_;  // spans are appended in time order per kind: merging looks at the last ones
 };
 
+struct SweepFailure {
+  Kind kind;
+  std::string message;
+};
+
 /// The first collision among states interpolated from a to b (a excluded) within both step
-/// bounds, or an empty string.
-std::string sweepCollision(const collision::CollisionWorld& world, const kinematics::RobotModel& robot,
+/// bounds (a Format failure when that would take more than maxStatesPerInterval states), or nothing.
+std::optional<SweepFailure> sweepCollision(const collision::CollisionWorld& world, const kinematics::RobotModel& robot,
                            const geometry::Pose& T_flange_tcp, const JointVector& a, const JointVector& b,
                            const CheckSettings& s) {
   const JointVector d = b - a;
-  auto tcp = [&](const JointVector& q) { return (kinematics::forwardKinematics(robot, q) * T_flange_tcp).translation(); };
-  int n = std::max(1, static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / s.maxJointStep)));
+  // Eigen::Vector3d, not auto: translation() of the temporary pose would dangle
+  auto tcp = [&](const JointVector& q) -> Eigen::Vector3d {
+    return (kinematics::forwardKinematics(robot, q) * T_flange_tcp).translation();
+  };
+  const double steps = std::ceil(d.cwiseAbs().maxCoeff() / s.maxJointStep);
+  if (!(steps <= s.maxStatesPerInterval)) return SweepFailure{Kind::Format, "the joints jump too far between samples to check densely"};
+  int n = std::max(1, static_cast<int>(steps));
   std::vector<JointVector> qs;
   for (int attempt = 0; attempt < 12; ++attempt) {
     qs.clear();
@@ -54,11 +65,14 @@ std::string sweepCollision(const collision::CollisionWorld& world, const kinemat
       prev = p;
     }
     if (worst <= s.maxTcpStep) break;
-    n = static_cast<int>(std::ceil(n * worst / s.maxTcpStep * 1.05));
+    const double more = std::ceil(n * worst / s.maxTcpStep * 1.05);
+    if (!(more <= s.maxStatesPerInterval)) return SweepFailure{Kind::Format, "the TCP moves too far between samples to check densely"};
+    n = static_cast<int>(more);
   }
   for (const auto& q : qs)
-    if (const auto hit = world.firstCollision(q)) return "collision " + hit->first + "-" + hit->second;
-  return {};
+    if (const auto hit = world.firstCollision(q))
+      return SweepFailure{Kind::Collision, "collision " + hit->first + "-" + hit->second};
+  return std::nullopt;
 }
 
 }  // namespace
@@ -124,9 +138,9 @@ std::vector<CheckSpan> failingSpans(const collision::CollisionWorld& worldIn, co
     // Free so far: sweep densely to find where a collision starts. Inside a collision only the
     // samples are queried to find where it ends (queries in deep contact are the slow ones).
     if (!colliding) {
-      if (auto hit = sweepCollision(world, robot, T_flange_tcp, a.q, b.q, s); !hit.empty()) {
-        out.mark(Kind::Collision, a.t, b.t, hit);
-        colliding = true;
+      if (auto failure = sweepCollision(world, robot, T_flange_tcp, a.q, b.q, s)) {
+        out.mark(failure->kind, a.t, b.t, failure->message);
+        colliding = failure->kind == Kind::Collision;
       }
     } else if (const auto hit = world.firstCollision(b.q)) {
       out.mark(Kind::Collision, a.t, b.t, "collision " + hit->first + "-" + hit->second);

@@ -39,12 +39,27 @@ TEST(CheckSpans, ACollisionSpanHoldsTheDenseCheckTimeAndEndsBeforeTheFreeGoal) {
   EXPECT_NE(collision->message.find("collision"), std::string::npos);
 }
 
-// Disabled: after the merge of the planning work the velocity span covers 0.035 s of 0.29 s, not the
-// cruise, and failingSpans takes ~3 min on this cell; both open (issue #6, the timeline's red spans).
-TEST(CheckSpans, DISABLED_TooFastIsOneVelocitySpanOverTheCruise) {
+TEST(CheckSpans, ACollisionBetweenTwoFreeSamplesIsFoundByTheDenseSweep) {
+  const auto world = test::makeCell();
+  const auto dense = timed(world, {test::goal2(), test::goal3()});
+  Trajectory coarse;  // only the two free ends: the contact lies between them
+  coarse.jointNames = dense.jointNames;
+  coarse.points = {dense.points.front(), dense.points.back()};
+  coarse.points.back().t = 10.0;  // slow enough for every rate limit
+  coarse.points.front().qd.setZero();
+  coarse.points.back().qd.setZero();
+  ASSERT_FALSE(world.firstCollision(coarse.points.front().q));
+  ASSERT_FALSE(world.firstCollision(coarse.points.back().q));
+  const auto spans = failingSpans(world, test::torchTcp(), coarse);
+  ASSERT_EQ(spans.size(), 1u);
+  EXPECT_EQ(spans[0].kind, CheckIssue::Kind::Collision);
+  EXPECT_NE(spans[0].message.find("collision"), std::string::npos);
+}
+
+TEST(CheckSpans, TooFastIsOneVelocitySpanOverTheCruise) {
   const auto world = test::makeCell();
   JointVector up = test::home();
-  up[0] += 0.5;
+  up[0] += 2.0;  // long enough for a cruise at the velocity limit
   auto t = timed(world, {test::home(), up});
   for (auto& p : t.points) {
     p.t *= 0.5;
