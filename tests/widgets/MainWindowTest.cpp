@@ -94,8 +94,11 @@ class MainWindowTest : public QObject {
     QVERIFY(w.cellModel()->fixtureMeshes.back() != nullptr);
     QCOMPARE(w.undoStack()->count(), 1);
     QSignalSpy clouds(&w, &MainWindow::cloudDropped);
-    QVERIFY(w.importFile("/data/scene.pcd", "cloud"));
+    QVERIFY(w.importFile(QString(WELDCELL_SOURCE_DIR) + "/tests/data/fuzz/seeds/small.pcd", "cloud"));
     QCOMPARE(clouds.count(), 1);
+    QVERIFY(!w.importFile("/nonexistent/scene.pcd", "cloud"));  // no dialog: reported, nothing routed
+    QCOMPARE(clouds.count(), 1);
+    QVERIFY(w.logDock()->text().contains("/nonexistent/scene.pcd"));
     QVERIFY(!w.importFile("/data/notes.txt", "fixture"));
     QVERIFY(!w.importFile("/nonexistent/part.stl", "workpiece"));
     QVERIFY(w.logDock()->text().contains("/nonexistent/part.stl"));

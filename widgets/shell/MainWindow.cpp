@@ -140,10 +140,6 @@ void MainWindow::createDocks() {
   goals->setWidget(goalsPanel);
   connect(goalsPanel, &GoalsPanel::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   flow_ = new FlowDocks(this, document_, viewport_);  // planning, comparison, clouds, timeline, plots, export
-  connect(this, &MainWindow::cloudDropped, this, [this](const QString& path) {
-    QString error;
-    if (!flow_->clouds()->loadFile(path, &error)) showError(tr("Cannot load cloud"), error, false);
-  });
   logDock_ = new LogDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, scene);
   addDockWidget(Qt::LeftDockWidgetArea, props);
@@ -314,6 +310,11 @@ bool MainWindow::importFile(const QString& path, const QString& as) {
   const QString role = kind == ImportKind::Cloud ? QString("cloud") : askImportRole(this, path, kind, as);
   if (role.isEmpty()) return false;
   if (role == "cloud") {
+    QString error;
+    if (!flow_->clouds()->loadFile(path, &error)) {
+      showError(tr("Cannot load cloud"), error, !as.isEmpty());
+      return false;
+    }
     emit cloudDropped(path);
     statusBar()->showMessage(tr("Point cloud %1").arg(QFileInfo(path).fileName()), 5000);
     return true;

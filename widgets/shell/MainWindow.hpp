@@ -50,15 +50,15 @@ class MainWindow : public QMainWindow {
   bool saveProject();
   bool saveProjectAs();
   /// @brief Opens, imports or routes a dropped file by its extension (.wcell: open; mesh: ask
-  /// workpiece or fixture; .pcd: cloudDropped; .ply: ask). `as` skips the question for tests:
-  /// "workpiece", "fixture" or "cloud".
+  /// workpiece or fixture; .pcd: the cloud layer; .ply: ask). `as` skips the question and the
+  /// error dialog (errors still go to the log and status bar): "workpiece", "fixture" or "cloud".
   bool importFile(const QString& path, const QString& as = {});
 
   /// @brief Saves the current view as a PNG.
   bool saveScreenshot(const QString& path);
 
  signals:
-  /// @brief A point cloud file was dropped or imported (for the cloud layer).
+  /// @brief A point cloud file was dropped or imported and is now in the cloud layer.
   void cloudDropped(const QString& path);
 
  protected:
