@@ -73,9 +73,6 @@ class TrajectoryRenderTest : public QObject {
 
  private slots:
   void trajectoryMidPlayMatchesTheBaseline() {
-    // Skipped: planning the sequence plus failingSpans outlasts QtTest's 5-minute function limit
-    // on 2 cores, and the baseline PNG was never generated (open, issue #6).
-    QSKIP("trajectory mid-play baseline not generated yet; the plan outlasts the test time limit");
     View v;
     QVERIFY(QTest::qWaitForWindowExposed(&v.viewport));
     const auto model = v.doc.model();
