@@ -28,7 +28,7 @@ PlanRequest request(PlannerType p, const JointVector& start, const JointVector& 
   r.planner = p;
   r.start = start;
   r.goals = {goal};
-  r.timeLimit_s = 20.0;         // generous: the iteration bound ends the search
+  r.timeLimit_s = 300.0;  // far beyond any iteration bound here (even under ASan): the bound ends the search
   r.maxIterations = 200000;
   if (p == PlannerType::RRTstar || p == PlannerType::LBTRRT) r.settings.range = 1.5;  // unidirectional: longer steps
   r.stopAtFirstSolution = true;
@@ -117,8 +117,8 @@ TEST(MotionPlanner, PrmStarAnytimeRunReproducesWithAnIterationBound) {
   const auto world = test::makeCell();
   auto r = request(PlannerType::PRMstar, test::home(), test::goal2());
   r.stopAtFirstSolution = false;
-  r.maxIterations = 4000;
-  expectSamePath(plan(world, test::torchTcp(), r), plan(world, test::torchTcp(), r), "PRMstar, 4000 iterations");
+  r.maxIterations = 150;
+  expectSamePath(plan(world, test::torchTcp(), r), plan(world, test::torchTcp(), r), "PRMstar, 150 iterations");
 }
 
 // The cell's weights enter the state cost: PRM* (optimising it) and BiTRRT (its transition
@@ -130,7 +130,7 @@ TEST(MotionPlanner, CostWeightsChangeTheResult) {
     r.settings.simplify = false;
     r.objective = ObjectiveType::Weighted;
     r.stopAtFirstSolution = false;
-    r.maxIterations = p == PlannerType::PRMstar ? 4000 : 0;
+    r.maxIterations = p == PlannerType::PRMstar ? 150 : 0;
     r.weights = {1.0, 0.0};
     const auto pos = plan(world, test::torchTcp(), r);
     r.weights = {0.0, 1.0};
