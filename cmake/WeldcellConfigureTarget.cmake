@@ -14,5 +14,9 @@ function(weldcell_configure_target target)
     string(REPLACE ";" "," _san "${WELDCELL_SANITIZER}")
     target_compile_options(${target} PRIVATE -fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${_san})
+    # Eigen switches to its hand-made aligned allocator under ASan (__SANITIZE_ADDRESS__), so
+    # memory it allocates in our code would be freed by std::free in libraries built without ASan
+    # (OMPL's ProjectionMatrix, PCL): keep Eigen's ABI the system's (ASan's malloc is 16-aligned).
+    target_compile_definitions(${target} PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
 endfunction()
