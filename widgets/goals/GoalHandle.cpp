@@ -3,7 +3,6 @@
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkCallbackCommand.h>
-#include <vtkCamera.h>
 #include <vtkCellPicker.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPropCollection.h>
@@ -20,6 +19,7 @@
 #include "document/CellDocument.hpp"
 #include "project/CellEdits.hpp"
 #include "scene/VtkConvert.hpp"
+#include "viewport/ViewRay.hpp"
 
 namespace weldcell::widgets {
 namespace {
@@ -90,7 +90,7 @@ GoalHandle::GoalHandle(CellDocument* doc, Viewport* viewport)
     pickList_->AddItem(actor);
     actors_[static_cast<std::size_t>(i)] = actor;
   }
-  viewport_->setInteraction(this);
+  viewport_->addInteraction(this);
   auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
   observer->SetClientData(this);
   observer->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<GoalHandle*>(self)->updateScale(); });
@@ -101,7 +101,7 @@ GoalHandle::GoalHandle(CellDocument* doc, Viewport* viewport)
 
 GoalHandle::~GoalHandle() {
   viewport_->renderer()->RemoveObserver(renderObserver_);
-  viewport_->setInteraction(nullptr);
+  viewport_->removeInteraction(this);
   for (auto& a : actors_) viewport_->renderer()->RemoveActor(a);
 }
 
@@ -122,53 +122,20 @@ void GoalHandle::follow() {
 
 void GoalHandle::updateScale() {
   if (!actors_[0]->GetVisibility()) return;
-  vtkCamera* camera = viewport_->renderer()->GetActiveCamera();
-  const double* eye = camera->GetPosition();
-  const double distance = (Eigen::Vector3d(eye[0], eye[1], eye[2]) - T_world_handle_.translation()).norm();
-  const double halfHeight = camera->GetParallelProjection() ? camera->GetParallelScale()
-                                                            : distance * std::tan(camera->GetViewAngle() * 3.14159265358979 / 360.0);
+  const double halfHeight = halfViewHeightAt(viewport_->renderer(), T_world_handle_.translation());
   scale_ = std::max(1e-3, 0.2 * halfHeight / kArrowLength);  // the arrows: a tenth of the view's height
   geometry::Pose T = T_world_handle_;
   T.linear() *= scale_;  // a similarity: rotation times a uniform scale
   for (auto& a : actors_) a->SetUserMatrix(toVtkMatrix(T));
 }
 
-GoalHandle::Ray GoalHandle::rayAt(int x, int y) const {
-  vtkRenderer* r = viewport_->renderer();
-  double p[2][4];
-  for (int k = 0; k < 2; ++k) {
-    r->SetDisplayPoint(x, y, k);
-    r->DisplayToWorld();
-    r->GetWorldPoint(p[k]);
-    for (int c = 0; c < 3; ++c) p[k][c] /= p[k][3];
-  }
-  const Eigen::Vector3d a(p[0][0], p[0][1], p[0][2]);
-  const Eigen::Vector3d b(p[1][0], p[1][1], p[1][2]);
-  return {a, (b - a).normalized()};
-}
-
-Eigen::Vector3d GoalHandle::worldToDisplay(const Eigen::Vector3d& p) const {
-  vtkRenderer* r = viewport_->renderer();
-  r->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
-  r->WorldToDisplay();
-  const double* d = r->GetDisplayPoint();
-  return {d[0], d[1], d[2]};
-}
-
 Eigen::Vector3d GoalHandle::axisOf(Part part) const { return startPose_.linear().col(axisIndex(part)); }
 
 double GoalHandle::parameterAt(Part part, int x, int y) const {
-  const Ray ray = rayAt(x, y);
+  const ViewRay ray = viewRayAt(viewport_->renderer(), x, y);
   const Eigen::Vector3d o = startPose_.translation();
   const Eigen::Vector3d axis = axisOf(part);
-  if (!isTurn(part)) {
-    // Closest point on the axis line o + t axis to the ray.
-    const Eigen::Vector3d w = o - ray.origin;
-    const double b = axis.dot(ray.direction);
-    const double denom = 1.0 - b * b;
-    if (denom < 1e-9) return startParameter_;  // looking along the axis
-    return (b * ray.direction.dot(w) - axis.dot(w)) / denom;
-  }
+  if (!isTurn(part)) return lineParameterNearest(ray, o, axis, startParameter_);
   // Angle of the ray's hit on the ring's plane, about the axis.
   const double dn = ray.direction.dot(axis);
   if (std::abs(dn) < 1e-9) return startParameter_;
@@ -195,7 +162,7 @@ std::array<int, 2> GoalHandle::grabPoint(Part part) const {
   const int k = axisIndex(part);
   const Eigen::Vector3d local = isTurn(part) ? Eigen::Vector3d(T_world_handle_.linear().col((k + 1) % 3) * kRingRadius * scale_)
                                              : Eigen::Vector3d(T_world_handle_.linear().col(k) * kArrowLength * 0.6 * scale_);
-  const Eigen::Vector3d d = worldToDisplay(T_world_handle_.translation() + local);
+  const Eigen::Vector3d d = worldToDisplay(viewport_->renderer(), T_world_handle_.translation() + local);
   return {static_cast<int>(std::lround(d.x())), static_cast<int>(std::lround(d.y()))};
 }
 

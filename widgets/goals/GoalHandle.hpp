@@ -42,12 +42,6 @@ class GoalHandle : public ViewportInteraction {
   void hover(int x, int y) override;
 
  private:
-  struct Ray {
-    Eigen::Vector3d origin;
-    Eigen::Vector3d direction;
-  };
-  [[nodiscard]] Ray rayAt(int x, int y) const;
-  [[nodiscard]] Eigen::Vector3d worldToDisplay(const Eigen::Vector3d& p) const;
   /// Translation: parameter along the axis nearest the ray; rotation: angle in the ring's plane.
   [[nodiscard]] double parameterAt(Part part, int x, int y) const;
   [[nodiscard]] Eigen::Vector3d axisOf(Part part) const;

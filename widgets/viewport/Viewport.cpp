@@ -14,7 +14,10 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
+#include <algorithm>
+#include <vector>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QWheelEvent>
 
 #include "viewport/GroundGrid.hpp"
@@ -32,8 +35,12 @@ struct Viewport::Impl {
   GroundGrid grid;
   bool initialized = false;
   long long frames = 0;
-  ViewportInteraction* interaction = nullptr;
-  bool toolDrag = false;   ///< the interaction owns the current left drag
+  vtkSmartPointer<vtkCallbackCommand> styleStart = vtkSmartPointer<vtkCallbackCommand>::New();
+  vtkSmartPointer<vtkCallbackCommand> styleEnd = vtkSmartPointer<vtkCallbackCommand>::New();
+  std::vector<ViewportInteraction*> interactions;
+  ViewportInteraction* toolDrag = nullptr;  ///< the interaction that owns the current left drag
+  bool cameraMoving = false;
+  QTimer settle;  ///< calls the camera still after the last wheel step
   QPoint pressAt{-1, -1};  ///< display position of the left press, for clicks
 };
 
@@ -93,6 +100,23 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_uni
     static_cast<Viewport*>(client)->update();
   });
   d.interactor->AddObserver(vtkCommand::RenderEvent, d.renderRequest);
+
+  // The trackball style brackets every camera motion with start/end interaction events.
+  d.styleStart->SetClientData(this);
+  d.styleStart->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto* self = static_cast<Viewport*>(client);
+    self->impl_->settle.stop();
+    self->setCameraMoving(true);
+  });
+  style->AddObserver(vtkCommand::StartInteractionEvent, d.styleStart);
+  d.styleEnd->SetClientData(this);
+  d.styleEnd->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<Viewport*>(client)->impl_->settle.start();  // a button release stops it at once
+  });
+  style->AddObserver(vtkCommand::EndInteractionEvent, d.styleEnd);
+  d.settle.setSingleShot(true);
+  d.settle.setInterval(250);
+  connect(&d.settle, &QTimer::timeout, this, [this] { setCameraMoving(false); });
 
   d.grid.addTo(d.renderer);
   d.interactor->Initialize();
@@ -166,9 +190,25 @@ void setEventInfo(vtkRenderWindowInteractor* i, const QPointF& pos, Qt::Keyboard
 }
 }  // namespace
 
-void Viewport::setInteraction(ViewportInteraction* interaction) {
-  impl_->interaction = interaction;
-  impl_->toolDrag = false;
+void Viewport::addInteraction(ViewportInteraction* interaction) {
+  if (interaction != nullptr) impl_->interactions.push_back(interaction);
+}
+
+void Viewport::removeInteraction(ViewportInteraction* interaction) {
+  auto& v = impl_->interactions;
+  v.erase(std::remove(v.begin(), v.end(), interaction), v.end());
+  if (impl_->toolDrag == interaction) impl_->toolDrag = nullptr;
+}
+
+bool Viewport::isCameraMoving() const { return impl_->cameraMoving; }
+
+void Viewport::setSettleDelayMs(int ms) { impl_->settle.setInterval(std::max(0, ms)); }
+
+void Viewport::setCameraMoving(bool moving) {
+  if (moving == impl_->cameraMoving) return;
+  impl_->cameraMoving = moving;
+  emit cameraMovingChanged(moving);
+  update();  // the stop earns one more frame at full detail
 }
 
 QPoint Viewport::displayPosition(const QPointF& pos) const {
@@ -182,10 +222,11 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
   if (e->button() == Qt::LeftButton) {
     const QPoint d = displayPosition(e->position());
     impl_->pressAt = d;
-    if (impl_->interaction && impl_->interaction->press(d.x(), d.y())) {
-      impl_->toolDrag = true;
-      return;
-    }
+    for (ViewportInteraction* tool : impl_->interactions)
+      if (tool->press(d.x(), d.y())) {
+        impl_->toolDrag = tool;
+        return;
+      }
   }
   switch (e->button()) {
     case Qt::LeftButton: i->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
@@ -208,12 +249,13 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
     const QPoint d = displayPosition(e->position());
     const bool click = (d - impl_->pressAt).manhattanLength() <= 3;
     impl_->pressAt = {-1, -1};
-    if (impl_->toolDrag) {
-      impl_->toolDrag = false;
-      if (impl_->interaction) impl_->interaction->release(d.x(), d.y());
+    if (ViewportInteraction* tool = impl_->toolDrag) {
+      impl_->toolDrag = nullptr;
+      tool->release(d.x(), d.y());
       return;
     }
     i->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+    stopCameraOnRelease();
     if (click) emit clicked(d.x(), d.y());
     return;
   }
@@ -223,19 +265,27 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
     case Qt::RightButton: i->InvokeEvent(vtkCommand::RightButtonReleaseEvent); break;
     default: break;
   }
+  stopCameraOnRelease();
+}
+
+void Viewport::stopCameraOnRelease() {
+  // the hand let go: the camera is still now (the wheel's end waits for the settle timer)
+  if (impl_->settle.isActive()) {
+    impl_->settle.stop();
+    setCameraMoving(false);
+  }
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   auto* i = impl_->interactor.Get();
   setEventInfo(i, e->position(), e->modifiers(), devicePixelRatioF());
-  if (impl_->interaction) {
-    const QPoint d = displayPosition(e->position());
-    if (impl_->toolDrag) {
-      impl_->interaction->drag(d.x(), d.y());
-      return;
-    }
-    if (e->buttons() == Qt::NoButton) impl_->interaction->hover(d.x(), d.y());
+  const QPoint d = displayPosition(e->position());
+  if (impl_->toolDrag) {
+    impl_->toolDrag->drag(d.x(), d.y());
+    return;
   }
+  if (e->buttons() == Qt::NoButton)
+    for (ViewportInteraction* tool : impl_->interactions) tool->hover(d.x(), d.y());
   i->InvokeEvent(vtkCommand::MouseMoveEvent);
 }
 

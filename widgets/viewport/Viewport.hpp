@@ -7,6 +7,8 @@
 /// paintGL blits that framebuffer into the widget's. Mouse, wheel and key events go to a
 /// vtkGenericRenderWindowInteractor (trackball camera: left orbit, middle/shift-left pan,
 /// wheel/right zoom). Sizes are in device pixels, so the view is sharp on HiDPI screens.
+/// While the camera moves (a drag of the trackball, or a burst of wheel steps) the view says
+/// so (cameraMovingChanged), so heavy layers can draw less; a full frame follows the stop.
 
 #include <QOpenGLWidget>
 #include <memory>
@@ -51,8 +53,14 @@ class Viewport : public QOpenGLWidget {
   void fitToView();
   void setGridVisible(bool visible);
   void setAxesVisible(bool visible);
-  /// @brief Installs a tool that may take over left drags (null: none). Not owned.
-  void setInteraction(ViewportInteraction* interaction);
+  /// @brief Adds a tool that may take over left drags (several: the first whose press takes
+  /// it, in the order added). Not owned; remove it before it dies.
+  void addInteraction(ViewportInteraction* interaction);
+  void removeInteraction(ViewportInteraction* interaction);
+  /// @brief True while the user moves the camera (and for settleDelayMs after a wheel step).
+  [[nodiscard]] bool isCameraMoving() const;
+  /// @brief How long the view waits after the last wheel step before it calls the camera still [ms].
+  void setSettleDelayMs(int ms);
   /// @brief Frames rendered since construction (for FPS measurement).
   [[nodiscard]] long long framesRendered() const;
 
@@ -63,6 +71,8 @@ class Viewport : public QOpenGLWidget {
   void frameRendered(double seconds);
   /// @brief A left click (press and release without moving) at VTK display position (x, y).
   void clicked(int x, int y);
+  /// @brief The camera started (true) or stopped (false) moving under the user's hand.
+  void cameraMovingChanged(bool moving);
 
  protected:
   void initializeGL() override;
@@ -80,6 +90,8 @@ class Viewport : public QOpenGLWidget {
 
  private:
   [[nodiscard]] QPoint displayPosition(const QPointF& pos) const;
+  void setCameraMoving(bool moving);
+  void stopCameraOnRelease();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
