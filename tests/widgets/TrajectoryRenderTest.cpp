@@ -3,6 +3,8 @@
 // tests/data/baselines/trajectory-midplay.png; and a 1M-point cloud in the view, with the frame
 // rate of an orbit logged (not asserted: speed is measured, never a pass condition).
 #include <QImage>
+#include <algorithm>
+#include <limits>
 
 #include "FlowTestSupport.hpp"
 #include "QtTestMain.hpp"
@@ -118,9 +120,29 @@ class TrajectoryRenderTest : public QObject {
     QVERIFY(layer.heightRange().y() > layer.heightRange().x());
     const QImage byHeight = v.viewport.grabFramebuffer();
     QVERIFY(test::compareImages(bySource, byHeight).fractionDiffering > 0.01);
-    const auto fps = measureOrbitFps(v.viewport, 60);
-    QCOMPARE(fps.frames, 60);
-    qInfo("orbit, demo cell + 1M points, 800x600: %.1f frames/s (%.1f ms in paintGL)", fps.fps, fps.meanPaintMs);
+    // as in the main window (FlowDocks): the layer thins out while the camera moves
+    QObject::connect(&v.viewport, &Viewport::cameraMovingChanged, &v.viewport, [&layer](bool moving) { layer.setLowDetail(moving); });
+    int movingFrames = 0;
+    std::size_t drawnMoving = 0;  // the most points drawn in a frame while the camera moved
+    const auto conn = QObject::connect(&v.viewport, &Viewport::frameRendered, &v.viewport, [&] {
+      if (!v.viewport.isCameraMoving()) return;
+      ++movingFrames;
+      drawnMoving = std::max(drawnMoving, layer.drawnPointCount(0));
+    });
+    // a user's orbit: a left drag through the view's mouse handling (level of detail on)
+    const auto lod = measureOrbitFps(v.viewport, 60, 2.0, OrbitInput::MouseDrag);
+    QObject::disconnect(conn);
+    QCOMPARE(lod.frames, 60);
+    QCOMPARE(movingFrames, 60);
+    QVERIFY2(drawnMoving > 0 && drawnMoving <= CloudLayer::kLowDetailPoints, "the orbit drew the subsample");
+    QVERIFY(!v.viewport.isCameraMoving());
+    QCOMPARE(layer.drawnPointCount(0), std::size_t{1'000'000});
+    // every point in every frame: the camera turned directly
+    const auto full = measureOrbitFps(v.viewport, 60, 2.0, OrbitInput::CameraTurn);
+    QCOMPARE(full.frames, 60);
+    qInfo("orbit, demo cell + 1M points, 800x600: %.1f frames/s (%.1f ms in paintGL) while dragging (%zu points drawn), "
+          "%.1f frames/s (%.1f ms) at full detail",
+          lod.fps, lod.meanPaintMs, drawnMoving, full.fps, full.meanPaintMs);
   }
 };
 

@@ -74,6 +74,8 @@ FlowDocks::FlowDocks(QMainWindow* window, CellDocument* document, Viewport* view
     viewport_->update();
   });
   connect(clouds_, &CloudPanel::changed, viewport_, qOverload<>(&QWidget::update));
+  // level of detail: big clouds thin out while the camera moves (the view repaints on the stop)
+  connect(viewport_, &Viewport::cameraMovingChanged, this, [this](bool moving) { cloudLayer_->setLowDetail(moving); });
   connect(clouds_, &CloudPanel::problem, this, [this](const QString& m) { window_->statusBar()->showMessage(m, 10000); });
   connect(document_, &CellDocument::modelReset, this, [this] { showPath(nullptr); });
 }

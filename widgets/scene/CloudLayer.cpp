@@ -64,6 +64,25 @@ vtkSmartPointer<vtkPolyData> toPoints(const perception::PointCloud& c, float& zm
   return poly;
 }
 
+/// Every k-th point, k the smallest stride that keeps at most `budget` points (deterministic).
+perception::PointCloud strided(const perception::PointCloud& c, std::size_t budget) {
+  const std::size_t k = (c.size() + budget - 1) / budget;
+  perception::PointCloud out;
+  out.points.reserve(c.size() / k + 1);
+  for (std::size_t i = 0; i < c.size(); i += k) out.points.push_back(c.points[i]);
+  return out;
+}
+
+vtkSmartPointer<vtkPolyDataMapper> pointMapper(vtkPolyData* poly, vtkLookupTable* lut) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  mapper->SetLookupTable(lut);
+  mapper->SetColorModeToMapScalars();
+  mapper->SetScalarModeToUsePointData();
+  mapper->StaticOn();  // the data never changes: no pipeline checks per frame
+  return mapper;
+}
+
 }  // namespace
 
 CloudLayer::CloudLayer(vtkRenderer* renderer) : renderer_(renderer), lut_(vtkSmartPointer<vtkLookupTable>::New()) {
@@ -82,14 +101,13 @@ int CloudLayer::add(const std::string& name, const perception::PointCloud& cloud
   e.points = cloud.size();
   e.poly = toPoints(cloud, e.zmin, e.zmax);
   e.colour = kSourceColours[static_cast<std::size_t>(added_++) % (sizeof(kSourceColours) / sizeof(kSourceColours[0]))];
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(e.poly);
-  mapper->SetLookupTable(lut_);
-  mapper->SetColorModeToMapScalars();
-  mapper->SetScalarModeToUsePointData();
-  mapper->StaticOn();  // the data never changes: no pipeline checks per frame
+  e.full = pointMapper(e.poly, lut_);
+  if (e.points > kLowDetailPoints) {
+    float zmin = 0, zmax = 0;
+    e.low = pointMapper(toPoints(strided(cloud, kLowDetailPoints), zmin, zmax), lut_);
+  }
   e.actor = vtkSmartPointer<vtkActor>::New();
-  e.actor->SetMapper(mapper);
+  e.actor->SetMapper(lowDetail_ && e.low ? e.low : e.full);
   e.actor->GetProperty()->LightingOff();
   e.actor->PickableOff();
   renderer_->AddActor(e.actor);
@@ -139,10 +157,22 @@ std::size_t CloudLayer::totalPoints() const {
 
 Eigen::Vector3d CloudLayer::sourceColour(int index) const { return clouds_.at(static_cast<std::size_t>(index)).colour; }
 
+void CloudLayer::setLowDetail(bool low) {
+  lowDetail_ = low;
+  for (auto& e : clouds_) e.actor->SetMapper(low && e.low ? e.low : e.full);
+}
+
+std::size_t CloudLayer::drawnPointCount(int index) const {
+  auto* input = clouds_.at(static_cast<std::size_t>(index)).actor->GetMapper()->GetInput();
+  return input != nullptr ? static_cast<std::size_t>(input->GetNumberOfPoints()) : 0;
+}
+
 void CloudLayer::apply(Entry& e) const {
-  auto* mapper = e.actor->GetMapper();
-  mapper->SetScalarVisibility(mode_ == ColourMode::ByHeight);
-  mapper->SetScalarRange(range_.x(), range_.y());
+  for (vtkPolyDataMapper* mapper : {e.full.Get(), e.low.Get()}) {
+    if (mapper == nullptr) continue;
+    mapper->SetScalarVisibility(mode_ == ColourMode::ByHeight);
+    mapper->SetScalarRange(range_.x(), range_.y());
+  }
   e.actor->GetProperty()->SetColor(e.colour.x(), e.colour.y(), e.colour.z());
   e.actor->GetProperty()->SetPointSize(static_cast<float>(pointSize_));
 }

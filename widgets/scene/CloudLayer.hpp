@@ -3,6 +3,9 @@
 /// @brief Point clouds in the 3D view: one VTK point actor per cloud, coloured by source (one
 /// colour per cloud) or by height (a blue-to-red map over z of every cloud), with a point
 /// size. Built for millions of points (flat float arrays, no per-point cells built one by one).
+/// Level of detail: a cloud of more than kLowDetailPoints also keeps every k-th point (made
+/// once, on its own mapper, so both stay on the GPU); setLowDetail(true) draws those while
+/// the camera moves, setLowDetail(false) the whole cloud again.
 
 #include <vtkSmartPointer.h>
 
@@ -15,6 +18,7 @@
 class vtkActor;
 class vtkLookupTable;
 class vtkPolyData;
+class vtkPolyDataMapper;
 class vtkRenderer;
 
 namespace weldcell::widgets {
@@ -22,6 +26,9 @@ namespace weldcell::widgets {
 class CloudLayer {
  public:
   enum class ColourMode { BySource, ByHeight };
+
+  /// @brief At most this many points of one cloud are drawn in low detail.
+  static constexpr std::size_t kLowDetailPoints = 150'000;
 
   explicit CloudLayer(vtkRenderer* renderer);
   ~CloudLayer();
@@ -39,6 +46,11 @@ class CloudLayer {
   /// @brief Point size in pixels.
   void setPointSize(double pixels);
   [[nodiscard]] double pointSize() const { return pointSize_; }
+  /// @brief Draws the subsample of every big cloud (true) or every point (false).
+  void setLowDetail(bool low);
+  [[nodiscard]] bool lowDetail() const { return lowDetail_; }
+  /// @brief The points cloud `index`'s actor draws now (its mapper's input).
+  [[nodiscard]] std::size_t drawnPointCount(int index) const;
 
   [[nodiscard]] int count() const { return static_cast<int>(clouds_.size()); }
   [[nodiscard]] const std::string& name(int index) const;
@@ -54,6 +66,8 @@ class CloudLayer {
     std::string name;
     std::size_t points = 0;
     vtkSmartPointer<vtkPolyData> poly;
+    vtkSmartPointer<vtkPolyDataMapper> full;
+    vtkSmartPointer<vtkPolyDataMapper> low;  ///< every k-th point; null for small clouds
     vtkSmartPointer<vtkActor> actor;
     Eigen::Vector3d colour;
     float zmin = 0, zmax = 0;
@@ -66,6 +80,7 @@ class CloudLayer {
   vtkSmartPointer<vtkLookupTable> lut_;
   ColourMode mode_ = ColourMode::BySource;
   double pointSize_ = 2.0;
+  bool lowDetail_ = false;
   Eigen::Vector2d range_{0.0, 1.0};
   int added_ = 0;
 };

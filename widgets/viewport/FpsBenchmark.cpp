@@ -5,6 +5,7 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 
@@ -13,7 +14,17 @@
 
 namespace weldcell::widgets {
 
-FpsResult measureOrbitFps(Viewport& viewport, int frames, double degreesPerFrame) {
+namespace {
+
+void sendMouse(Viewport& viewport, QEvent::Type type, const QPointF& at, Qt::MouseButtons buttons) {
+  QMouseEvent e(type, at, viewport.mapToGlobal(at), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
+                Qt::NoModifier);
+  QCoreApplication::sendEvent(&viewport, &e);
+}
+
+}  // namespace
+
+FpsResult measureOrbitFps(Viewport& viewport, int frames, double degreesPerFrame, OrbitInput input) {
   FpsResult r;
   double paintSeconds = 0.0;
   const auto conn = QObject::connect(&viewport, &Viewport::frameRendered, [&paintSeconds](double s) { paintSeconds += s; });
@@ -26,17 +37,27 @@ FpsResult measureOrbitFps(Viewport& viewport, int frames, double degreesPerFrame
   viewport.repaint();  // warm-up: uploads the buffers once
   finish();
   const long long before = viewport.framesRendered();
+  // The trackball turns 200° per view width (20° times its motion factor of 10).
+  const double step = degreesPerFrame * viewport.width() / 200.0;  // [px]
+  QPointF at(viewport.width() / 2.0 - step * frames / 2.0, viewport.height() / 2.0);
   QElapsedTimer timer;
   timer.start();
+  if (input == OrbitInput::MouseDrag) sendMouse(viewport, QEvent::MouseButtonPress, at, Qt::LeftButton);
   for (int i = 0; i < frames; ++i) {
-    camera->Azimuth(degreesPerFrame);
-    viewport.renderer()->ResetCameraClippingRange();
+    if (input == OrbitInput::MouseDrag) {
+      at.rx() += step;
+      sendMouse(viewport, QEvent::MouseMove, at, Qt::LeftButton);
+    } else {
+      camera->Azimuth(degreesPerFrame);
+      viewport.renderer()->ResetCameraClippingRange();
+    }
     viewport.repaint();
     finish();
     QCoreApplication::processEvents();
   }
   r.seconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
   r.frames = static_cast<int>(viewport.framesRendered() - before);
+  if (input == OrbitInput::MouseDrag) sendMouse(viewport, QEvent::MouseButtonRelease, at, Qt::NoButton);
   QObject::disconnect(conn);
   r.fps = r.seconds > 0 ? r.frames / r.seconds : 0.0;
   r.meanPaintMs = r.frames > 0 ? paintSeconds / r.frames * 1e3 : 0.0;
