@@ -25,7 +25,7 @@
 #include "perception/ModelCloud.hpp"
 #include "project/CellPerception.hpp"
 #include "project/WorkpiecePose.hpp"
-#include "registration/CropBoxActor.hpp"
+#include "registration/CropBoxEditor.hpp"
 #include "scene/CloudActor.hpp"
 #include "viewport/Viewport.hpp"
 
@@ -70,7 +70,6 @@ RegistrationPanel::RegistrationPanel(CellDocument* doc, Viewport* viewport, QWid
   if (viewport_) {
     sceneActor_ = std::make_unique<CloudActor>(viewport_->renderer(), kSceneColour, 2.0);
     modelActor_ = std::make_unique<CloudActor>(viewport_->renderer(), kModelColour, 2.0);
-    cropActor_ = std::make_unique<CropBoxActor>(viewport_->renderer());
     sceneActor_->setVisible(false);
     modelActor_->setVisible(false);
   }
@@ -95,12 +94,12 @@ RegistrationPanel::RegistrationPanel(CellDocument* doc, Viewport* viewport, QWid
     modelCloud_.reset();
     modelCloudKey_.clear();
     plot_->clear();
-    resetCrop();
+    cropEditor_->reset();
     showResult();
     cloudsLabel_->setText(tr("No scene clouds yet."));
   });
   connect(doc_, &CellDocument::modelChanged, this, &RegistrationPanel::updateView);
-  resetCrop();
+  cropEditor_->reset();
   setBusy(false, {});
   showResult();
 }
@@ -146,27 +145,8 @@ QWidget* RegistrationPanel::buildCapture() {
 QWidget* RegistrationPanel::buildSettings() {
   auto* box = new QGroupBox(tr("Crop, filter and method"), this);
   auto* form = new QFormLayout(box);
-  showCrop_ = new QCheckBox(tr("Show crop box"), box);
-  showCrop_->setChecked(false);  // ticked by the first capture or load: the cell's view stays clean until then
-  auto* reset = new QPushButton(tr("Reset"), box);
-  reset->setToolTip(tr("The default crop: 350 mm around the virtual workpiece, above the bench"));
-  auto* cropHead = new QHBoxLayout;
-  cropHead->addWidget(showCrop_, 1);
-  cropHead->addWidget(reset);
-  form->addRow(cropHead);
-  const QString axes[3] = {tr("x"), tr("y"), tr("z")};
-  for (int k = 0; k < 3; ++k) {
-    auto* row = new QHBoxLayout;
-    crop_[2 * k] = spin(box, -1e4, 1e4, 0, 0, tr(" mm"), 10);
-    crop_[2 * k + 1] = spin(box, -1e4, 1e4, 0, 0, tr(" mm"), 10);
-    row->addWidget(crop_[2 * k]);
-    row->addWidget(new QLabel(tr("to"), box));
-    row->addWidget(crop_[2 * k + 1]);
-    form->addRow(tr("%1 (work frame)").arg(axes[k]), row);
-    for (int e = 0; e < 2; ++e) connect(crop_[2 * k + e], &QDoubleSpinBox::valueChanged, this, &RegistrationPanel::updateCrop);
-  }
-  connect(showCrop_, &QCheckBox::toggled, this, &RegistrationPanel::updateCrop);
-  connect(reset, &QPushButton::clicked, this, &RegistrationPanel::resetCrop);
+  cropEditor_ = new CropBoxEditor(doc_, viewport_, box);
+  form->addRow(cropEditor_);
 
   donOn_ = new QCheckBox(tr("Difference of Normals"), box);
   donOn_->setChecked(true);
@@ -276,41 +256,10 @@ QWidget* RegistrationPanel::buildSweep() {
   return box;
 }
 
-perception::CropBox RegistrationPanel::crop() const {
-  perception::CropBox c;
-  if (const auto model = doc_->model()) c.T_world_work = model->cell.T_world_work;
-  c.box = Eigen::AlignedBox3d(Eigen::Vector3d(crop_[0]->value(), crop_[2]->value(), crop_[4]->value()) * 1e-3,
-                              Eigen::Vector3d(crop_[1]->value(), crop_[3]->value(), crop_[5]->value()) * 1e-3);
-  return c;
-}
-
-void RegistrationPanel::resetCrop() {
-  const auto model = doc_->model();
-  if (!model) {
-    updateCrop();
-    return;
-  }
-  const auto box = project::defaultCropBox(model->cell, model->workpiece, 0.35).box;
-  for (int k = 0; k < 3; ++k) {
-    const QSignalBlocker b0(crop_[2 * k]);
-    const QSignalBlocker b1(crop_[2 * k + 1]);
-    crop_[2 * k]->setValue(box.min()[k] * 1e3);
-    crop_[2 * k + 1]->setValue(box.max()[k] * 1e3);
-  }
-  updateCrop();
-}
-
-void RegistrationPanel::updateCrop() {
-  if (!cropActor_) return;
-  cropActor_->setVisible(doc_->model() && showCrop_->isChecked() && isVisible());
-  if (doc_->model()) cropActor_->setBox(crop());
-  if (viewport_) viewport_->update();
-}
-
 perception::RegistrationSettings RegistrationPanel::settings() const {
   perception::RegistrationSettings s;
   if (const auto model = doc_->model()) s = project::cellRegistrationSettings(*model);
-  s.crop = crop();
+  s.crop = cropEditor_->crop();
   s.method = static_cast<perception::RegistrationMethod>(method_->currentData().toInt());
   s.maxIterations = iterations_->value();
   s.maxCorrespondenceDistance = maxDistance_->value() * 1e-3;
@@ -367,7 +316,7 @@ void RegistrationPanel::capture() {
                                             .arg(n)
                                             .arg(poseText(T)));
                   showResult();
-                  showCrop_->setChecked(true);
+                  cropEditor_->setShown(true);
                   setShowAfter(false);
                 }
                 setBusy(false, {});
@@ -393,7 +342,7 @@ bool RegistrationPanel::loadClouds(const QStringList& files) {
   error_->clear();
   cloudsLabel_->setText(tr("%n cloud(s) loaded, %1 points", "", static_cast<int>(scenes_.size())).arg(n));
   showResult();
-  showCrop_->setChecked(true);
+  cropEditor_->setShown(true);
   setShowAfter(false);
   setBusy(false, {});
   return true;
@@ -599,6 +548,7 @@ void RegistrationPanel::showResult() {
 }
 
 void RegistrationPanel::updateView() {
+  cropEditor_->setViewActive(isVisible());
   if (!sceneActor_) return;
   const auto model = doc_->model();
   perception::PointCloud merged;
@@ -613,7 +563,6 @@ void RegistrationPanel::updateView() {
   } else {
     modelActor_->setVisible(false);
   }
-  updateCrop();
 }
 
 }  // namespace weldcell::widgets

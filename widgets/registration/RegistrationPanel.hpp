@@ -32,7 +32,7 @@ namespace weldcell::widgets {
 class BackgroundJob;
 class CellDocument;
 class CloudActor;
-class CropBoxActor;
+class CropBoxEditor;
 class Viewport;
 
 class RegistrationPanel : public QWidget {
@@ -56,6 +56,8 @@ class RegistrationPanel : public QWidget {
   [[nodiscard]] const std::vector<perception::PointCloud>& sceneClouds() const { return scenes_; }
   [[nodiscard]] const std::optional<perception::RegistrationResult>& result() const { return result_; }
   [[nodiscard]] perception::RegistrationSettings settings() const;
+  /// @brief The crop box's spin boxes and 3D handle.
+  [[nodiscard]] CropBoxEditor* cropEditor() const { return cropEditor_; }
   /// @brief The true pose of the simulated real workpiece of the last capture (none for loaded clouds).
   [[nodiscard]] const std::optional<geometry::Pose>& truePose() const { return truePose_; }
   [[nodiscard]] const std::vector<perception::SweepRow>& sweepRows() const { return sweepRows_; }
@@ -84,20 +86,16 @@ class RegistrationPanel : public QWidget {
   QWidget* buildSettings();
   QWidget* buildResult();
   QWidget* buildSweep();
-  void resetCrop();
-  void updateCrop();
   void updateView();
   void showResult();
   void setBusy(bool busy, const QString& what);
   void fail(const QString& message);
-  [[nodiscard]] perception::CropBox crop() const;
 
   CellDocument* doc_;
   Viewport* viewport_;
   BackgroundJob* job_;
   std::unique_ptr<CloudActor> sceneActor_;
   std::unique_ptr<CloudActor> modelActor_;
-  std::unique_ptr<CropBoxActor> cropActor_;
 
   // capture
   QDoubleSpinBox* offset_[4] = {};
@@ -106,8 +104,7 @@ class RegistrationPanel : public QWidget {
   QPushButton* loadButton_ = nullptr;
   QLabel* cloudsLabel_ = nullptr;
   // settings
-  QCheckBox* showCrop_ = nullptr;
-  QDoubleSpinBox* crop_[6] = {};
+  CropBoxEditor* cropEditor_ = nullptr;
   QCheckBox* donOn_ = nullptr;
   QDoubleSpinBox* donR1_ = nullptr;
   QDoubleSpinBox* donR2_ = nullptr;
