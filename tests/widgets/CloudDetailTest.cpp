@@ -1,6 +1,7 @@
 // Level of detail of the cloud layer in the main window: while the camera moves under the
 // user's hand (a left drag, a burst of wheel steps) a big cloud draws its every-k-th-point
-// subsample; when it stops, every point again. Asserted on what the actor's mapper draws.
+// subsample; when it stops, every point again. Asserted on what the actor's mapper draws. The
+// registration's single-colour cloud actor thins out the same way.
 #include <vtkActor.h>
 #include <vtkMapper.h>
 
@@ -8,6 +9,8 @@
 #include "QtTestMain.hpp"
 #include "clouds/CloudPanel.hpp"
 #include "flow/FlowDocks.hpp"
+#include "scene/CloudActor.hpp"
+#include "scene/CloudDetail.hpp"
 #include "scene/CloudLayer.hpp"
 #include "shell/MainWindow.hpp"
 #include "viewport/Viewport.hpp"
@@ -87,6 +90,30 @@ class CloudDetailTest : public QObject {
     QTRY_VERIFY(!v->isCameraMoving());
     QCOMPARE(layer->drawnPointCount(0), kBig);
     QTRY_COMPARE(drawn.back(), kBig);
+  }
+
+  void everyKthPointIsDeterministicAndWithinTheBudget() {
+    const auto c = gridCloud(400'001);
+    const auto thin = everyKthPoint(c, 100'000);
+    QCOMPARE(thin.size(), std::size_t{80'001});  // k = 5
+    QCOMPARE(thin.points[1], c.points[5]);
+    QCOMPARE(everyKthPoint(c, 100'000).points.back(), thin.points.back());
+    QCOMPARE(everyKthPoint(gridCloud(10), 100).size(), std::size_t{10});
+  }
+
+  void cloudActorThinsOutToo() {
+    Viewport v;
+    CloudActor actor(v.renderer(), Eigen::Vector3d(0.2, 0.5, 0.9));
+    actor.setCloud(gridCloud(400'000));
+    QCOMPARE(actor.drawnPointCount(), std::size_t{400'000});
+    actor.setLowDetail(true);
+    QCOMPARE(actor.drawnPointCount(), std::size_t{133'334});
+    actor.setCloud(gridCloud(20'000));  // a small cloud is drawn whole even in low detail
+    QCOMPARE(actor.drawnPointCount(), std::size_t{20'000});
+    actor.setCloud(gridCloud(400'000));
+    QCOMPARE(actor.drawnPointCount(), std::size_t{133'334});
+    actor.setLowDetail(false);
+    QCOMPARE(actor.drawnPointCount(), std::size_t{400'000});
   }
 };
 

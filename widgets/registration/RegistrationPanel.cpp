@@ -72,6 +72,9 @@ RegistrationPanel::RegistrationPanel(CellDocument* doc, Viewport* viewport, QWid
     modelActor_ = std::make_unique<CloudActor>(viewport_->renderer(), kModelColour, 2.0);
     sceneActor_->setVisible(false);
     modelActor_->setVisible(false);
+    connect(viewport_, &Viewport::cameraMovingChanged, this, [this](bool moving) {
+      for (CloudActor* a : {sceneActor_.get(), modelActor_.get()}) a->setLowDetail(moving);
+    });
   }
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);

@@ -13,15 +13,15 @@
 #include <algorithm>
 #include <cstring>
 
+#include "scene/CloudDetail.hpp"
 #include "scene/VtkConvert.hpp"
 
 namespace weldcell::widgets {
 
 CloudActor::CloudActor(vtkRenderer* renderer, const Eigen::Vector3d& rgb, double pointSize)
-    : renderer_(renderer), actor_(vtkSmartPointer<vtkActor>::New()) {
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
-  actor_->SetMapper(mapper);
+    : renderer_(renderer), actor_(vtkSmartPointer<vtkActor>::New()), full_(vtkSmartPointer<vtkPolyDataMapper>::New()) {
+  full_->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  actor_->SetMapper(full_);
   actor_->PickableOff();
   actor_->GetProperty()->SetPointSize(static_cast<float>(pointSize));
   actor_->GetProperty()->LightingOff();
@@ -31,7 +31,10 @@ CloudActor::CloudActor(vtkRenderer* renderer, const Eigen::Vector3d& rgb, double
 
 CloudActor::~CloudActor() { renderer_->RemoveActor(actor_); }
 
-void CloudActor::setCloud(const perception::PointCloud& cloud) {
+namespace {
+
+/// The cloud's points as one poly-vertex cell: connectivity 0..n-1, offsets {0, n}.
+vtkSmartPointer<vtkPolyData> polyVertex(const perception::PointCloud& cloud) {
   const auto n = static_cast<vtkIdType>(cloud.size());
   auto coords = vtkSmartPointer<vtkFloatArray>::New();
   coords->SetNumberOfComponents(3);
@@ -39,7 +42,6 @@ void CloudActor::setCloud(const perception::PointCloud& cloud) {
   if (n > 0) std::memcpy(coords->GetPointer(0), cloud.points.data(), sizeof(float) * 3 * static_cast<std::size_t>(n));
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coords);
-  // One poly-vertex cell holding every point: connectivity 0..n-1, offsets {0, n}.
   auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
   connectivity->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i) connectivity->SetValue(i, i);
@@ -52,8 +54,31 @@ void CloudActor::setCloud(const perception::PointCloud& cloud) {
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetVerts(verts);
-  static_cast<vtkPolyDataMapper*>(actor_->GetMapper())->SetInputData(poly);
+  return poly;
+}
+
+}  // namespace
+
+void CloudActor::setCloud(const perception::PointCloud& cloud) {
+  full_->SetInputData(polyVertex(cloud));
+  if (cloud.size() > kLowDetailPoints) {
+    if (!low_) low_ = vtkSmartPointer<vtkPolyDataMapper>::New();
+    low_->SetInputData(polyVertex(everyKthPoint(cloud)));
+  } else {
+    low_ = nullptr;
+  }
   points_ = cloud.size();
+  setLowDetail(lowDetail_);
+}
+
+void CloudActor::setLowDetail(bool low) {
+  lowDetail_ = low;
+  actor_->SetMapper(low && low_ ? low_.Get() : full_.Get());
+}
+
+std::size_t CloudActor::drawnPointCount() const {
+  auto* input = actor_->GetMapper()->GetInput();
+  return input != nullptr ? static_cast<std::size_t>(input->GetNumberOfPoints()) : 0;
 }
 
 void CloudActor::setPose(const geometry::Pose& T_world_cloud) { actor_->SetUserMatrix(toVtkMatrix(T_world_cloud)); }

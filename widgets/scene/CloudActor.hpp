@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// @brief One point cloud as a VTK point actor: a single colour, a point size, a pose. Flat
-/// float arrays and one poly-vertex cell, so a million points is one upload.
+/// float arrays and one poly-vertex cell, so a million points is one upload. Level of detail
+/// as the cloud layer's (CloudDetail.hpp): a big cloud also keeps every k-th point on a second
+/// mapper, drawn while setLowDetail(true).
 
 #include <vtkSmartPointer.h>
 
@@ -11,6 +13,8 @@
 #include "perception/PointCloud.hpp"
 
 class vtkActor;
+class vtkPolyData;
+class vtkPolyDataMapper;
 class vtkRenderer;
 
 namespace weldcell::widgets {
@@ -28,12 +32,19 @@ class CloudActor {
   void setPose(const geometry::Pose& T_world_cloud);
   void setVisible(bool visible);
   void setColour(const Eigen::Vector3d& rgb);
+  /// @brief Draws the subsample of a big cloud (true) or every point (false).
+  void setLowDetail(bool low);
   [[nodiscard]] std::size_t pointCount() const { return points_; }
+  /// @brief The points the actor draws now (its mapper's input).
+  [[nodiscard]] std::size_t drawnPointCount() const;
   [[nodiscard]] vtkActor* actor() const;
 
  private:
   vtkRenderer* renderer_;
   vtkSmartPointer<vtkActor> actor_;
+  vtkSmartPointer<vtkPolyDataMapper> full_;
+  vtkSmartPointer<vtkPolyDataMapper> low_;  ///< every k-th point; null for a small cloud
+  bool lowDetail_ = false;
   std::size_t points_ = 0;
 };
 

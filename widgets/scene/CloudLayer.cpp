@@ -15,6 +15,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "scene/CloudDetail.hpp"
+
 namespace weldcell::widgets {
 namespace {
 
@@ -64,15 +66,6 @@ vtkSmartPointer<vtkPolyData> toPoints(const perception::PointCloud& c, float& zm
   return poly;
 }
 
-/// Every k-th point, k the smallest stride that keeps at most `budget` points (deterministic).
-perception::PointCloud strided(const perception::PointCloud& c, std::size_t budget) {
-  const std::size_t k = (c.size() + budget - 1) / budget;
-  perception::PointCloud out;
-  out.points.reserve(c.size() / k + 1);
-  for (std::size_t i = 0; i < c.size(); i += k) out.points.push_back(c.points[i]);
-  return out;
-}
-
 vtkSmartPointer<vtkPolyDataMapper> pointMapper(vtkPolyData* poly, vtkLookupTable* lut) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly);
@@ -104,7 +97,7 @@ int CloudLayer::add(const std::string& name, const perception::PointCloud& cloud
   e.full = pointMapper(e.poly, lut_);
   if (e.points > kLowDetailPoints) {
     float zmin = 0, zmax = 0;
-    e.low = pointMapper(toPoints(strided(cloud, kLowDetailPoints), zmin, zmax), lut_);
+    e.low = pointMapper(toPoints(everyKthPoint(cloud, kLowDetailPoints), zmin, zmax), lut_);
   }
   e.actor = vtkSmartPointer<vtkActor>::New();
   e.actor->SetMapper(lowDetail_ && e.low ? e.low : e.full);

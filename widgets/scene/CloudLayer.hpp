@@ -3,9 +3,9 @@
 /// @brief Point clouds in the 3D view: one VTK point actor per cloud, coloured by source (one
 /// colour per cloud) or by height (a blue-to-red map over z of every cloud), with a point
 /// size. Built for millions of points (flat float arrays, no per-point cells built one by one).
-/// Level of detail: a cloud of more than kLowDetailPoints also keeps every k-th point (made
-/// once, on its own mapper, so both stay on the GPU); setLowDetail(true) draws those while
-/// the camera moves, setLowDetail(false) the whole cloud again.
+/// Level of detail (CloudDetail.hpp): a cloud of more than kLowDetailPoints also keeps every
+/// k-th point (made once, on its own mapper, so both stay on the GPU); setLowDetail(true)
+/// draws those while the camera moves, setLowDetail(false) the whole cloud again.
 
 #include <vtkSmartPointer.h>
 
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "perception/PointCloud.hpp"
+#include "scene/CloudDetail.hpp"
 
 class vtkActor;
 class vtkLookupTable;
@@ -28,7 +29,7 @@ class CloudLayer {
   enum class ColourMode { BySource, ByHeight };
 
   /// @brief At most this many points of one cloud are drawn in low detail.
-  static constexpr std::size_t kLowDetailPoints = 150'000;
+  static constexpr std::size_t kLowDetailPoints = widgets::kLowDetailPoints;
 
   explicit CloudLayer(vtkRenderer* renderer);
   ~CloudLayer();
