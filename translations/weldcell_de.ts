@@ -52,7 +52,7 @@
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/goals/GoalHandle.cpp" line="+226"/>
+        <location filename="../widgets/goals/GoalHandle.cpp" line="+193"/>
         <source>Turn goal %1</source>
         <translation>Ziel %1 drehen</translation>
     </message>
@@ -408,6 +408,59 @@
     </message>
 </context>
 <context>
+    <name>weldcell::widgets::CropBoxEditor</name>
+    <message>
+        <location filename="../widgets/registration/CropBoxEditor.cpp" line="+26"/>
+        <source>Show crop box</source>
+        <translation>Zuschnittquader zeigen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>In the 3D view, drag a sphere to move that face of the box, the cube to move the whole box</source>
+        <translation>In der 3D-Ansicht verschiebt eine gezogene Kugel diese Seite des Quaders, der gezogene Würfel den ganzen Quader</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reset</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The default crop: 350 mm around the virtual workpiece, above the bench</source>
+        <translation>Standardzuschnitt: 350 mm um das virtuelle Werkstück, oberhalb des Werktischs</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 (work frame)</source>
+        <translation>%1 (Werkstücksystem)</translation>
+    </message>
+</context>
+<context>
     <name>weldcell::widgets::ExportDialog</name>
     <message>
         <location filename="../widgets/export/ExportDialog.cpp" line="+35"/>
@@ -606,7 +659,7 @@
         <translation>Punktwolken</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+67"/>
         <source>Planned: %1</source>
         <translation>Geplant: %1</translation>
     </message>
@@ -972,7 +1025,7 @@
         <translation>Ziele</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+29"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1169,17 +1222,17 @@
     </message>
     <message>
         <location line="+10"/>
-        <location line="+12"/>
+        <location line="+17"/>
         <source>Cannot import</source>
         <translation>Import nicht möglich</translation>
     </message>
     <message>
-        <location line="-12"/>
+        <location line="-17"/>
         <source>%1: not a project, mesh (STL, OBJ, PLY, DAE) or cloud (PCD, PLY)</source>
         <translation>%1: weder Projekt noch Netz (STL, OBJ, PLY, DAE) noch Punktwolke (PCD, PLY)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+12"/>
         <source>Point cloud %1</source>
         <translation>Punktwolke %1</translation>
     </message>
@@ -1209,24 +1262,24 @@
         <translation>%1[*] — WeldCell</translation>
     </message>
     <message>
-        <location line="-109"/>
+        <location line="-114"/>
         <location line="+16"/>
-        <location line="+57"/>
+        <location line="+62"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location line="-289"/>
+        <location line="-290"/>
         <source>Edit refused</source>
         <translation>Änderung abgelehnt</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+253"/>
         <source>Cannot load cloud</source>
         <translation>Punktwolke kann nicht geladen werden</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-164"/>
         <source>Undo History</source>
         <translation>Änderungsverlauf</translation>
     </message>
@@ -1236,7 +1289,7 @@
         <translation>&lt;geöffnet&gt;</translation>
     </message>
     <message>
-        <location line="+228"/>
+        <location line="+233"/>
         <source>No project</source>
         <translation>Kein Projekt</translation>
     </message>
@@ -1795,7 +1848,7 @@
 <context>
     <name>weldcell::widgets::RegistrationPanel</name>
     <message>
-        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+40"/>
+        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+39"/>
         <location line="+35"/>
         <source>No scene clouds yet.</source>
         <translation>Noch keine Szenen-Punktwolken.</translation>
@@ -1827,9 +1880,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+42"/>
-        <location line="+1"/>
-        <location line="+15"/>
+        <location line="+39"/>
         <location line="+1"/>
         <location line="+11"/>
         <location line="+11"/>
@@ -1837,7 +1888,7 @@
         <translation> mm</translation>
     </message>
     <message>
-        <location line="-81"/>
+        <location line="-62"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -1887,47 +1938,7 @@
         <translation>Zuschnitt, Filter und Verfahren</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Show crop box</source>
-        <translation>Zuschnittquader zeigen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Reset</source>
-        <translation>Zurücksetzen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The default crop: 350 mm around the virtual workpiece, above the bench</source>
-        <translation>Standardzuschnitt: 350 mm um das virtuelle Werkstück, oberhalb des Werktischs</translation>
-    </message>
-    <message>
         <location line="+5"/>
-        <source>x</source>
-        <translation>x</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>y</source>
-        <translation>y</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>z</source>
-        <translation>z</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>to</source>
-        <translation>bis</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>%1 (work frame)</source>
-        <translation>%1 (Werkstücksystem)</translation>
-    </message>
-    <message>
-        <location line="+6"/>
         <source>Difference of Normals</source>
         <translation>Normalendifferenz (DoN)</translation>
     </message>
@@ -2062,7 +2073,7 @@
         <translation>Das reale Werkstück schrittweise versetzen, aufnehmen, registrieren und die Fehler auftragen (Abb. 4 der Veröffentlichung)</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+59"/>
         <source>Capturing</source>
         <translation>Aufnahme läuft</translation>
     </message>

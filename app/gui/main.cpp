@@ -2,6 +2,7 @@
 // settings, opens the main window and the project named on the command line.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
@@ -15,6 +16,8 @@
 #include "planning/PlanningPanel.hpp"
 #include "timeline/TimelinePanel.hpp"
 #include "clouds/CloudPanel.hpp"
+#include "registration/CropBoxEditor.hpp"
+#include "registration/RegistrationPanel.hpp"
 #include "shell/Appearance.hpp"
 #include "shell/MainWindow.hpp"
 #include "shell/Translations.hpp"
@@ -43,7 +46,11 @@ int main(int argc, char** argv) {
                                "N");
   QCommandLineOption benchmarkPoints("benchmark-points", "Points of the --benchmark-fps cloud (default 1000000)", "M",
                                      "1000000");
+  QCommandLineOption screenshotWindow("screenshot-window", "With --screenshot: save the whole window, not only the view");
+  QCommandLineOption registration("registration", "Open on the registration dock, the crop box and its 3D handles shown");
   parser.addOption(screenshot);
+  parser.addOption(screenshotWindow);
+  parser.addOption(registration);
   parser.addOption(language);
   QCommandLineOption planAtStart("plan", "Plan the whole sequence (home -> goal 1 -> ... -> home) once the project is open");
   parser.addOption(benchmark);
@@ -62,6 +69,10 @@ int main(int argc, char** argv) {
       std::cerr << "weldcell: cannot open " << args.first().toStdString() << '\n';
       return 1;
     }
+  }
+  if (parser.isSet(registration)) {
+    if (auto* dock = window.findChild<QDockWidget*>("RegistrationDock")) dock->raise();
+    if (auto* panel = window.findChild<RegistrationPanel*>()) panel->cropEditor()->setShown(true);
   }
   if (parser.isSet(planAtStart) && window.cellModel()) {
     // show the robot part-way along the result, as a preview would
@@ -86,19 +97,23 @@ int main(int argc, char** argv) {
     window.flowDocks()->clouds()->addCloud("benchmark", *cloud);
     window.flowDocks()->clouds()->setColourByHeight(true);
     QTimer::singleShot(500, &window, [&window, frames] {
-      const auto r = measureOrbitFps(*window.viewport(), frames);
+      // a user's orbit (a left drag: big clouds thinned while it lasts), then every point
+      const auto r = measureOrbitFps(*window.viewport(), frames, 2.0, OrbitInput::MouseDrag);
+      const auto full = measureOrbitFps(*window.viewport(), frames, 2.0, OrbitInput::CameraTurn);
       const QSize size = window.viewport()->size() * window.viewport()->devicePixelRatioF();
       std::cout << "benchmark-fps: " << r.frames << " frames in " << r.seconds << " s = " << r.fps
-                << " frames/s (" << r.meanPaintMs << " ms/frame in paintGL), "
-                << window.flowDocks()->clouds()->totalPoints() << " cloud points, view " << size.width() << 'x'
-                << size.height() << '\n';
+                << " frames/s (" << r.meanPaintMs << " ms/frame in paintGL) dragging; " << full.fps << " frames/s ("
+                << full.meanPaintMs << " ms/frame) at full detail; " << window.flowDocks()->clouds()->totalPoints()
+                << " cloud points, view " << size.width() << 'x' << size.height() << '\n';
       QApplication::exit(0);
     });
   }
   if (parser.isSet(screenshot)) {
     const QString out = parser.value(screenshot);
-    QTimer::singleShot(1500, &window, [&window, out] {
-      QApplication::exit(window.saveScreenshot(out) ? 0 : 1);
+    const bool whole = parser.isSet(screenshotWindow);
+    QTimer::singleShot(1500, &window, [&window, out, whole] {
+      if (!whole) QApplication::exit(window.saveScreenshot(out) ? 0 : 1);
+      else QApplication::exit(window.grab().save(out, "PNG") ? 0 : 1);
     });
   }
   return QApplication::exec();

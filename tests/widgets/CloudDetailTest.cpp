@@ -4,6 +4,7 @@
 // registration's single-colour cloud actor thins out the same way.
 #include <vtkActor.h>
 #include <vtkMapper.h>
+#include <vtkRenderer.h>
 
 #include "PanelTestSupport.hpp"
 #include "QtTestMain.hpp"
@@ -67,6 +68,7 @@ class CloudDetailTest : public QObject {
       v->repaint();
     }
     QVERIFY(v->isCameraMoving());
+    QVERIFY(!v->renderer()->GetUseFXAA());  // the moving frames skip the full-screen pass
     const std::size_t stride = (kBig + CloudLayer::kLowDetailPoints - 1) / CloudLayer::kLowDetailPoints;
     const std::size_t thin = (kBig + stride - 1) / stride;
     QVERIFY(thin <= CloudLayer::kLowDetailPoints);
@@ -75,6 +77,7 @@ class CloudDetailTest : public QObject {
     QCOMPARE(drawn.back(), thin);
     send(v, QEvent::MouseButtonRelease, at + QPointF(40, 8), Qt::LeftButton, Qt::NoButton);
     QVERIFY(!v->isCameraMoving());
+    QVERIFY(v->renderer()->GetUseFXAA());
     QCOMPARE(layer->drawnPointCount(0), kBig);
     // the stop asks for a frame at full detail
     QTRY_COMPARE(drawn.back(), kBig);

@@ -18,6 +18,14 @@ class TranslationsTest : public QObject {
     QCOMPARE(menus, (QStringList{"Datei", "Bearbeiten", "Ansicht", "Planung", "Hilfe"}));
   }
 
+  void germanTranslatesTheCropBoxEditor() {
+    QCOMPARE(weldcell::widgets::installTranslations(*qApp, "de"), QString("de"));
+    QCOMPARE(QCoreApplication::translate("weldcell::widgets::CropBoxEditor", "Show crop box"), QString("Zuschnittquader zeigen"));
+    const QString tip = QCoreApplication::translate(
+        "weldcell::widgets::CropBoxEditor", "In the 3D view, drag a sphere to move that face of the box, the cube to move the whole box");
+    QVERIFY2(tip.startsWith("In der 3D-Ansicht"), qPrintable(tip));
+  }
+
   void unknownLanguageFallsBackToEnglish() {
     QCOMPARE(weldcell::widgets::installTranslations(*qApp, "xx"), QString("en"));
   }

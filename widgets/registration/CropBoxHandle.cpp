@@ -46,6 +46,7 @@ vtkSmartPointer<vtkActor> handleActor(vtkPolyDataAlgorithm* source, const Eigen:
   actor->GetProperty()->SetAmbient(0.3);
   actor->SetVisibility(false);
   actor->PickableOn();
+  actor->UseBoundsOff();  // a tool, not part of the scene: fitting the view ignores it
   return actor;
 }
 
@@ -96,9 +97,9 @@ Eigen::Vector3d CropBoxHandle::partPosition(Part part) const { return crop_.T_wo
 
 void CropBoxHandle::place() {
   if (!visible_) return;
-  // a radius of 1/60 of the view's height at the box, but never more than a sixth of the box
+  // a radius of 1/80 of the view's height at the box, but never more than a sixth of the box
   const double smallest = crop_.box.sizes().minCoeff();
-  scale_ = std::clamp(halfViewHeightAt(viewport_->renderer(), partPosition(Part::Centre)) / 30.0, 1e-4,
+  scale_ = std::clamp(halfViewHeightAt(viewport_->renderer(), partPosition(Part::Centre)) / 40.0, 1e-4,
                       std::max(1e-4, smallest / 6.0));
   for (std::size_t i = 0; i < actors_.size(); ++i) {
     geometry::Pose T = crop_.T_world_work;

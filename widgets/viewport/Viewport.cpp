@@ -207,6 +207,9 @@ void Viewport::setSettleDelayMs(int ms) { impl_->settle.setInterval(std::max(0, 
 void Viewport::setCameraMoving(bool moving) {
   if (moving == impl_->cameraMoving) return;
   impl_->cameraMoving = moving;
+  // FXAA is a full-screen pass (about half of a frame of the demo cell under llvmpipe): the
+  // moving frames go without it, the still frame after the stop has it again
+  impl_->renderer->SetUseFXAA(!moving);
   emit cameraMovingChanged(moving);
   update();  // the stop earns one more frame at full detail
 }

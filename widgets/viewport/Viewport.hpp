@@ -8,7 +8,8 @@
 /// vtkGenericRenderWindowInteractor (trackball camera: left orbit, middle/shift-left pan,
 /// wheel/right zoom). Sizes are in device pixels, so the view is sharp on HiDPI screens.
 /// While the camera moves (a drag of the trackball, or a burst of wheel steps) the view says
-/// so (cameraMovingChanged), so heavy layers can draw less; a full frame follows the stop.
+/// so (cameraMovingChanged), so heavy layers can draw less, and renders without FXAA; a full
+/// frame follows the stop.
 
 #include <QOpenGLWidget>
 #include <memory>
