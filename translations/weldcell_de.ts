@@ -410,7 +410,12 @@
 <context>
     <name>weldcell::widgets::CropBoxEditor</name>
     <message>
-        <location filename="../widgets/registration/CropBoxEditor.cpp" line="+26"/>
+        <location filename="../widgets/registration/CropBoxEditor.cpp" line="+19"/>
+        <source>Crop box</source>
+        <translation>Zuschnittquader</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Show crop box</source>
         <translation>Zuschnittquader zeigen</translation>
     </message>
@@ -1848,7 +1853,7 @@
 <context>
     <name>weldcell::widgets::RegistrationPanel</name>
     <message>
-        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+39"/>
+        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+44"/>
         <location line="+35"/>
         <source>No scene clouds yet.</source>
         <translation>Noch keine Szenen-Punktwolken.</translation>
@@ -1880,7 +1885,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+39"/>
+        <location line="+36"/>
         <location line="+1"/>
         <location line="+11"/>
         <location line="+11"/>
@@ -1888,7 +1893,7 @@
         <translation> mm</translation>
     </message>
     <message>
-        <location line="-62"/>
+        <location line="-59"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -1934,11 +1939,11 @@
     </message>
     <message>
         <location line="+7"/>
-        <source>Crop, filter and method</source>
-        <translation>Zuschnitt, Filter und Verfahren</translation>
+        <source>Filter and method</source>
+        <translation>Filter und Verfahren</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
         <source>Difference of Normals</source>
         <translation>Normalendifferenz (DoN)</translation>
     </message>

@@ -16,13 +16,12 @@
 namespace weldcell::widgets {
 
 CropBoxEditor::CropBoxEditor(CellDocument* doc, Viewport* viewport, QWidget* parent)
-    : QWidget(parent), doc_(doc), viewport_(viewport) {
+    : QGroupBox(tr("Crop box"), parent), doc_(doc), viewport_(viewport) {
   if (viewport_) {
     actor_ = std::make_unique<CropBoxActor>(viewport_->renderer());
     handle_ = std::make_unique<CropBoxHandle>(viewport_, [this](const Eigen::AlignedBox3d& box) { setBox(box); });
   }
   auto* form = new QFormLayout(this);
-  form->setContentsMargins(0, 0, 0, 0);
   show_ = new QCheckBox(tr("Show crop box"), this);
   show_->setChecked(false);  // ticked by the first capture or load: the cell's view stays clean until then
   show_->setToolTip(tr("In the 3D view, drag a sphere to move that face of the box, the cube to move the whole box"));

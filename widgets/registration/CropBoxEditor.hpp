@@ -1,12 +1,12 @@
 #pragma once
 /// @file
-/// @brief The registration crop box, edited two ways that stay in step: six spin boxes (the
+/// @brief The registration crop box (a group of the registration panel), edited two ways that stay in step: six spin boxes (the
 /// box's extent in the work frame [mm]) and, in the 3D view, the box with its handles (drag a
 /// face sphere to move that face, the centre cube to move the box). The box is the panel's
 /// state, not the cell's: an edit is not an undo step. It is drawn while the registration
 /// panel is shown and "Show crop box" is ticked.
 
-#include <QWidget>
+#include <QGroupBox>
 #include <memory>
 
 #include "perception/Preprocess.hpp"
@@ -21,7 +21,7 @@ class CropBoxActor;
 class CropBoxHandle;
 class Viewport;
 
-class CropBoxEditor : public QWidget {
+class CropBoxEditor : public QGroupBox {
   Q_OBJECT
 
  public:

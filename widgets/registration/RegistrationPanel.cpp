@@ -79,6 +79,8 @@ RegistrationPanel::RegistrationPanel(CellDocument* doc, Viewport* viewport, QWid
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(buildCapture());
+  cropEditor_ = new CropBoxEditor(doc_, viewport_, this);
+  layout->addWidget(cropEditor_);
   layout->addWidget(buildSettings());
   layout->addWidget(buildResult());
   layout->addWidget(buildSweep());
@@ -146,11 +148,8 @@ QWidget* RegistrationPanel::buildCapture() {
 }
 
 QWidget* RegistrationPanel::buildSettings() {
-  auto* box = new QGroupBox(tr("Crop, filter and method"), this);
+  auto* box = new QGroupBox(tr("Filter and method"), this);
   auto* form = new QFormLayout(box);
-  cropEditor_ = new CropBoxEditor(doc_, viewport_, box);
-  form->addRow(cropEditor_);
-
   donOn_ = new QCheckBox(tr("Difference of Normals"), box);
   donOn_->setChecked(true);
   donOn_->setToolTip(tr("Keep the points where the normals at two scales differ: edges and the weld region"));
