@@ -15,6 +15,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "scene/CloudDetail.hpp"
+
 namespace weldcell::widgets {
 namespace {
 
@@ -64,6 +66,16 @@ vtkSmartPointer<vtkPolyData> toPoints(const perception::PointCloud& c, float& zm
   return poly;
 }
 
+vtkSmartPointer<vtkPolyDataMapper> pointMapper(vtkPolyData* poly, vtkLookupTable* lut) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  mapper->SetLookupTable(lut);
+  mapper->SetColorModeToMapScalars();
+  mapper->SetScalarModeToUsePointData();
+  mapper->StaticOn();  // the data never changes: no pipeline checks per frame
+  return mapper;
+}
+
 }  // namespace
 
 CloudLayer::CloudLayer(vtkRenderer* renderer) : renderer_(renderer), lut_(vtkSmartPointer<vtkLookupTable>::New()) {
@@ -82,14 +94,13 @@ int CloudLayer::add(const std::string& name, const perception::PointCloud& cloud
   e.points = cloud.size();
   e.poly = toPoints(cloud, e.zmin, e.zmax);
   e.colour = kSourceColours[static_cast<std::size_t>(added_++) % (sizeof(kSourceColours) / sizeof(kSourceColours[0]))];
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(e.poly);
-  mapper->SetLookupTable(lut_);
-  mapper->SetColorModeToMapScalars();
-  mapper->SetScalarModeToUsePointData();
-  mapper->StaticOn();  // the data never changes: no pipeline checks per frame
+  e.full = pointMapper(e.poly, lut_);
+  if (e.points > kLowDetailPoints) {
+    float zmin = 0, zmax = 0;
+    e.low = pointMapper(toPoints(everyKthPoint(cloud, kLowDetailPoints), zmin, zmax), lut_);
+  }
   e.actor = vtkSmartPointer<vtkActor>::New();
-  e.actor->SetMapper(mapper);
+  e.actor->SetMapper(lowDetail_ && e.low ? e.low : e.full);
   e.actor->GetProperty()->LightingOff();
   e.actor->PickableOff();
   renderer_->AddActor(e.actor);
@@ -139,10 +150,22 @@ std::size_t CloudLayer::totalPoints() const {
 
 Eigen::Vector3d CloudLayer::sourceColour(int index) const { return clouds_.at(static_cast<std::size_t>(index)).colour; }
 
+void CloudLayer::setLowDetail(bool low) {
+  lowDetail_ = low;
+  for (auto& e : clouds_) e.actor->SetMapper(low && e.low ? e.low : e.full);
+}
+
+std::size_t CloudLayer::drawnPointCount(int index) const {
+  auto* input = clouds_.at(static_cast<std::size_t>(index)).actor->GetMapper()->GetInput();
+  return input != nullptr ? static_cast<std::size_t>(input->GetNumberOfPoints()) : 0;
+}
+
 void CloudLayer::apply(Entry& e) const {
-  auto* mapper = e.actor->GetMapper();
-  mapper->SetScalarVisibility(mode_ == ColourMode::ByHeight);
-  mapper->SetScalarRange(range_.x(), range_.y());
+  for (vtkPolyDataMapper* mapper : {e.full.Get(), e.low.Get()}) {
+    if (mapper == nullptr) continue;
+    mapper->SetScalarVisibility(mode_ == ColourMode::ByHeight);
+    mapper->SetScalarRange(range_.x(), range_.y());
+  }
   e.actor->GetProperty()->SetColor(e.colour.x(), e.colour.y(), e.colour.z());
   e.actor->GetProperty()->SetPointSize(static_cast<float>(pointSize_));
 }
