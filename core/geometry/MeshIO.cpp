@@ -10,6 +10,9 @@
 #include <map>
 #include <set>
 #include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <vector>
 #include <sstream>
 
 #include "common/AtomicFile.hpp"
@@ -87,6 +90,30 @@ void restrictImporters(Assimp::Importer& importer) {
   }
 }
 
+/// XML 1.0 allows no C0 control character but tab, line feed and carriage return. assimp 5.2's
+/// COLLADA reader loops without end (growing memory) on one inside a <p> index list.
+Status checkXmlCharacters(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error::io(path.string() + ": cannot open the file");
+  std::vector<char> buf(1u << 16);
+  std::uint64_t offset = 0;
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    const auto n = static_cast<std::size_t>(in.gcount());
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto c = static_cast<unsigned char>(buf[i]);
+      if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+        std::ostringstream m;
+        m << path.string() << ": not well-formed XML: control character 0x" << std::hex << std::setw(2) << std::setfill('0')
+          << static_cast<int>(c) << std::dec << " at byte " << offset + i;
+        return Error::parse(m.str());
+      }
+    }
+    offset += n;
+  }
+  return Status::success();
+}
+
 /// Checks the bytes of the file for its format before assimp sees them.
 Status checkMeshContent(const std::filesystem::path& path, const std::string& ext, std::uint64_t bytes,
                         const MeshLoadOptions& options) {
@@ -132,7 +159,7 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
     return Status::success();
   }
   if (h.find("<COLLADA") == std::string::npos) return Error::parse(name + ": not a COLLADA file (no <COLLADA> element)");
-  return Status::success();
+  return checkXmlCharacters(path);
 }
 
 std::string binaryStl(const TriangleMesh& mesh) {

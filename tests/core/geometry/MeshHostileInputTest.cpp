@@ -78,7 +78,12 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"bad-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n", "cannot read mesh"},
         Hostile{"not-collada.dae", "<?xml version=\"1.0\"?><X3D/>", "not a COLLADA file"},
         Hostile{"truncated.dae", "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geo",
-                "cannot read mesh"}),
+                "cannot read mesh"},
+        // found by fuzz_mesh: a control character inside <p> made assimp 5.2 loop, growing memory
+        Hostile{"control-char.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry><mesh>"
+                "<triangles count=\"1\"><p>0 1\x1e" "2</p></triangles></mesh></geometry></library_geometries></COLLADA>",
+                "not well-formed XML: control character 0x1e at byte 109"}),
     [](const auto& param) {
       std::string n = param.param.name;
       for (char& c : n)
