@@ -1,5 +1,7 @@
 #include "common/PlyHeader.hpp"
 
+#include <algorithm>
+
 #include <charconv>
 #include <map>
 #include <sstream>
@@ -26,9 +28,18 @@ std::vector<std::string> words(const std::string& line) {
 }  // namespace
 
 std::uint64_t PlyHeader::count(std::string_view name) const {
+  const PlyElement* e = element(name);
+  return e != nullptr ? e->count : 0;
+}
+
+const PlyElement* PlyHeader::element(std::string_view name) const {
   for (const auto& e : elements)
-    if (e.name == name) return e.count;
-  return 0;
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+bool PlyElement::hasProperty(std::string_view property) const {
+  return std::find(properties.begin(), properties.end(), property) != properties.end();
 }
 
 Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes, std::uint64_t maxCount,
@@ -73,7 +84,7 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
       if (n > maxCount)
         return Error::invalid(file + ": PLY element '" + w[1] + "' has " + w[2] + " items, more than the limit of " +
                               std::to_string(maxCount));
-      h.elements.push_back({w[1], n, 0, 0});
+      h.elements.push_back({w[1], n, 0, 0, {}});
       continue;
     }
     if (w[0] == "property") {
@@ -83,10 +94,12 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
         const int c = typeBytes(w[2]);
         if (c == 0 || typeBytes(w[3]) == 0) return bad(where + ": unknown list type");
         e.listCountBytes += static_cast<std::uint64_t>(c);
+        e.properties.push_back(w[4]);
         continue;
       }
       if (w.size() != 3 || typeBytes(w[1]) == 0) return bad(where + ": expected 'property <type> <name>'");
       e.fixedBytes += static_cast<std::uint64_t>(typeBytes(w[1]));
+      e.properties.push_back(w[2]);
       continue;
     }
     return bad(where + ": unknown keyword '" + w[0] + "'");

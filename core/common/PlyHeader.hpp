@@ -17,6 +17,8 @@ struct PlyElement {
   std::uint64_t count = 0;
   std::uint64_t fixedBytes = 0;  ///< bytes of the scalar properties of one item (binary)
   std::uint64_t listCountBytes = 0;  ///< bytes of the count fields of list properties of one item
+  std::vector<std::string> properties;  ///< names of the scalar and list properties, in order
+  [[nodiscard]] bool hasProperty(std::string_view property) const;
 };
 
 struct PlyHeader {
@@ -25,6 +27,8 @@ struct PlyHeader {
   std::size_t headerBytes = 0;  ///< offset of the first body byte
   /// @brief Count of the element `name`, 0 when absent.
   [[nodiscard]] std::uint64_t count(std::string_view name) const;
+  /// @brief The element `name`, or nullptr when absent.
+  [[nodiscard]] const PlyElement* element(std::string_view name) const;
 };
 
 /// @brief Parses the header at the start of `head` (the first bytes of the file) and checks it

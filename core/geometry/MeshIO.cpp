@@ -149,6 +149,11 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
   if (ext == ".ply") {
     auto ply = parsePlyHeader(h, bytes, 3ull * options.maxTriangles, name);
     if (!ply) return ply.error();
+    // assimp 5.2 aborts (a failed ai_assert in its triangulation) on faces over vertices without z
+    if (const PlyElement* v = ply->element("vertex"); ply->count("face") > 0 && v != nullptr)
+      for (const char* axis : {"x", "y", "z"})
+        if (!v->hasProperty(axis))
+          return Error::parse(name + ": PLY vertices have no property '" + axis + "' (a mesh needs x, y and z)");
     if (ply->count("face") > options.maxTriangles)
       return Error::invalid(name + ": PLY announces " + std::to_string(ply->count("face")) +
                             " faces, more than the limit of " + std::to_string(options.maxTriangles));

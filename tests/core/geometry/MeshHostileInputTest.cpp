@@ -72,6 +72,11 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"bad-count.ply", "ply\nformat ascii 1.0\nelement vertex -3\nend_header\n", "not a non-negative integer"},
         Hostile{"bad-keyword.ply", "ply\nformat ascii 1.0\nbogus\nend_header\n", "unknown keyword 'bogus'"},
         Hostile{"not.ply", "solid x\nendsolid\n", "not a PLY file"},
+        // found by fuzz_mesh: faces over vertices without z made assimp 5.2 abort (ai_assert)
+        Hostile{"no-z.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float r\n"
+                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                "PLY vertices have no property 'z'"},
         Hostile{"binary.obj", std::string("v 0 0 0\n\0\0\0\x01", 12), "not a text OBJ file"},
         Hostile{"inf.obj", "v 0 0 0\nv 1 0 0\nv 1e999 1 0\nf 1 2 3\n", "not finite"},
         Hostile{"absurd.obj", "v 0 0 0\nv 1 0 0\nv 0 1e30 0\nf 1 2 3\n", "absurd magnitude"},
