@@ -90,22 +90,26 @@ void restrictImporters(Assimp::Importer& importer) {
   }
 }
 
-/// XML 1.0 allows no C0 control character but tab, line feed and carriage return. assimp 5.2's
-/// COLLADA reader loops without end (growing memory) on one inside a <p> index list.
-Status checkXmlCharacters(const std::filesystem::path& path) {
+/// Scans the file from byte `from` for a byte a text format cannot hold: a C0 control character
+/// but tab, line feed and carriage return, and with `asciiOnly` any byte >= 0x80. XML 1.0 allows
+/// no such control character (assimp 5.2's COLLADA reader loops without end, growing memory, on
+/// one inside a <p> index list); an ASCII PLY body is numbers (a non-ASCII byte in a coordinate
+/// made assimp 5.2 leak).
+Status checkTextBytes(const std::filesystem::path& path, std::uint64_t from, bool asciiOnly, const char* what) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error::io(path.string() + ": cannot open the file");
+  in.seekg(static_cast<std::streamoff>(from));
   std::vector<char> buf(1u << 16);
-  std::uint64_t offset = 0;
+  std::uint64_t offset = from;
   while (in) {
     in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
     const auto n = static_cast<std::size_t>(in.gcount());
     for (std::size_t i = 0; i < n; ++i) {
       const auto c = static_cast<unsigned char>(buf[i]);
-      if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || (asciiOnly && c >= 0x80)) {
         std::ostringstream m;
-        m << path.string() << ": not well-formed XML: control character 0x" << std::hex << std::setw(2) << std::setfill('0')
-          << static_cast<int>(c) << std::dec << " at byte " << offset + i;
+        m << path.string() << ": " << what << ": byte 0x" << std::hex << std::setw(2) << std::setfill('0')
+          << static_cast<int>(c) << std::dec << " at offset " << offset + i;
         return Error::parse(m.str());
       }
     }
@@ -157,6 +161,7 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
     if (ply->count("face") > options.maxTriangles)
       return Error::invalid(name + ": PLY announces " + std::to_string(ply->count("face")) +
                             " faces, more than the limit of " + std::to_string(options.maxTriangles));
+    if (ply->format == PlyHeader::Format::Ascii) return checkTextBytes(path, ply->headerBytes, true, "ASCII PLY body is not text");
     return Status::success();
   }
   if (ext == ".obj") {
@@ -164,7 +169,7 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
     return Status::success();
   }
   if (h.find("<COLLADA") == std::string::npos) return Error::parse(name + ": not a COLLADA file (no <COLLADA> element)");
-  return checkXmlCharacters(path);
+  return checkTextBytes(path, 0, false, "not well-formed XML (a control character)");
 }
 
 std::string binaryStl(const TriangleMesh& mesh) {

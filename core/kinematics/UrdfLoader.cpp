@@ -15,6 +15,7 @@
 #include "geometry/MeshIO.hpp"
 #include "kinematics/OpwKinematics.hpp"
 #include "kinematics/RobotDescription.hpp"
+#include "kinematics/detail/UrdfJointGraph.hpp"
 
 namespace weldcell::kinematics {
 namespace fs = std::filesystem;
@@ -346,6 +347,7 @@ Result<RobotModel> loadText(const std::string& text, const UrdfLoadOptions& opti
   if (text.find('\0') != std::string::npos) return Error::parse(source + ": not a URDF (binary data)");
   if (const auto d = nestingDepth(text); d > 200)
     return Error::parse(source + ": malformed URDF: elements nested " + std::to_string(d) + " deep (limit 200)");
+  if (auto graph = detail::checkUrdfJointGraph(text, source); !graph) return graph.error();
   urdf::ModelInterfaceSharedPtr urdf;
   std::vector<std::string> messages;
   {

@@ -77,6 +77,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float r\n"
                 "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
                 "PLY vertices have no property 'z'"},
+        // found by fuzz_mesh: a non-ASCII byte as a coordinate made assimp 5.2 leak
+        Hostile{"non-text.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 \xcb\n0 1 0\n3 0 1 2\n",
+                "ASCII PLY body is not text: byte 0xcb at offset 164"},
         Hostile{"binary.obj", std::string("v 0 0 0\n\0\0\0\x01", 12), "not a text OBJ file"},
         Hostile{"inf.obj", "v 0 0 0\nv 1 0 0\nv 1e999 1 0\nf 1 2 3\n", "not finite"},
         Hostile{"absurd.obj", "v 0 0 0\nv 1 0 0\nv 0 1e30 0\nf 1 2 3\n", "absurd magnitude"},
@@ -88,7 +93,7 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"control-char.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry><mesh>"
                 "<triangles count=\"1\"><p>0 1\x1e" "2</p></triangles></mesh></geometry></library_geometries></COLLADA>",
-                "not well-formed XML: control character 0x1e at byte 109"}),
+                "not well-formed XML (a control character): byte 0x1e at offset 109"}),
     [](const auto& param) {
       std::string n = param.param.name;
       for (char& c : n)

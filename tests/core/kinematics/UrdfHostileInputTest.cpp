@@ -62,7 +62,22 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"absurd-visual.urdf", robot("", R"(lower="-1" upper="1" velocity="2" effort="0")",
                                             R"(<visual><origin xyz="0 0 -3e8"/><geometry><sphere radius="1"/></geometry></visual>)"),
                 "link 'a' visual origin"},
-        Hostile{"not-xml.urdf", "{\"robot\": 1}", "malformed URDF"}),
+        Hostile{"not-xml.urdf", "{\"robot\": 1}", "malformed URDF"},
+        // found by fuzz_urdf: urdfdom leaked the whole model on a loop of joints
+        Hostile{"loop.urdf",
+                R"(<robot name="r"><link name="base"/><link name="a"/><link name="b"/>)"
+                R"(<joint name="j1" type="fixed"><parent link="base"/><child link="a"/></joint>)"
+                R"(<joint name="j2" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)",
+                "link 'a' is the child of two joints"},
+        Hostile{"cycle.urdf",
+                R"(<robot name="r"><link name="a"/><link name="b"/><link name="c"/>)"
+                R"(<joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>)"
+                R"(<joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>)"
+                R"(<joint name="j3" type="fixed"><parent link="c"/><child link="a"/></joint></robot>)",
+                "the joints form a loop through link"},
+        Hostile{"self.urdf",
+                R"(<robot name="r"><link name="a"/><joint name="j1" type="fixed"><parent link="a"/><child link="a"/></joint></robot>)",
+                "joint 'j1' connects link 'a' to itself"}),
     [](const auto& param) {
       std::string n = param.param.name;
       for (char& c : n)
