@@ -118,6 +118,34 @@ Status checkTextBytes(const std::filesystem::path& path, std::uint64_t from, boo
   return Status::success();
 }
 
+/// COLLADA index lists (<p>, <vcount>, <h>) hold unsigned integers only. assimp 5.2 loops
+/// without end, growing memory, on any other character inside one (found by fuzz_mesh).
+Status checkColladaIndexLists(const std::filesystem::path& path, std::uint64_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text(static_cast<std::size_t>(bytes), '\0');
+  if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) return Error::io(path.string() + ": cannot read the file");
+  for (const std::string tag : {"p", "vcount", "h"}) {
+    const std::string open = "<" + tag, close = "</" + tag + ">";
+    for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+      const char next = at + open.size() < text.size() ? text[at + open.size()] : '\0';
+      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;  // <param>, <ph> ...
+      const auto body = text.find('>', at);
+      if (body == std::string::npos) break;
+      if (text[body - 1] == '/') continue;  // <p/>
+      const auto end = text.find(close, body);
+      if (end == std::string::npos) break;  // assimp reports the truncated element
+      for (std::size_t i = body + 1; i < end; ++i) {
+        const char c = text[i];
+        if ((c < '0' || c > '9') && c != ' ' && c != '\t' && c != '\n' && c != '\r')
+          return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> holds a character that is not a digit at offset " +
+                              std::to_string(i));
+      }
+      at = end;
+    }
+  }
+  return Status::success();
+}
+
 /// Checks the bytes of the file for its format before assimp sees them.
 Status checkMeshContent(const std::filesystem::path& path, const std::string& ext, std::uint64_t bytes,
                         const MeshLoadOptions& options) {
@@ -169,7 +197,8 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
     return Status::success();
   }
   if (h.find("<COLLADA") == std::string::npos) return Error::parse(name + ": not a COLLADA file (no <COLLADA> element)");
-  return checkTextBytes(path, 0, false, "not well-formed XML (a control character)");
+  if (auto st = checkTextBytes(path, 0, false, "not well-formed XML (a control character)"); !st) return st;
+  return checkColladaIndexLists(path, bytes);
 }
 
 std::string binaryStl(const TriangleMesh& mesh) {

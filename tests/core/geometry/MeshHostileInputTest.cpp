@@ -93,7 +93,11 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"control-char.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry><mesh>"
                 "<triangles count=\"1\"><p>0 1\x1e" "2</p></triangles></mesh></geometry></library_geometries></COLLADA>",
-                "not well-formed XML (a control character): byte 0x1e at offset 109"}),
+                "not well-formed XML (a control character): byte 0x1e at offset 109"},
+        Hostile{"letter-in-p.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry><mesh>"
+                "<triangles count=\"1\"><p>0 1 \xe0x2</p></triangles></mesh></geometry></library_geometries></COLLADA>",
+                "malformed COLLADA: <p> holds a character that is not a digit at offset 110"}),
     [](const auto& param) {
       std::string n = param.param.name;
       for (char& c : n)
