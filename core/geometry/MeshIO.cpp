@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <optional>
 #include <set>
 #include <cstring>
 #include <fstream>
@@ -118,12 +119,39 @@ Status checkTextBytes(const std::filesystem::path& path, std::uint64_t from, boo
   return Status::success();
 }
 
+/// The value of attribute `name` in the tag starting at `at`, or nothing.
+std::optional<std::string> tagAttribute(const std::string& text, std::size_t at, const std::string& name) {
+  const auto end = text.find('>', at);
+  const auto key = text.find(" " + name + "=\"", at);
+  if (key == std::string::npos || key > end) return std::nullopt;
+  const auto begin = key + name.size() + 3;
+  const auto close = text.find('"', begin);
+  if (close == std::string::npos || close > end) return std::nullopt;
+  return text.substr(begin, close - begin);
+}
+
+/// The scene a COLLADA file instantiates must exist: assimp 5.2 leaks what it read when
+/// <instance_visual_scene url="#x"> names no <visual_scene id="x"> (found by fuzz_mesh).
+Status checkColladaScene(const std::filesystem::path& path, const std::string& text) {
+  std::set<std::string> scenes;
+  for (auto at = text.find("<visual_scene"); at != std::string::npos; at = text.find("<visual_scene", at + 1))
+    if (const auto id = tagAttribute(text, at, "id")) scenes.insert(*id);
+  for (auto at = text.find("<instance_visual_scene"); at != std::string::npos; at = text.find("<instance_visual_scene", at + 1)) {
+    const auto url = tagAttribute(text, at, "url");
+    if (url && url->size() > 1 && (*url)[0] == '#' && scenes.count(url->substr(1)) == 0)
+      return Error::parse(path.string() + ": malformed COLLADA: <instance_visual_scene> names '" + *url +
+                          "', which is no <visual_scene> of the file");
+  }
+  return Status::success();
+}
+
 /// COLLADA index lists (<p>, <vcount>, <h>) hold unsigned integers only. assimp 5.2 loops
 /// without end, growing memory, on any other character inside one (found by fuzz_mesh).
 Status checkColladaIndexLists(const std::filesystem::path& path, std::uint64_t bytes) {
   std::ifstream in(path, std::ios::binary);
   std::string text(static_cast<std::size_t>(bytes), '\0');
   if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) return Error::io(path.string() + ": cannot read the file");
+  if (auto st = checkColladaScene(path, text); !st) return st;
   for (const std::string tag : {"p", "vcount", "h"}) {
     const std::string open = "<" + tag, close = "</" + tag + ">";
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {

@@ -97,7 +97,12 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"letter-in-p.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry><mesh>"
                 "<triangles count=\"1\"><p>0 1 \xe0x2</p></triangles></mesh></geometry></library_geometries></COLLADA>",
-                "malformed COLLADA: <p> holds a character that is not a digit at offset 110"}),
+                "malformed COLLADA: <p> holds a character that is not a digit at offset 110"},
+        // found by fuzz_mesh: a scene reference to no scene made assimp 5.2 leak
+        Hostile{"no-scene.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">"
+                "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#t\"/></scene></COLLADA>",
+                "<instance_visual_scene> names '#t', which is no <visual_scene> of the file"}),
     [](const auto& param) {
       std::string n = param.param.name;
       for (char& c : n)
