@@ -119,6 +119,26 @@ Status checkTextBytes(const std::filesystem::path& path, std::uint64_t from, boo
   return Status::success();
 }
 
+/// An ASCII PLY body is numbers, at least one per property of every announced item (a list
+/// gives at least its count). assimp 5.2 leaks on a body that ends early (found by fuzz_mesh).
+Status checkAsciiPlyBody(const std::filesystem::path& path, const PlyHeader& ply) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(ply.headerBytes));
+  long double need = 0;
+  for (const auto& e : ply.elements) need += static_cast<long double>(e.count) * static_cast<long double>(e.properties.size());
+  std::uint64_t tokens = 0;
+  std::string token;
+  while (in >> token) {
+    if (token.find_first_not_of("0123456789+-.eE") != std::string::npos)
+      return Error::parse(path.string() + ": ASCII PLY body holds '" + token.substr(0, 20) + "', which is not a number");
+    ++tokens;
+  }
+  if (static_cast<long double>(tokens) < need)
+    return Error::parse(path.string() + ": truncated ASCII PLY: " + std::to_string(tokens) + " values, the header needs at least " +
+                        std::to_string(static_cast<std::uint64_t>(need)));
+  return Status::success();
+}
+
 /// The value of attribute `name` in the tag starting at `at`, or nothing.
 std::optional<std::string> tagAttribute(const std::string& text, std::size_t at, const std::string& name) {
   const auto end = text.find('>', at);
@@ -217,7 +237,10 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
     if (ply->count("face") > options.maxTriangles)
       return Error::invalid(name + ": PLY announces " + std::to_string(ply->count("face")) +
                             " faces, more than the limit of " + std::to_string(options.maxTriangles));
-    if (ply->format == PlyHeader::Format::Ascii) return checkTextBytes(path, ply->headerBytes, true, "ASCII PLY body is not text");
+    if (ply->format == PlyHeader::Format::Ascii) {
+      if (auto st = checkTextBytes(path, ply->headerBytes, true, "ASCII PLY body is not text"); !st) return st;
+      return checkAsciiPlyBody(path, *ply);
+    }
     return Status::success();
   }
   if (ext == ".obj") {

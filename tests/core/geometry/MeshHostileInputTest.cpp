@@ -82,6 +82,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                 "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 \xcb\n0 1 0\n3 0 1 2\n",
                 "ASCII PLY body is not text: byte 0xcb at offset 164"},
+        // found by fuzz_mesh: an ASCII body that ends early made assimp 5.2 leak
+        Hostile{"short-body.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1\n",
+                "truncated ASCII PLY: 8 values, the header needs at least 10"},
+        Hostile{"word-in-body.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                "end_header\n0 0 0\n1 0 .ply\n0 1 0\n",
+                "ASCII PLY body holds '.ply', which is not a number"},
         Hostile{"binary.obj", std::string("v 0 0 0\n\0\0\0\x01", 12), "not a text OBJ file"},
         Hostile{"inf.obj", "v 0 0 0\nv 1 0 0\nv 1e999 1 0\nf 1 2 3\n", "not finite"},
         Hostile{"absurd.obj", "v 0 0 0\nv 1 0 0\nv 0 1e30 0\nf 1 2 3\n", "absurd magnitude"},
