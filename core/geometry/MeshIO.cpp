@@ -15,6 +15,7 @@
 #include <iomanip>
 #include <vector>
 #include <sstream>
+#include <string_view>
 
 #include "common/AtomicFile.hpp"
 #include "common/InputFile.hpp"
@@ -91,39 +92,39 @@ void restrictImporters(Assimp::Importer& importer) {
   }
 }
 
-/// Scans the file from byte `from` for a byte a text format cannot hold: a C0 control character
-/// but tab, line feed and carriage return, and with `asciiOnly` any byte >= 0x80. XML 1.0 allows
-/// no such control character (assimp 5.2's COLLADA reader loops without end, growing memory, on
-/// one inside a <p> index list); an ASCII PLY body is numbers (a non-ASCII byte in a coordinate
-/// made assimp 5.2 leak).
-Status checkTextBytes(const std::filesystem::path& path, std::uint64_t from, bool asciiOnly, const char* what) {
+/// The file's bytes from offset `from` on (the checks below look at one in-memory copy).
+Result<std::string> readFrom(const std::filesystem::path& path, std::uint64_t from, std::uint64_t bytes) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Error::io(path.string() + ": cannot open the file");
+  std::string text(static_cast<std::size_t>(bytes > from ? bytes - from : 0), '\0');
   in.seekg(static_cast<std::streamoff>(from));
-  std::vector<char> buf(1u << 16);
-  std::uint64_t offset = from;
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    const auto n = static_cast<std::size_t>(in.gcount());
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto c = static_cast<unsigned char>(buf[i]);
-      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || (asciiOnly && c >= 0x80)) {
-        std::ostringstream m;
-        m << path.string() << ": " << what << ": byte 0x" << std::hex << std::setw(2) << std::setfill('0')
-          << static_cast<int>(c) << std::dec << " at offset " << offset + i;
-        return Error::parse(m.str());
-      }
+  if (!in || !in.read(text.data(), static_cast<std::streamsize>(text.size())))
+    return Error::io(path.string() + ": cannot read the file");
+  return text;
+}
+
+/// Looks in `text` (the file from byte `base` on) for a byte a text format cannot hold: a C0
+/// control character but tab, line feed and carriage return, and with `asciiOnly` any byte >=
+/// 0x80. XML 1.0 allows no such control character (assimp 5.2's COLLADA reader loops without
+/// end, growing memory, on one inside a <p> index list); an ASCII PLY body is numbers (a
+/// non-ASCII byte in a coordinate made assimp 5.2 leak).
+Status checkTextBytes(const std::filesystem::path& path, std::string_view text, std::uint64_t base, bool asciiOnly,
+                      const char* what) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || (asciiOnly && c >= 0x80)) {
+      std::ostringstream m;
+      m << path.string() << ": " << what << ": byte 0x" << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(c)
+        << std::dec << " at offset " << base + i;
+      return Error::parse(m.str());
     }
-    offset += n;
   }
   return Status::success();
 }
 
 /// An ASCII PLY body is numbers, at least one per property of every announced item (a list
 /// gives at least its count). assimp 5.2 leaks on a body that ends early (found by fuzz_mesh).
-Status checkAsciiPlyBody(const std::filesystem::path& path, const PlyHeader& ply) {
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(static_cast<std::streamoff>(ply.headerBytes));
+Status checkAsciiPlyBody(const std::filesystem::path& path, const PlyHeader& ply, const std::string& body) {
+  std::istringstream in(body);
   long double need = 0;
   for (const auto& e : ply.elements) need += static_cast<long double>(e.count) * static_cast<long double>(e.properties.size());
   std::uint64_t tokens = 0;
@@ -167,11 +168,7 @@ Status checkColladaScene(const std::filesystem::path& path, const std::string& t
 
 /// COLLADA index lists (<p>, <vcount>, <h>) hold unsigned integers only. assimp 5.2 loops
 /// without end, growing memory, on any other character inside one (found by fuzz_mesh).
-Status checkColladaIndexLists(const std::filesystem::path& path, std::uint64_t bytes) {
-  std::ifstream in(path, std::ios::binary);
-  std::string text(static_cast<std::size_t>(bytes), '\0');
-  if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) return Error::io(path.string() + ": cannot read the file");
-  if (auto st = checkColladaScene(path, text); !st) return st;
+Status checkColladaIndexLists(const std::filesystem::path& path, const std::string& text) {
   for (const std::string tag : {"p", "vcount", "h"}) {
     const std::string open = "<" + tag, close = "</" + tag + ">";
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
@@ -238,8 +235,10 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
       return Error::invalid(name + ": PLY announces " + std::to_string(ply->count("face")) +
                             " faces, more than the limit of " + std::to_string(options.maxTriangles));
     if (ply->format == PlyHeader::Format::Ascii) {
-      if (auto st = checkTextBytes(path, ply->headerBytes, true, "ASCII PLY body is not text"); !st) return st;
-      return checkAsciiPlyBody(path, *ply);
+      auto body = readFrom(path, ply->headerBytes, bytes);
+      if (!body) return body.error();
+      if (auto st = checkTextBytes(path, *body, ply->headerBytes, true, "ASCII PLY body is not text"); !st) return st;
+      return checkAsciiPlyBody(path, *ply, *body);
     }
     return Status::success();
   }
@@ -248,8 +247,11 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
     return Status::success();
   }
   if (h.find("<COLLADA") == std::string::npos) return Error::parse(name + ": not a COLLADA file (no <COLLADA> element)");
-  if (auto st = checkTextBytes(path, 0, false, "not well-formed XML (a control character)"); !st) return st;
-  return checkColladaIndexLists(path, bytes);
+  auto text = readFrom(path, 0, bytes);
+  if (!text) return text.error();
+  if (auto st = checkTextBytes(path, *text, 0, false, "not well-formed XML (a control character)"); !st) return st;
+  if (auto st = checkColladaScene(path, *text); !st) return st;
+  return checkColladaIndexLists(path, *text);
 }
 
 std::string binaryStl(const TriangleMesh& mesh) {
