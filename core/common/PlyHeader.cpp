@@ -9,15 +9,6 @@
 namespace weldcell {
 namespace {
 
-int typeBytes(const std::string& t) {
-  static const std::map<std::string, int> sizes{
-      {"char", 1},   {"uchar", 1},  {"int8", 1},    {"uint8", 1},   {"short", 2},  {"ushort", 2},
-      {"int16", 2},  {"uint16", 2}, {"int", 4},     {"uint", 4},    {"int32", 4},  {"uint32", 4},
-      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
-  const auto it = sizes.find(t);
-  return it == sizes.end() ? 0 : it->second;
-}
-
 std::vector<std::string> words(const std::string& line) {
   std::istringstream s(line);
   std::vector<std::string> w;
@@ -26,6 +17,15 @@ std::vector<std::string> words(const std::string& line) {
 }
 
 }  // namespace
+
+int plyTypeBytes(std::string_view t) {
+  static const std::map<std::string, int, std::less<>> sizes{
+      {"char", 1},   {"uchar", 1},  {"int8", 1},    {"uint8", 1},   {"short", 2},  {"ushort", 2},
+      {"int16", 2},  {"uint16", 2}, {"int", 4},     {"uint", 4},    {"int32", 4},  {"uint32", 4},
+      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+  const auto it = sizes.find(t);
+  return it == sizes.end() ? 0 : it->second;
+}
 
 std::uint64_t PlyHeader::count(std::string_view name) const {
   const PlyElement* e = element(name);
@@ -39,7 +39,7 @@ const PlyElement* PlyHeader::element(std::string_view name) const {
 }
 
 bool PlyElement::hasProperty(std::string_view property) const {
-  return std::find(properties.begin(), properties.end(), property) != properties.end();
+  return std::any_of(properties.begin(), properties.end(), [&](const PlyProperty& p) { return p.name == property; });
 }
 
 Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes, std::uint64_t maxCount,
@@ -91,15 +91,15 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
       if (h.elements.empty()) return bad(where + ": property before any element");
       auto& e = h.elements.back();
       if (w.size() == 5 && w[1] == "list") {
-        const int c = typeBytes(w[2]);
-        if (c == 0 || typeBytes(w[3]) == 0) return bad(where + ": unknown list type");
+        const int c = plyTypeBytes(w[2]);
+        if (c == 0 || plyTypeBytes(w[3]) == 0) return bad(where + ": unknown list type");
         e.listCountBytes += static_cast<std::uint64_t>(c);
-        e.properties.push_back(w[4]);
+        e.properties.push_back({w[4], w[3], w[2]});
         continue;
       }
-      if (w.size() != 3 || typeBytes(w[1]) == 0) return bad(where + ": expected 'property <type> <name>'");
-      e.fixedBytes += static_cast<std::uint64_t>(typeBytes(w[1]));
-      e.properties.push_back(w[2]);
+      if (w.size() != 3 || plyTypeBytes(w[1]) == 0) return bad(where + ": expected 'property <type> <name>'");
+      e.fixedBytes += static_cast<std::uint64_t>(plyTypeBytes(w[1]));
+      e.properties.push_back({w[2], w[1], ""});
       continue;
     }
     return bad(where + ": unknown keyword '" + w[0] + "'");

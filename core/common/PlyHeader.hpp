@@ -12,12 +12,20 @@
 
 namespace weldcell {
 
+/// @brief One property of an element: a scalar of `type`, or (countType set) a list of `type`.
+struct PlyProperty {
+  std::string name;
+  std::string type;       ///< PLY type name of the value (of the list items for a list)
+  std::string countType;  ///< PLY type name of a list's count; empty for a scalar
+  [[nodiscard]] bool isList() const { return !countType.empty(); }
+};
+
 struct PlyElement {
   std::string name;
   std::uint64_t count = 0;
   std::uint64_t fixedBytes = 0;  ///< bytes of the scalar properties of one item (binary)
   std::uint64_t listCountBytes = 0;  ///< bytes of the count fields of list properties of one item
-  std::vector<std::string> properties;  ///< names of the scalar and list properties, in order
+  std::vector<PlyProperty> properties;  ///< in order
   [[nodiscard]] bool hasProperty(std::string_view property) const;
 };
 
@@ -36,5 +44,8 @@ struct PlyHeader {
 /// as long as its fixed-size part. Errors start with `file`.
 Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes, std::uint64_t maxCount,
                                  const std::string& file);
+
+/// @brief Size in bytes of a PLY type name (char, uchar, int8 ... float64), 0 when unknown.
+[[nodiscard]] int plyTypeBytes(std::string_view type);
 
 }  // namespace weldcell

@@ -19,6 +19,7 @@
 
 #include "common/AtomicFile.hpp"
 #include "common/InputFile.hpp"
+#include "common/PlyBody.hpp"
 #include "common/PlyHeader.hpp"
 
 namespace weldcell::geometry {
@@ -234,13 +235,13 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
     if (ply->count("face") > options.maxTriangles)
       return Error::invalid(name + ": PLY announces " + std::to_string(ply->count("face")) +
                             " faces, more than the limit of " + std::to_string(options.maxTriangles));
+    auto body = readFrom(path, ply->headerBytes, bytes);
+    if (!body) return body.error();
     if (ply->format == PlyHeader::Format::Ascii) {
-      auto body = readFrom(path, ply->headerBytes, bytes);
-      if (!body) return body.error();
       if (auto st = checkTextBytes(path, *body, ply->headerBytes, true, "ASCII PLY body is not text"); !st) return st;
-      return checkAsciiPlyBody(path, *ply, *body);
+      if (auto st = checkAsciiPlyBody(path, *ply, *body); !st) return st;
     }
-    return Status::success();
+    return checkPlyMeshFaces(*ply, *body, ply->headerBytes, name);
   }
   if (ext == ".obj") {
     if (h.find('\0') != std::string::npos) return Error::parse(name + ": not a text OBJ file (binary data)");

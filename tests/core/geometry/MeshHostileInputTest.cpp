@@ -42,6 +42,23 @@ std::string binaryPly(int vertices, int facesAnnounced, int bytesOfData) {
   return s;
 }
 
+/// A binary PLY tetrahedron-like mesh over 4 vertices with the given faces.
+std::string binaryPlyFaces(const std::vector<std::vector<int>>& faces) {
+  std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                  "element face " + std::to_string(faces.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  const float v[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  s.append(reinterpret_cast<const char*>(v), sizeof v);
+  for (const auto& f : faces) {
+    s.push_back(static_cast<char>(f.size()));
+    for (int i : f) s.append(reinterpret_cast<const char*>(&i), 4);
+  }
+  return s;
+}
+
+const std::string asciiTetraHeader =
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+
 class MeshHostileInput : public ::testing::TestWithParam<Hostile> {};
 
 TEST_P(MeshHostileInput, IsOneClearErrorNamingTheFile) {
@@ -91,6 +108,13 @@ INSTANTIATE_TEST_SUITE_P(
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                 "end_header\n0 0 0\n1 0 .ply\n0 1 0\n",
                 "ASCII PLY body holds '.ply', which is not a number"},
+        // found by fuzz_mesh: a face with no index made assimp 5.2 abort (ai_assert in its triangulation)
+        Hostile{"face-without-indices.ply", binaryPlyFaces({{}, {0, 2, 1}}), "face 0 has 0 vertex indices (a face needs at least 3)"},
+        Hostile{"two-index-face.ply", asciiTetraHeader + "3 0 2 1\n2 0 1\n", "face 1 has 2 vertex indices"},
+        Hostile{"index-out-of-range.ply", binaryPlyFaces({{0, 2, 1}, {0, 1, 4}}), "face 1 names vertex 4, the file has 4"},
+        Hostile{"negative-index.ply", asciiTetraHeader + "3 0 2 1\n3 0 -1 3\n", "face 1 names vertex -1"},
+        Hostile{"face-list-cut-short.ply", binaryPlyFaces({{0, 2, 1}, {0, 1, 3}}).substr(0, 230),
+                "truncated PLY: the body ends in face 1 of 2"},
         Hostile{"binary.obj", std::string("v 0 0 0\n\0\0\0\x01", 12), "not a text OBJ file"},
         Hostile{"inf.obj", "v 0 0 0\nv 1 0 0\nv 1e999 1 0\nf 1 2 3\n", "not finite"},
         Hostile{"absurd.obj", "v 0 0 0\nv 1 0 0\nv 0 1e30 0\nf 1 2 3\n", "absurd magnitude"},
