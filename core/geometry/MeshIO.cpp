@@ -152,9 +152,25 @@ std::optional<std::string> tagAttribute(const std::string& text, std::size_t at,
   return text.substr(begin, close - begin);
 }
 
-/// The scene a COLLADA file instantiates must exist: assimp 5.2 leaks what it read when
-/// <instance_visual_scene url="#x"> names no <visual_scene id="x"> (found by fuzz_mesh).
-Status checkColladaScene(const std::filesystem::path& path, const std::string& text) {
+/// The values of attribute `name` (preceded by white space) anywhere in the text.
+std::vector<std::string> attributeValues(const std::string& text, const std::string& name) {
+  std::vector<std::string> values;
+  const std::string key = name + "=\"";
+  for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+    if (at == 0 || (text[at - 1] != ' ' && text[at - 1] != '\t' && text[at - 1] != '\n' && text[at - 1] != '\r')) continue;
+    const auto begin = at + key.size();
+    const auto close = text.find('"', begin);
+    if (close == std::string::npos) break;
+    values.push_back(text.substr(begin, close - begin));
+  }
+  return values;
+}
+
+/// Every reference inside a COLLADA file must resolve: the scene <instance_visual_scene url="#x">
+/// names a <visual_scene id="x">, and every url="#x" / source="#x" (geometries, nodes, inputs,
+/// accessors ...) names an element with id="x". assimp 5.2 throws on an unresolved reference and
+/// leaks what it had read (found by fuzz_mesh, twice).
+Status checkColladaReferences(const std::filesystem::path& path, const std::string& text) {
   std::set<std::string> scenes;
   for (auto at = text.find("<visual_scene"); at != std::string::npos; at = text.find("<visual_scene", at + 1))
     if (const auto id = tagAttribute(text, at, "id")) scenes.insert(*id);
@@ -164,6 +180,13 @@ Status checkColladaScene(const std::filesystem::path& path, const std::string& t
       return Error::parse(path.string() + ": malformed COLLADA: <instance_visual_scene> names '" + *url +
                           "', which is no <visual_scene> of the file");
   }
+  const auto idList = attributeValues(text, "id");
+  const std::set<std::string> ids(idList.begin(), idList.end());
+  for (const std::string attribute : {"url", "source"})
+    for (const auto& ref : attributeValues(text, attribute))
+      if (ref.size() > 1 && ref[0] == '#' && ids.count(ref.substr(1)) == 0)
+        return Error::parse(path.string() + ": malformed COLLADA: " + attribute + "=\"" + ref.substr(0, 60) +
+                            "\" names no element of the file (no id=\"" + ref.substr(1, 59) + "\")");
   return Status::success();
 }
 
@@ -251,7 +274,7 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
   auto text = readFrom(path, 0, bytes);
   if (!text) return text.error();
   if (auto st = checkTextBytes(path, *text, 0, false, "not well-formed XML (a control character)"); !st) return st;
-  if (auto st = checkColladaScene(path, *text); !st) return st;
+  if (auto st = checkColladaReferences(path, *text); !st) return st;
   return checkColladaIndexLists(path, *text);
 }
 

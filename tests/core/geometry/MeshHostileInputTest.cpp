@@ -135,7 +135,13 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"no-scene.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">"
                 "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#t\"/></scene></COLLADA>",
-                "<instance_visual_scene> names '#t', which is no <visual_scene> of the file"}),
+                "<instance_visual_scene> names '#t', which is no <visual_scene> of the file"},
+        // found by fuzz_mesh: an <input source> naming no element made assimp 5.2 leak
+        Hostile{"dangling-source.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<source id=\"pos\"/><vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\xeeos\"/></vertices>"
+                "</mesh></geometry></library_geometries></COLLADA>",
+                "malformed COLLADA: source=\"#p\xeeos\" names no element of the file (no id=\"p\xeeos\")"}),
     [](const auto& param) {
       std::string n = param.param.name;
       for (char& c : n)
