@@ -120,6 +120,7 @@ Result<CollisionWorld> CollisionWorld::create(std::shared_ptr<const kinematics::
     return Error::invalid("collision world: robot '" + robot->name + "' has no links or no joints");
   auto impl = std::make_unique<Impl>();
   impl->T_world_base = T_world_base;
+  impl->frames = kinematics::LinkFrames(*robot, T_world_base);
   for (std::size_t li = 0; li < robot->links.size(); ++li) {
     const auto& link = robot->links[li];
     for (std::size_t si = 0; si < link.collisions.size(); ++si) {

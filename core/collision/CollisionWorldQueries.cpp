@@ -60,11 +60,17 @@ bool orientedBoxesOverlap(const detail::Body& a, const detail::Body& b) {
 }  // namespace
 
 void CollisionWorld::Impl::update(const JointVector& q) const {
-  kinematics::forwardKinematicsAll(*robot, q, linkPoses);
+  frames.evaluate(q, linkFrames);
   for (const auto& b : robotBodies) {
-    const Pose T = T_world_base * linkPoses[static_cast<std::size_t>(b.link)] * b.T_link_body;
-    b.object->setTransform(T);
-    const_cast<detail::Body&>(b).sphereCenterWorld = T * b.sphereCenterLocal;
+    const kinematics::Frame& L = linkFrames[static_cast<std::size_t>(b.link)];
+    Eigen::Matrix3d R;
+    R.noalias() = L.R.lazyProduct(b.T_link_body.linear());
+    Eigen::Vector3d p = L.p;
+    p.noalias() += L.R.lazyProduct(b.T_link_body.translation());
+    b.object->setTransform(R, p);
+    Eigen::Vector3d c = p;
+    c.noalias() += R.lazyProduct(b.sphereCenterLocal);
+    const_cast<detail::Body&>(b).sphereCenterWorld = c;
   }
 }
 
@@ -102,27 +108,30 @@ CollisionPair CollisionWorld::Impl::pairName(int robotBody, int other, bool self
   return {a.name, b.name, self};
 }
 
+namespace {
+
+/// The first k in [0, n) with hit(k), tried from `last` on and then wrapping round (no modulo
+/// per pair: the loop is the inner loop of every check); `last` becomes the hit.
+template <class Hit>
+std::optional<std::size_t> firstHit(std::size_t n, std::size_t& last, Hit&& hit) {
+  for (std::size_t k = last; k < n; ++k)
+    if (hit(k)) return last = k;
+  for (std::size_t k = 0; k < std::min(last, n); ++k)
+    if (hit(k)) return last = k;
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<CollisionPair> CollisionWorld::firstCollision(const JointVector& q) const {
   auto& I = *impl_;
   ++I.stats.stateChecks;
   I.update(q);
   // The pair that collided last time is tried first: neighbouring states tend to share it.
-  const std::size_t ne = I.envPairs.size();
-  for (std::size_t n = 0; n < ne; ++n) {
-    const std::size_t k = (I.lastEnvHit + n) % ne;
-    if (I.collideEnv(k)) {
-      I.lastEnvHit = k;
-      return I.pairName(I.envPairs[k].first, I.envPairs[k].second, false);
-    }
-  }
-  const std::size_t ns = I.selfPairs.size();
-  for (std::size_t n = 0; n < ns; ++n) {
-    const std::size_t k = (I.lastSelfHit + n) % ns;
-    if (I.collideSelf(k)) {
-      I.lastSelfHit = k;
-      return I.pairName(I.selfPairs[k].first, I.selfPairs[k].second, true);
-    }
-  }
+  if (const auto k = firstHit(I.envPairs.size(), I.lastEnvHit, [&I](std::size_t p) { return I.collideEnv(p); }))
+    return I.pairName(I.envPairs[*k].first, I.envPairs[*k].second, false);
+  if (const auto k = firstHit(I.selfPairs.size(), I.lastSelfHit, [&I](std::size_t p) { return I.collideSelf(p); }))
+    return I.pairName(I.selfPairs[*k].first, I.selfPairs[*k].second, true);
   return std::nullopt;
 }
 
