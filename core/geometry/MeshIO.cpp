@@ -9,6 +9,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <charconv>
 #include <set>
 #include <cstring>
 #include <fstream>
@@ -141,6 +142,55 @@ Status checkAsciiPlyBody(const std::filesystem::path& path, const PlyHeader& ply
   return Status::success();
 }
 
+/// Every index of an OBJ face, line or point element names an existing vertex (texture
+/// coordinate, normal): 1..count of the file, or a negative index relative to those defined so far.
+/// assimp 5.2 throws on an index out of range and, once the file has several objects, leaks the
+/// meshes it had built (found by fuzz_mesh).
+Status checkObjIndices(const std::filesystem::path& path, const std::string& text) {
+  std::array<long long, 3> total{0, 0, 0};  // v, vt, vn
+  auto kind = [](std::string_view w) { return w == "v" ? 0 : w == "vt" ? 1 : w == "vn" ? 2 : -1; };
+  std::istringstream first(text);
+  for (std::string line; std::getline(first, line);) {
+    std::istringstream l(line);
+    std::string w;
+    if (l >> w && kind(w) >= 0) ++total[static_cast<std::size_t>(kind(w))];
+  }
+  static const char* names[3] = {"vertex", "texture coordinate", "normal"};
+  std::array<long long, 3> soFar{0, 0, 0};
+  std::istringstream in(text);
+  long long lineNo = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++lineNo;
+    std::istringstream l(line);
+    std::string w;
+    if (!(l >> w)) continue;
+    if (kind(w) >= 0) {
+      ++soFar[static_cast<std::size_t>(kind(w))];
+      continue;
+    }
+    if (w != "f" && w != "l" && w != "p") continue;
+    for (std::string token; l >> token;) {
+      std::size_t part = 0, begin = 0;
+      while (part < 3 && begin <= token.size()) {
+        const auto slash = std::min(token.find('/', begin), token.size());
+        const std::string_view field(token.data() + begin, slash - begin);
+        if (!field.empty()) {
+          long long index = 0;
+          const auto [p, ec] = std::from_chars(field.data(), field.data() + field.size(), index);
+          const bool number = ec == std::errc() && p == field.data() + field.size();
+          const bool inRange = number && index != 0 && (index > 0 ? index <= total[part] : -index <= soFar[part]);
+          if (!inRange)
+            return Error::parse(path.string() + ": malformed OBJ: line " + std::to_string(lineNo) + " names " + names[part] + " '" +
+                                std::string(field.substr(0, 20)) + "', the file has " + std::to_string(total[part]));
+        }
+        ++part;
+        begin = slash + 1;
+      }
+    }
+  }
+  return Status::success();
+}
+
 /// The value of attribute `name` in the tag starting at `at`, or nothing.
 std::optional<std::string> tagAttribute(const std::string& text, std::size_t at, const std::string& name) {
   const auto end = text.find('>', at);
@@ -268,7 +318,9 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
   }
   if (ext == ".obj") {
     if (h.find('\0') != std::string::npos) return Error::parse(name + ": not a text OBJ file (binary data)");
-    return Status::success();
+    auto text = readFrom(path, 0, bytes);
+    if (!text) return text.error();
+    return checkObjIndices(path, *text);
   }
   if (h.find("<COLLADA") == std::string::npos) return Error::parse(name + ": not a COLLADA file (no <COLLADA> element)");
   auto text = readFrom(path, 0, bytes);

@@ -53,6 +53,19 @@ TEST(MeshIOTest, StlRoundTripKeepsTheSolid) {
   EXPECT_LT((loaded->bounds().max() - mesh.bounds().max()).norm(), 1e-6);
 }
 
+TEST(MeshIOTest, ObjWithObjectsSlashedAndRelativeIndicesLoads) {
+  // what exporters write: objects, v/vt/vn and v//vn indices, negative (relative) indices
+  test::TempDir dir;
+  const auto path = dir / "two-triangles.obj";
+  writeBytes(path,
+             "o first\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\n"
+             "o second\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf -3//1 -2//1 -1//1\n");
+  auto loaded = loadMesh(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->triangleCount(), 2u);
+  EXPECT_NEAR(loaded->bounds().max().z(), 1.0, 1e-12);
+}
+
 TEST(MeshIOTest, MissingEmptyAndGarbageFilesNameTheFile) {
   test::TempDir dir;
   const auto missing = dir / "nothing.stl";
