@@ -102,6 +102,7 @@ struct Throughput {
   double perCpuSecond = 0;  ///< per second of this thread's CPU time (per core, whatever the load)
   double validFraction = 0;
   double narrowPhasePerCheck = 0;
+  double culledPerCheck = 0;  ///< pairs rejected by the bounding volumes before FCL
 };
 
 Throughput measure(const collision::CollisionWorld& base, const std::vector<kinematics::JointVector>& qs, long long n) {
@@ -123,7 +124,8 @@ Throughput measure(const collision::CollisionWorld& base, const std::vector<kine
   const double cpu = static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
   const auto s = world.stats();
   return {static_cast<double>(done) / elapsed, static_cast<double>(done) / cpu, static_cast<double>(valid) / static_cast<double>(done),
-          static_cast<double>(s.narrowPhase) / static_cast<double>(std::max<std::uint64_t>(1, s.stateChecks))};
+          static_cast<double>(s.narrowPhase) / static_cast<double>(std::max<std::uint64_t>(1, s.stateChecks)),
+          static_cast<double>(s.pairsCulled) / static_cast<double>(std::max<std::uint64_t>(1, s.stateChecks))};
 }
 
 int runCollision(const Options& o, const Context& ctx) {
@@ -155,7 +157,8 @@ int runCollision(const Options& o, const Context& ctx) {
     auto one = [](const Throughput& t) {
       return nlohmann::ordered_json{{"checks_per_s", t.perSecond}, {"checks_per_cpu_s", t.perCpuSecond},
                                     {"valid_fraction", t.validFraction},
-                                    {"narrow_phase_per_check", t.narrowPhasePerCheck}};
+                                    {"narrow_phase_per_check", t.narrowPhasePerCheck},
+                                    {"pairs_culled_per_check", t.culledPerCheck}};
     };
     ctx.out << nlohmann::ordered_json{{"project", o.project}, {"threads", 1}, {"uniform", one(u)}, {"near_goals", one(g)}}.dump(2)
             << '\n';
@@ -164,10 +167,11 @@ int runCollision(const Options& o, const Context& ctx) {
             << std::fixed << std::setprecision(0) << "uniform in the limits: " << u.perSecond << " checks/s wall, "
             << u.perCpuSecond << " per CPU second ("
             << std::setprecision(2) << u.validFraction * 100 << "% valid, " << u.narrowPhasePerCheck
-            << " narrow-phase calls per check)\n"
+            << " narrow-phase calls and " << u.culledPerCheck << " pairs culled per check)\n"
             << std::setprecision(0) << "near home and the goals: " << g.perSecond << " checks/s wall, " << g.perCpuSecond
             << " per CPU second (" << std::setprecision(2)
-            << g.validFraction * 100 << "% valid, " << g.narrowPhasePerCheck << " narrow-phase calls per check)\n";
+            << g.validFraction * 100 << "% valid, " << g.narrowPhasePerCheck << " narrow-phase calls and " << g.culledPerCheck
+            << " pairs culled per check)\n";
   }
   return kExitOk;
 }
