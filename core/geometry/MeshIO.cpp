@@ -240,6 +240,62 @@ Status checkColladaReferences(const std::filesystem::path& path, const std::stri
   return Status::success();
 }
 
+/// A whole number in a COLLADA attribute (counts, strides, offsets), or nothing.
+std::optional<std::uint64_t> wholeNumber(const std::optional<std::string>& text, std::uint64_t fallback) {
+  if (!text) return fallback;
+  std::uint64_t v = 0;
+  const auto [p, ec] = std::from_chars(text->data(), text->data() + text->size(), v);
+  if (ec != std::errc() || p != text->data() + text->size()) return std::nullopt;
+  return v;
+}
+
+/// COLLADA data arrays hold the values their count announces, and every <accessor> stays inside
+/// the array it reads. assimp 5.2 reads past the end (a segmentation fault) when an accessor
+/// needs more values than its array's count (found by fuzz_mesh: count="00" on a float_array).
+Status checkColladaAccessors(const std::filesystem::path& path, const std::string& text) {
+  const std::string file = path.string() + ": malformed COLLADA: ";
+  std::map<std::string, std::uint64_t> arrays;  // id -> count
+  for (const std::string kind : {"float_array", "int_array", "Name_array", "bool_array", "IDREF_array", "SIDREF_array"}) {
+    const std::string open = "<" + kind;
+    for (auto at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+      const auto count = wholeNumber(tagAttribute(text, at, "count"), 0);
+      if (!count) return Error::parse(file + "<" + kind + "> at offset " + std::to_string(at) + " has a count that is not a whole number");
+      const auto body = text.find('>', at);
+      if (body == std::string::npos) break;
+      std::uint64_t values = 0;
+      if (text[body - 1] != '/') {
+        const auto end = text.find("</" + kind + ">", body);
+        if (end == std::string::npos) break;  // assimp reports the truncated element
+        std::istringstream in(text.substr(body + 1, end - body - 1));
+        for (std::string v; in >> v;) ++values;
+      }
+      if (values < *count)
+        return Error::parse(file + "<" + kind + "> at offset " + std::to_string(at) + " announces " + std::to_string(*count) +
+                            " values and holds " + std::to_string(values));
+      if (const auto id = tagAttribute(text, at, "id")) arrays[*id] = *count;
+    }
+  }
+  for (auto at = text.find("<accessor"); at != std::string::npos; at = text.find("<accessor", at + 1)) {
+    const auto source = tagAttribute(text, at, "source");
+    if (!source || source->size() < 2 || (*source)[0] != '#') continue;
+    const auto array = arrays.find(source->substr(1));
+    if (array == arrays.end()) continue;  // a reference to no array is refused by checkColladaReferences
+    const auto count = wholeNumber(tagAttribute(text, at, "count"), 0);
+    const auto stride = wholeNumber(tagAttribute(text, at, "stride"), 1);
+    const auto offset = wholeNumber(tagAttribute(text, at, "offset"), 0);
+    if (!count || !stride || !offset || *stride == 0 || *stride > (1u << 20) || *count > (std::uint64_t{1} << 40))
+      return Error::parse(file + "<accessor> at offset " + std::to_string(at) + " has a count, stride or offset that is not a usable whole number");
+    const auto end = text.find("</accessor>", at);
+    std::uint64_t params = 0;
+    for (auto q = text.find("<param", at); q != std::string::npos && q < end; q = text.find("<param", q + 1)) ++params;
+    const std::uint64_t need = *count == 0 ? 0 : *offset + (*count - 1) * *stride + std::max<std::uint64_t>(1, std::min(params, *stride));
+    if (need > array->second)
+      return Error::parse(file + "<accessor> at offset " + std::to_string(at) + " reads " + std::to_string(need) + " values of '" +
+                          *source + "', which has " + std::to_string(array->second));
+  }
+  return Status::success();
+}
+
 /// COLLADA index lists (<p>, <vcount>, <h>) hold unsigned integers only. assimp 5.2 loops
 /// without end, growing memory, on any other character inside one (found by fuzz_mesh).
 Status checkColladaIndexLists(const std::filesystem::path& path, const std::string& text) {
@@ -327,6 +383,7 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
   if (!text) return text.error();
   if (auto st = checkTextBytes(path, *text, 0, false, "not well-formed XML (a control character)"); !st) return st;
   if (auto st = checkColladaReferences(path, *text); !st) return st;
+  if (auto st = checkColladaAccessors(path, *text); !st) return st;
   return checkColladaIndexLists(path, *text);
 }
 

@@ -143,6 +143,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">"
                 "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#t\"/></scene></COLLADA>",
                 "<instance_visual_scene> names '#t', which is no <visual_scene> of the file"},
+        // found by fuzz_mesh: an accessor reading past its array made assimp 5.2 crash (SEGV)
+        Hostile{"accessor-past-array.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<source id=\"pos\"><float_array id=\"pa\" count=\"00\">0 0 0 1 0 0 0 1 0</float_array><technique_common>"
+                "<accessor source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+                "<param name=\"Z\" type=\"float\"/></accessor></technique_common></source></mesh></geometry></library_geometries></COLLADA>",
+                "<accessor> at offset 187 reads 9 values of '#pa', which has 0"},
+        Hostile{"array-shorter-than-count.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<source id=\"pos\"><float_array id=\"pa\" count=\"9\">0 0 0 1</float_array></source></mesh></geometry>"
+                "</library_geometries></COLLADA>",
+                "<float_array> at offset 106 announces 9 values and holds 4"},
         // found by fuzz_mesh: an <input source> naming no element made assimp 5.2 leak
         Hostile{"dangling-source.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
