@@ -76,7 +76,8 @@ PlanResult finishPath(const collision::CollisionWorld& world, const geometry::Po
   r.trajectory = std::move(*timed);
   r.duration_s = r.trajectory.duration();
   const auto cost = TcpCostModel::forGoal(world.robotPtr(), T_flange_tcp, waypoints.back());
-  const auto m = measurePath(cost, waypoints, settings.motionResolution);
+  // the reported lengths and integrals at the dense check's joint step, whatever the planner's
+  const auto m = measurePath(cost, waypoints, std::min(settings.motionResolution, settings.check.maxJointStep));
   r.joint_path_length = m.jointLength;
   r.tcp_path_length = m.tcpLength;
   r.ic_pos = m.icPos;

@@ -195,7 +195,8 @@ Result<planning::PlanRequest> planRequestFromCell(const CellModel& model) {
   r.seed = static_cast<std::uint32_t>(s.seed);
   r.settings.simplify = s.simplify;
   r.settings.range = s.range;
-  if (s.collisionResolution > 0) r.settings.motionResolution = std::min(s.collisionResolution, r.settings.motionResolution);
+  // the planner's motion-check step; the dense check after planning stays at <= 0.5 deg and 1 mm of TCP travel
+  if (s.collisionResolution > 0) r.settings.motionResolution = s.collisionResolution;
   r.settings.velocityScale = s.velocityScale;
   r.settings.accelerationScale = s.accelerationScale;
   return r;

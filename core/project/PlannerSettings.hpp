@@ -16,7 +16,7 @@ struct PlannerSettings {
   double weightPosition = 1.0;              ///< weight of c_pos in the state cost [1/m]
   double weightOrientation = 1.0;           ///< weight of c_orient in the state cost [-]
   double range = 0.0;                       ///< tree extension step [rad]; 0: OMPL's default
-  double collisionResolution = 0.01;        ///< motion check step [rad]
+  double collisionResolution = 0.01;        ///< the planner's motion-check step [rad] (the dense check stays <= 0.5 deg)
   bool simplify = true;                     ///< shortcut and smooth the solution
   double velocityScale = 1.0;               ///< fraction of the joint velocity limits, (0, 1]
   double accelerationScale = 1.0;           ///< fraction of the joint acceleration limits, (0, 1]

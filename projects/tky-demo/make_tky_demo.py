@@ -136,7 +136,7 @@ cell = {
     "goals": json.load(open(a.goals)) if a.goals else [],
     "planner": {"planner": "BiTRRT", "objective": "integral_cost", "time_limit_s": 5.0, "seed": 1,
                 "weight_position": 1.0, "weight_orientation": 1.0, "range_rad": 0.0,
-                "collision_resolution_rad": 0.01, "simplify": True, "velocity_scale": 0.5,
+                "collision_resolution_rad": 0.0175, "simplify": True, "velocity_scale": 0.5,
                 "acceleration_scale": 0.5},
 }
 with open(a.out, "w") as f:
