@@ -249,8 +249,9 @@ std::optional<std::uint64_t> wholeNumber(const std::optional<std::string>& text,
   return v;
 }
 
-/// COLLADA data arrays hold the values their count announces, and every <accessor> stays inside
-/// the array it reads. assimp 5.2 reads past the end (a segmentation fault) when an accessor
+/// COLLADA data arrays hold the values their count announces (numbers in float and int arrays:
+/// assimp 5.2 throws on a word there and leaks what it had read), and every <accessor> stays
+/// inside the array it reads. assimp 5.2 reads past the end (a segmentation fault) when an accessor
 /// needs more values than its array's count (found by fuzz_mesh: count="00" on a float_array).
 Status checkColladaAccessors(const std::filesystem::path& path, const std::string& text) {
   const std::string file = path.string() + ": malformed COLLADA: ";
@@ -267,7 +268,11 @@ Status checkColladaAccessors(const std::filesystem::path& path, const std::strin
         const auto end = text.find("</" + kind + ">", body);
         if (end == std::string::npos) break;  // assimp reports the truncated element
         std::istringstream in(text.substr(body + 1, end - body - 1));
-        for (std::string v; in >> v;) ++values;
+        const bool numbers = kind == "float_array" || kind == "int_array";
+        for (std::string v; in >> v; ++values)
+          if (numbers && v.find_first_not_of(kind == "int_array" ? "0123456789+-" : "0123456789+-.eE") != std::string::npos)
+            return Error::parse(file + "<" + kind + "> at offset " + std::to_string(at) + " holds '" + v.substr(0, 20) +
+                                "', which is not a number");
       }
       if (values < *count)
         return Error::parse(file + "<" + kind + "> at offset " + std::to_string(at) + " announces " + std::to_string(*count) +

@@ -155,6 +155,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "<source id=\"pos\"><float_array id=\"pa\" count=\"9\">0 0 0 1</float_array></source></mesh></geometry>"
                 "</library_geometries></COLLADA>",
                 "<float_array> at offset 106 announces 9 values and holds 4"},
+        // found by fuzz_mesh: a word in a float_array made assimp 5.2 leak
+        Hostile{"word-in-float-array.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<source id=\"pos\"><float_array id=\"pa\" count=\"4\">0 0 14)8.5 1</float_array></source></mesh></geometry>"
+                "</library_geometries></COLLADA>",
+                "<float_array> at offset 106 holds '14)8.5', which is not a number"},
         // found by fuzz_mesh: an <input source> naming no element made assimp 5.2 leak
         Hostile{"dangling-source.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
