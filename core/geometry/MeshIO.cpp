@@ -164,8 +164,19 @@ Status checkObjIndices(const std::filesystem::path& path, const std::string& tex
     std::istringstream l(line);
     std::string w;
     if (!(l >> w)) continue;
-    if (kind(w) >= 0) {
-      ++soFar[static_cast<std::size_t>(kind(w))];
+    if (const int k = kind(w); k >= 0) {
+      ++soFar[static_cast<std::size_t>(k)];
+      // v x y z [w] or v x y z r g b; vt u [v [w]]; vn x y z — numbers (assimp 5.2 mis-parses a
+      // short vertex line, then leaks when the shifted indices fall out of range: fuzz_mesh)
+      std::size_t n = 0;
+      for (std::string value; l >> value; ++n)
+        if (value.find_first_not_of("0123456789+-.eE") != std::string::npos)
+          return Error::parse(path.string() + ": malformed OBJ: line " + std::to_string(lineNo) + ": '" + value.substr(0, 20) +
+                              "' is not a number");
+      const bool ok = k == 0 ? (n == 3 || n == 4 || n == 6 || n == 7) : k == 1 ? (n >= 1 && n <= 3) : n == 3;
+      if (!ok)
+        return Error::parse(path.string() + ": malformed OBJ: line " + std::to_string(lineNo) + ": '" + w + "' with " +
+                            std::to_string(n) + " values");
       continue;
     }
     if (w != "f" && w != "l" && w != "p") continue;

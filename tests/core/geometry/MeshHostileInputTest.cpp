@@ -125,6 +125,9 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"bad-relative-index.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n", "line 3 names vertex '-3', the file has 3"},
         Hostile{"bad-normal-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n",
                 "line 5 names normal '2', the file has 1"},
+        // found by fuzz_mesh: a vertex of two values, then two objects, made assimp 5.2 leak
+        Hostile{"short-vertex.obj", "v 0 0 0\nv 1 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\no b\nf 1 3 4\n", "line 2: 'v' with 2 values"},
+        Hostile{"word-vertex.obj", "v 0 0 0\nv 1 0 x\nv 0 1 0\nf 1 2 3\n", "line 2: 'x' is not a number"},
         Hostile{"zero-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "names vertex '0'"},
         Hostile{"not-collada.dae", "<?xml version=\"1.0\"?><X3D/>", "not a COLLADA file"},
         Hostile{"truncated.dae", "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geo",
