@@ -179,6 +179,12 @@ Status checkObjIndices(const std::filesystem::path& path, const std::string& tex
                             std::to_string(n) + " values");
       continue;
     }
+    if (w == "vp") continue;
+    // assimp 5.2 takes any statement starting with f, l or p for a face, line or point element
+    // (and a v... one by its second letter), so one like "f2" must not slip past this check
+    if (std::string_view("vflp").find(w[0]) != std::string_view::npos && w != "f" && w != "l" && w != "p")
+      return Error::parse(path.string() + ": malformed OBJ: line " + std::to_string(lineNo) + ": unknown statement '" +
+                          w.substr(0, 20) + "'");
     if (w != "f" && w != "l" && w != "p") continue;
     for (std::string token; l >> token;) {
       std::size_t part = 0, begin = 0;

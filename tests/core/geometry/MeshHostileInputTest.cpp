@@ -128,6 +128,8 @@ INSTANTIATE_TEST_SUITE_P(
         // found by fuzz_mesh: a vertex of two values, then two objects, made assimp 5.2 leak
         Hostile{"short-vertex.obj", "v 0 0 0\nv 1 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\no b\nf 1 3 4\n", "line 2: 'v' with 2 values"},
         Hostile{"word-vertex.obj", "v 0 0 0\nv 1 0 x\nv 0 1 0\nf 1 2 3\n", "line 2: 'x' is not a number"},
+        // found by fuzz_mesh: "f2 8 4" is a face to assimp 5.2 (index 8 out of range: a leak)
+        Hostile{"glued-statement.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\nf2  8 3\n", "line 6: unknown statement 'f2'"},
         Hostile{"zero-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "names vertex '0'"},
         Hostile{"not-collada.dae", "<?xml version=\"1.0\"?><X3D/>", "not a COLLADA file"},
         Hostile{"truncated.dae", "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geo",
