@@ -318,25 +318,37 @@ Status checkColladaAccessors(const std::filesystem::path& path, const std::strin
   return Status::success();
 }
 
-/// COLLADA index lists (<p>, <vcount>, <h>) hold unsigned integers only. assimp 5.2 loops
-/// without end, growing memory, on any other character inside one (found by fuzz_mesh).
-Status checkColladaIndexLists(const std::filesystem::path& path, const std::string& text) {
-  for (const std::string tag : {"p", "vcount", "h"}) {
-    const std::string open = "<" + tag, close = "</" + tag + ">";
+/// COLLADA elements whose content assimp reads as numbers hold numbers only: index lists (<p>,
+/// <vcount>, <h>) digits and white space, transforms, colours and floats also signs, points and
+/// exponents. assimp 5.2 loops without end (growing memory) on another character in an index
+/// list, and throws and leaks what it had read on one in a <matrix> (both found by fuzz_mesh).
+Status checkColladaNumberLists(const std::filesystem::path& path, const std::string& text) {
+  struct Kind {
+    const char* tag;
+    const char* allowed;
+    const char* what;
+  };
+  static const Kind kinds[] = {
+      {"p", "0123456789 \t\r\n", "a digit"},         {"vcount", "0123456789 \t\r\n", "a digit"},
+      {"h", "0123456789 \t\r\n", "a digit"},         {"matrix", "0123456789+-.eE \t\r\n", "part of a number"},
+      {"translate", "0123456789+-.eE \t\r\n", "part of a number"}, {"rotate", "0123456789+-.eE \t\r\n", "part of a number"},
+      {"scale", "0123456789+-.eE \t\r\n", "part of a number"},     {"lookat", "0123456789+-.eE \t\r\n", "part of a number"},
+      {"skew", "0123456789+-.eE \t\r\n", "part of a number"},      {"bind_shape_matrix", "0123456789+-.eE \t\r\n", "part of a number"},
+      {"color", "0123456789+-.eE \t\r\n", "part of a number"},     {"float", "0123456789+-.eE \t\r\n", "part of a number"}};
+  for (const Kind& k : kinds) {
+    const std::string tag = k.tag, open = "<" + tag, close = "</" + tag + ">";
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
       const char next = at + open.size() < text.size() ? text[at + open.size()] : '\0';
-      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;  // <param>, <ph> ...
+      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;  // <param>, <float_array> ...
       const auto body = text.find('>', at);
       if (body == std::string::npos) break;
       if (text[body - 1] == '/') continue;  // <p/>
       const auto end = text.find(close, body);
       if (end == std::string::npos) break;  // assimp reports the truncated element
-      for (std::size_t i = body + 1; i < end; ++i) {
-        const char c = text[i];
-        if ((c < '0' || c > '9') && c != ' ' && c != '\t' && c != '\n' && c != '\r')
-          return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> holds a character that is not a digit at offset " +
-                              std::to_string(i));
-      }
+      const auto bad = text.find_first_not_of(k.allowed, body + 1);
+      if (bad < end)
+        return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> holds a character that is not " + k.what +
+                            " at offset " + std::to_string(bad));
       at = end;
     }
   }
@@ -406,7 +418,7 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
   if (auto st = checkTextBytes(path, *text, 0, false, "not well-formed XML (a control character)"); !st) return st;
   if (auto st = checkColladaReferences(path, *text); !st) return st;
   if (auto st = checkColladaAccessors(path, *text); !st) return st;
-  return checkColladaIndexLists(path, *text);
+  return checkColladaNumberLists(path, *text);
 }
 
 std::string binaryStl(const TriangleMesh& mesh) {

@@ -160,6 +160,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "<source id=\"pos\"><float_array id=\"pa\" count=\"9\">0 0 0 1</float_array></source></mesh></geometry>"
                 "</library_geometries></COLLADA>",
                 "<float_array> at offset 106 announces 9 values and holds 4"},
+        // found by fuzz_mesh: non-ASCII bytes inside a <matrix> made assimp 5.2 leak
+        Hostile{"bytes-in-matrix.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
+                "<matrix sid=\"t\">1 0 0 0 0 1 0 0 0 0 1 0.\xff\xff" "5 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
+                "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
+                "malformed COLLADA: <matrix> holds a character that is not part of a number at offset 143"},
         // found by fuzz_mesh: a word in a float_array made assimp 5.2 leak
         Hostile{"word-in-float-array.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
