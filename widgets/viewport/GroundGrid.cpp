@@ -38,8 +38,9 @@ vtkSmartPointer<vtkActor> makeLines(double half, double step, int every, bool ma
   mapper->SetInputData(poly);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(major ? 0.30 : 0.45, major ? 0.32 : 0.47, major ? 0.36 : 0.52);
-  actor->GetProperty()->SetOpacity(major ? 0.9 : 0.5);
+  // opaque, in the colours the lines had at 90 % / 50 % opacity over the lower background: a
+  // translucent grid sends every frame through VTK's translucent pass (~10 ms of 30 under llvmpipe)
+  actor->GetProperty()->SetColor(major ? 0.34 : 0.58, major ? 0.36 : 0.61, major ? 0.40 : 0.66);
   actor->GetProperty()->SetLineWidth(major ? 1.5f : 1.0f);
   actor->GetProperty()->LightingOff();
   actor->PickableOff();
