@@ -74,6 +74,11 @@ class CloudDetailTest : public QObject {
     QVERIFY(thin <= CloudLayer::kLowDetailPoints);
     QCOMPARE(layer->drawnPointCount(0), thin);
     QCOMPARE(layer->drawnPointCount(1), kSmall);  // small clouds stay whole
+    // a frame drawn while moving holds the subsample (asked for again: a synchronous repaint
+    // of the GL widget does not always reach paintGL under Xvfb)
+    const std::size_t framesBefore = drawn.size();
+    v->update();
+    QTRY_VERIFY(drawn.size() > framesBefore);
     QCOMPARE(drawn.back(), thin);
     send(v, QEvent::MouseButtonRelease, at + QPointF(40, 8), Qt::LeftButton, Qt::NoButton);
     QVERIFY(!v->isCameraMoving());
@@ -105,16 +110,18 @@ class CloudDetailTest : public QObject {
   }
 
   void cloudActorThinsOutToo() {
+    const std::size_t stride = (400'000 + CloudLayer::kLowDetailPoints - 1) / CloudLayer::kLowDetailPoints;
+    const std::size_t thin = (400'000 + stride - 1) / stride;
     Viewport v;
     CloudActor actor(v.renderer(), Eigen::Vector3d(0.2, 0.5, 0.9));
     actor.setCloud(gridCloud(400'000));
     QCOMPARE(actor.drawnPointCount(), std::size_t{400'000});
     actor.setLowDetail(true);
-    QCOMPARE(actor.drawnPointCount(), std::size_t{133'334});
+    QCOMPARE(actor.drawnPointCount(), thin);
     actor.setCloud(gridCloud(20'000));  // a small cloud is drawn whole even in low detail
     QCOMPARE(actor.drawnPointCount(), std::size_t{20'000});
     actor.setCloud(gridCloud(400'000));
-    QCOMPARE(actor.drawnPointCount(), std::size_t{133'334});
+    QCOMPARE(actor.drawnPointCount(), thin);
     actor.setLowDetail(false);
     QCOMPARE(actor.drawnPointCount(), std::size_t{400'000});
   }
