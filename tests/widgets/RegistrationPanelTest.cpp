@@ -1,6 +1,7 @@
 // The registration panel: capture of the simulated real cell (workpiece displaced), registration
 // off the GUI thread, Apply as one undo step, cancel, the sweep and its plot.
 #include <QLabel>
+#include <QPushButton>
 #include <QUndoStack>
 
 #include "PanelTestSupport.hpp"
@@ -42,6 +43,26 @@ class RegistrationPanelTest : public QObject {
     QVERIFY(doc.model()->cell.workpiece.T_world_part.isApprox(panel.result()->T_scene_model, 1e-12));
     doc.undoStack()->undo();
     QVERIFY(doc.model()->cell.workpiece.T_world_part.isApprox(demoCell()->cell.workpiece.T_world_part, 1e-12));
+  }
+
+  void buttonsFollowTheOpenCell() {
+    // the panel exists before any cell (as in the main window): opening one enables capture
+    CellDocument doc;
+    RegistrationPanel panel(&doc, nullptr);
+    auto button = [&panel](const QString& text) {
+      for (auto* b : panel.findChildren<QPushButton*>())
+        if (b->text() == text) return b;
+      return static_cast<QPushButton*>(nullptr);
+    };
+    for (const char* name : {"Capture", "Load Clouds…", "Register"}) QVERIFY2(button(name) != nullptr, name);
+    QVERIFY(!button("Capture")->isEnabled());
+    doc.reset(demoCell(), {});
+    QVERIFY(button("Capture")->isEnabled());
+    QVERIFY(button("Load Clouds…")->isEnabled());
+    QVERIFY(!button("Register")->isEnabled());  // nothing to register yet
+    panel.capture();
+    panel.waitForJob();
+    QVERIFY(button("Register")->isEnabled());
   }
 
   void cancelLeavesTheCellAsItWas() {

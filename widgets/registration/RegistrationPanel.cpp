@@ -102,6 +102,7 @@ RegistrationPanel::RegistrationPanel(CellDocument* doc, Viewport* viewport, QWid
     cropEditor_->reset();
     showResult();
     cloudsLabel_->setText(tr("No scene clouds yet."));
+    setBusy(false, {});  // a cell is open now (or none is): Capture, Load and Sweep follow
   });
   connect(doc_, &CellDocument::modelChanged, this, &RegistrationPanel::updateView);
   cropEditor_->reset();
