@@ -318,6 +318,67 @@ Status checkColladaAccessors(const std::filesystem::path& path, const std::strin
   return Status::success();
 }
 
+/// The index list of a COLLADA <triangles>, <lines> or <polylist> holds exactly the indices its
+/// count (or <vcount>) and its inputs announce: (vertices per primitive) x (largest input offset
+/// + 1). assimp 5.2 throws on any other number of indices and leaks the mesh it had read
+/// (found by fuzz_mesh).
+Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std::string& text) {
+  auto tokens = [&text](std::size_t from, std::size_t to) {
+    std::uint64_t n = 0, sum = 0;
+    std::istringstream in(text.substr(from, to - from));
+    for (std::string v; in >> v; ++n) {
+      std::uint64_t x = 0;
+      std::from_chars(v.data(), v.data() + v.size(), x);
+      sum += x;
+    }
+    return std::pair{n, sum};
+  };
+  // the content of the first <tag> inside [from, to), or nothing
+  auto content = [&text](const std::string& tag, std::size_t from, std::size_t to) -> std::optional<std::pair<std::size_t, std::size_t>> {
+    for (auto at = text.find("<" + tag, from); at != std::string::npos && at < to; at = text.find("<" + tag, at + 1)) {
+      const char next = text[at + tag.size() + 1];
+      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;
+      const auto body = text.find('>', at);
+      if (body == std::string::npos || body >= to) return std::nullopt;
+      if (text[body - 1] == '/') return std::pair{body + 1, body + 1};
+      const auto end = text.find("</" + tag + ">", body);
+      if (end == std::string::npos || end > to) return std::nullopt;
+      return std::pair{body + 1, end};
+    }
+    return std::nullopt;
+  };
+  for (const std::string tag : {"triangles", "lines", "polylist"}) {
+    for (auto at = text.find("<" + tag); at != std::string::npos; at = text.find("<" + tag, at + 1)) {
+      const char next = at + tag.size() + 1 < text.size() ? text[at + tag.size() + 1] : '\0';
+      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;
+      const auto end = text.find("</" + tag + ">", at);
+      if (end == std::string::npos) break;  // assimp reports the truncated element
+      const auto count = wholeNumber(tagAttribute(text, at, "count"), 0);
+      if (!count) return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) + " has a count that is not a whole number");
+      std::uint64_t offsets = 1;
+      for (auto in = text.find("<input", at); in != std::string::npos && in < end; in = text.find("<input", in + 1)) {
+        const auto offset = wholeNumber(tagAttribute(text, in, "offset"), 0);
+        if (!offset || *offset > 1000) return Error::parse(path.string() + ": malformed COLLADA: <input> at offset " + std::to_string(in) + " has an unusable offset");
+        offsets = std::max(offsets, *offset + 1);
+      }
+      const auto p = content("p", at, end);
+      if (!p) continue;  // no index list: assimp reads no faces
+      std::uint64_t points = tag == "triangles" ? 3 * *count : 2 * *count;
+      if (tag == "polylist") {
+        const auto v = content("vcount", at, end);
+        points = v ? tokens(v->first, v->second).second : 0;
+      }
+      const auto indices = tokens(p->first, p->second).first;
+      if (points > 0 && indices != points * offsets)
+        return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) + " needs " +
+                            std::to_string(points * offsets) + " indices (" + std::to_string(points) + " points x " +
+                            std::to_string(offsets) + " inputs), its <p> holds " + std::to_string(indices));
+      at = end;
+    }
+  }
+  return Status::success();
+}
+
 /// COLLADA elements whose content assimp reads as numbers hold numbers only: index lists (<p>,
 /// <vcount>, <h>) digits and white space, transforms, colours and floats also signs, points and
 /// exponents. assimp 5.2 loops without end (growing memory) on another character in an index
@@ -418,7 +479,9 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
   if (auto st = checkTextBytes(path, *text, 0, false, "not well-formed XML (a control character)"); !st) return st;
   if (auto st = checkColladaReferences(path, *text); !st) return st;
   if (auto st = checkColladaAccessors(path, *text); !st) return st;
-  return checkColladaNumberLists(path, *text);
+  if (auto st = checkColladaNumberLists(path, *text); !st) return st;
+  if (auto st = checkColladaPrimitiveCounts(path, *text); !st) return st;
+  return Status::success();
 }
 
 std::string binaryStl(const TriangleMesh& mesh) {

@@ -166,6 +166,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "<matrix sid=\"t\">1 0 0 0 0 1 0 0 0 0 1 0.\xff\xff" "5 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
                 "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
                 "malformed COLLADA: <matrix> holds a character that is not part of a number at offset 143"},
+        // found by fuzz_mesh: a <p> with fewer indices than its count and inputs made assimp 5.2 leak
+        Hostile{"short-index-list.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<triangles count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/>"
+                "<input semantic=\"NORMAL\" source=\"#g\" offset=\"1\"/><p>0 0 1 0 2 0 0 0 2 0 3</p></triangles>"
+                "</mesh></geometry></library_geometries></COLLADA>",
+                "<triangles> at offset 89 needs 12 indices (6 points x 2 inputs), its <p> holds 11"},
+        Hostile{"polylist-vcount-mismatch.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<polylist count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><vcount>3 4</vcount>"
+                "<p>0 1 2 0 2 3</p></polylist></mesh></geometry></library_geometries></COLLADA>",
+                "needs 7 indices (7 points x 1 inputs), its <p> holds 6"},
         // found by fuzz_mesh: a word in a float_array made assimp 5.2 leak
         Hostile{"word-in-float-array.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
