@@ -1,0 +1,233 @@
+// COLLADA checks before assimp 5.2 sees a file: each refuses a defect on which assimp was
+// found (by fuzz_mesh) to loop, crash or leak.
+#include <algorithm>
+#include <charconv>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "geometry/detail/MeshContentChecks.hpp"
+
+namespace weldcell::geometry::detail {
+namespace {
+
+/// The value of attribute `name` in the tag starting at `at`, or nothing.
+std::optional<std::string> tagAttribute(const std::string& text, std::size_t at, const std::string& name) {
+  const auto end = text.find('>', at);
+  const auto key = text.find(" " + name + "=\"", at);
+  if (key == std::string::npos || key > end) return std::nullopt;
+  const auto begin = key + name.size() + 3;
+  const auto close = text.find('"', begin);
+  if (close == std::string::npos || close > end) return std::nullopt;
+  return text.substr(begin, close - begin);
+}
+
+/// The values of attribute `name` (preceded by white space) anywhere in the text.
+std::vector<std::string> attributeValues(const std::string& text, const std::string& name) {
+  std::vector<std::string> values;
+  const std::string key = name + "=\"";
+  for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+    if (at == 0 || (text[at - 1] != ' ' && text[at - 1] != '\t' && text[at - 1] != '\n' && text[at - 1] != '\r')) continue;
+    const auto begin = at + key.size();
+    const auto close = text.find('"', begin);
+    if (close == std::string::npos) break;
+    values.push_back(text.substr(begin, close - begin));
+  }
+  return values;
+}
+
+/// Every reference inside a COLLADA file must resolve: the scene <instance_visual_scene url="#x">
+/// names a <visual_scene id="x">, and every url="#x" / source="#x" (geometries, nodes, inputs,
+/// accessors ...) names an element with id="x". assimp 5.2 throws on an unresolved reference and
+/// leaks what it had read (found by fuzz_mesh, twice).
+Status checkColladaReferences(const std::filesystem::path& path, const std::string& text) {
+  std::set<std::string> scenes;
+  for (auto at = text.find("<visual_scene"); at != std::string::npos; at = text.find("<visual_scene", at + 1))
+    if (const auto id = tagAttribute(text, at, "id")) scenes.insert(*id);
+  for (auto at = text.find("<instance_visual_scene"); at != std::string::npos; at = text.find("<instance_visual_scene", at + 1)) {
+    const auto url = tagAttribute(text, at, "url");
+    if (url && url->size() > 1 && (*url)[0] == '#' && scenes.count(url->substr(1)) == 0)
+      return Error::parse(path.string() + ": malformed COLLADA: <instance_visual_scene> names '" + *url +
+                          "', which is no <visual_scene> of the file");
+  }
+  const auto idList = attributeValues(text, "id");
+  const std::set<std::string> ids(idList.begin(), idList.end());
+  for (const std::string attribute : {"url", "source"})
+    for (const auto& ref : attributeValues(text, attribute))
+      if (ref.size() > 1 && ref[0] == '#' && ids.count(ref.substr(1)) == 0)
+        return Error::parse(path.string() + ": malformed COLLADA: " + attribute + "=\"" + ref.substr(0, 60) +
+                            "\" names no element of the file (no id=\"" + ref.substr(1, 59) + "\")");
+  return Status::success();
+}
+
+/// A whole number in a COLLADA attribute (counts, strides, offsets), or nothing.
+std::optional<std::uint64_t> wholeNumber(const std::optional<std::string>& text, std::uint64_t fallback) {
+  if (!text) return fallback;
+  std::uint64_t v = 0;
+  const auto [p, ec] = std::from_chars(text->data(), text->data() + text->size(), v);
+  if (ec != std::errc() || p != text->data() + text->size()) return std::nullopt;
+  return v;
+}
+
+/// COLLADA data arrays hold the values their count announces (numbers in float and int arrays:
+/// assimp 5.2 throws on a word there and leaks what it had read), and every <accessor> stays
+/// inside the array it reads. assimp 5.2 reads past the end (a segmentation fault) when an accessor
+/// needs more values than its array's count (found by fuzz_mesh: count="00" on a float_array).
+Status checkColladaAccessors(const std::filesystem::path& path, const std::string& text) {
+  const std::string file = path.string() + ": malformed COLLADA: ";
+  std::map<std::string, std::uint64_t> arrays;  // id -> count
+  for (const std::string kind : {"float_array", "int_array", "Name_array", "bool_array", "IDREF_array", "SIDREF_array"}) {
+    const std::string open = "<" + kind;
+    for (auto at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+      const auto count = wholeNumber(tagAttribute(text, at, "count"), 0);
+      if (!count) return Error::parse(file + "<" + kind + "> at offset " + std::to_string(at) + " has a count that is not a whole number");
+      const auto body = text.find('>', at);
+      if (body == std::string::npos) break;
+      std::uint64_t values = 0;
+      if (text[body - 1] != '/') {
+        const auto end = text.find("</" + kind + ">", body);
+        if (end == std::string::npos) break;  // assimp reports the truncated element
+        std::istringstream in(text.substr(body + 1, end - body - 1));
+        const bool numbers = kind == "float_array" || kind == "int_array";
+        for (std::string v; in >> v; ++values)
+          if (numbers && v.find_first_not_of(kind == "int_array" ? "0123456789+-" : "0123456789+-.eE") != std::string::npos)
+            return Error::parse(file + "<" + kind + "> at offset " + std::to_string(at) + " holds '" + v.substr(0, 20) +
+                                "', which is not a number");
+      }
+      if (values < *count)
+        return Error::parse(file + "<" + kind + "> at offset " + std::to_string(at) + " announces " + std::to_string(*count) +
+                            " values and holds " + std::to_string(values));
+      if (const auto id = tagAttribute(text, at, "id")) arrays[*id] = *count;
+    }
+  }
+  for (auto at = text.find("<accessor"); at != std::string::npos; at = text.find("<accessor", at + 1)) {
+    const auto source = tagAttribute(text, at, "source");
+    if (!source || source->size() < 2 || (*source)[0] != '#') continue;
+    const auto array = arrays.find(source->substr(1));
+    if (array == arrays.end()) continue;  // a reference to no array is refused by checkColladaReferences
+    const auto count = wholeNumber(tagAttribute(text, at, "count"), 0);
+    const auto stride = wholeNumber(tagAttribute(text, at, "stride"), 1);
+    const auto offset = wholeNumber(tagAttribute(text, at, "offset"), 0);
+    if (!count || !stride || !offset || *stride == 0 || *stride > (1u << 20) || *count > (std::uint64_t{1} << 40))
+      return Error::parse(file + "<accessor> at offset " + std::to_string(at) + " has a count, stride or offset that is not a usable whole number");
+    const auto end = text.find("</accessor>", at);
+    std::uint64_t params = 0;
+    for (auto q = text.find("<param", at); q != std::string::npos && q < end; q = text.find("<param", q + 1)) ++params;
+    const std::uint64_t need = *count == 0 ? 0 : *offset + (*count - 1) * *stride + std::max<std::uint64_t>(1, std::min(params, *stride));
+    if (need > array->second)
+      return Error::parse(file + "<accessor> at offset " + std::to_string(at) + " reads " + std::to_string(need) + " values of '" +
+                          *source + "', which has " + std::to_string(array->second));
+  }
+  return Status::success();
+}
+
+/// The index list of a COLLADA <triangles>, <lines> or <polylist> holds exactly the indices its
+/// count (or <vcount>) and its inputs announce: (vertices per primitive) x (largest input offset
+/// + 1). assimp 5.2 throws on any other number of indices and leaks the mesh it had read
+/// (found by fuzz_mesh).
+Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std::string& text) {
+  auto tokens = [&text](std::size_t from, std::size_t to) {
+    std::uint64_t n = 0, sum = 0;
+    std::istringstream in(text.substr(from, to - from));
+    for (std::string v; in >> v; ++n) {
+      std::uint64_t x = 0;
+      std::from_chars(v.data(), v.data() + v.size(), x);
+      sum += x;
+    }
+    return std::pair{n, sum};
+  };
+  // the content of the first <tag> inside [from, to), or nothing
+  auto content = [&text](const std::string& tag, std::size_t from, std::size_t to) -> std::optional<std::pair<std::size_t, std::size_t>> {
+    for (auto at = text.find("<" + tag, from); at != std::string::npos && at < to; at = text.find("<" + tag, at + 1)) {
+      const char next = text[at + tag.size() + 1];
+      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;
+      const auto body = text.find('>', at);
+      if (body == std::string::npos || body >= to) return std::nullopt;
+      if (text[body - 1] == '/') return std::pair{body + 1, body + 1};
+      const auto end = text.find("</" + tag + ">", body);
+      if (end == std::string::npos || end > to) return std::nullopt;
+      return std::pair{body + 1, end};
+    }
+    return std::nullopt;
+  };
+  for (const std::string tag : {"triangles", "lines", "polylist"}) {
+    for (auto at = text.find("<" + tag); at != std::string::npos; at = text.find("<" + tag, at + 1)) {
+      const char next = at + tag.size() + 1 < text.size() ? text[at + tag.size() + 1] : '\0';
+      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;
+      const auto end = text.find("</" + tag + ">", at);
+      if (end == std::string::npos) break;  // assimp reports the truncated element
+      const auto count = wholeNumber(tagAttribute(text, at, "count"), 0);
+      if (!count) return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) + " has a count that is not a whole number");
+      std::uint64_t offsets = 1;
+      for (auto in = text.find("<input", at); in != std::string::npos && in < end; in = text.find("<input", in + 1)) {
+        const auto offset = wholeNumber(tagAttribute(text, in, "offset"), 0);
+        if (!offset || *offset > 1000) return Error::parse(path.string() + ": malformed COLLADA: <input> at offset " + std::to_string(in) + " has an unusable offset");
+        offsets = std::max(offsets, *offset + 1);
+      }
+      const auto p = content("p", at, end);
+      if (!p) continue;  // no index list: assimp reads no faces
+      std::uint64_t points = tag == "triangles" ? 3 * *count : 2 * *count;
+      if (tag == "polylist") {
+        const auto v = content("vcount", at, end);
+        points = v ? tokens(v->first, v->second).second : 0;
+      }
+      const auto indices = tokens(p->first, p->second).first;
+      if (points > 0 && indices != points * offsets)
+        return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) + " needs " +
+                            std::to_string(points * offsets) + " indices (" + std::to_string(points) + " points x " +
+                            std::to_string(offsets) + " inputs), its <p> holds " + std::to_string(indices));
+      at = end;
+    }
+  }
+  return Status::success();
+}
+
+/// COLLADA elements whose content assimp reads as numbers hold numbers only: index lists (<p>,
+/// <vcount>, <h>) digits and white space, transforms, colours and floats also signs, points and
+/// exponents. assimp 5.2 loops without end (growing memory) on another character in an index
+/// list, and throws and leaks what it had read on one in a <matrix> (both found by fuzz_mesh).
+Status checkColladaNumberLists(const std::filesystem::path& path, const std::string& text) {
+  struct Kind {
+    const char* tag;
+    const char* allowed;
+    const char* what;
+  };
+  static const Kind kinds[] = {
+      {"p", "0123456789 \t\r\n", "a digit"},         {"vcount", "0123456789 \t\r\n", "a digit"},
+      {"h", "0123456789 \t\r\n", "a digit"},         {"matrix", "0123456789+-.eE \t\r\n", "part of a number"},
+      {"translate", "0123456789+-.eE \t\r\n", "part of a number"}, {"rotate", "0123456789+-.eE \t\r\n", "part of a number"},
+      {"scale", "0123456789+-.eE \t\r\n", "part of a number"},     {"lookat", "0123456789+-.eE \t\r\n", "part of a number"},
+      {"skew", "0123456789+-.eE \t\r\n", "part of a number"},      {"bind_shape_matrix", "0123456789+-.eE \t\r\n", "part of a number"},
+      {"color", "0123456789+-.eE \t\r\n", "part of a number"},     {"float", "0123456789+-.eE \t\r\n", "part of a number"}};
+  for (const Kind& k : kinds) {
+    const std::string tag = k.tag, open = "<" + tag, close = "</" + tag + ">";
+    for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+      const char next = at + open.size() < text.size() ? text[at + open.size()] : '\0';
+      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;  // <param>, <float_array> ...
+      const auto body = text.find('>', at);
+      if (body == std::string::npos) break;
+      if (text[body - 1] == '/') continue;  // <p/>
+      const auto end = text.find(close, body);
+      if (end == std::string::npos) break;  // assimp reports the truncated element
+      const auto bad = text.find_first_not_of(k.allowed, body + 1);
+      if (bad < end)
+        return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> holds a character that is not " + k.what +
+                            " at offset " + std::to_string(bad));
+      at = end;
+    }
+  }
+  return Status::success();
+}
+
+}  // namespace
+
+Status checkColladaContent(const std::filesystem::path& path, const std::string& text) {
+  if (auto st = checkColladaReferences(path, text); !st) return st;
+  if (auto st = checkColladaAccessors(path, text); !st) return st;
+  if (auto st = checkColladaNumberLists(path, text); !st) return st;
+  return checkColladaPrimitiveCounts(path, text);
+}
+
+}  // namespace weldcell::geometry::detail
