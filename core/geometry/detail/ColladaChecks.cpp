@@ -152,6 +152,29 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
     }
     return std::nullopt;
   };
+  // items each input can index: a <source> by its accessor's count, <vertices> by the fewest of
+  // its inputs' sources
+  std::map<std::string, std::uint64_t> items;
+  for (auto at = text.find("<source"); at != std::string::npos; at = text.find("<source", at + 1)) {
+    const auto id = tagAttribute(text, at, "id");
+    const auto end = text.find("</source>", at);
+    const auto acc = text.find("<accessor", at);
+    if (!id || end == std::string::npos || acc == std::string::npos || acc > end) continue;
+    if (const auto n = wholeNumber(tagAttribute(text, acc, "count"), 0)) items[*id] = *n;
+  }
+  for (auto at = text.find("<vertices"); at != std::string::npos; at = text.find("<vertices", at + 1)) {
+    const auto id = tagAttribute(text, at, "id");
+    const auto end = text.find("</vertices>", at);
+    if (!id || end == std::string::npos) continue;
+    for (auto in = text.find("<input", at); in != std::string::npos && in < end; in = text.find("<input", in + 1)) {
+      const auto src = tagAttribute(text, in, "source");
+      if (!src || src->size() < 2) continue;
+      const auto it = items.find(src->substr(1));
+      if (it == items.end()) continue;
+      const auto mine = items.find(*id);
+      items[*id] = mine == items.end() ? it->second : std::min(mine->second, it->second);
+    }
+  }
   for (const std::string tag : {"triangles", "lines", "polylist"}) {
     for (auto at = text.find("<" + tag); at != std::string::npos; at = text.find("<" + tag, at + 1)) {
       const char next = at + tag.size() + 1 < text.size() ? text[at + tag.size() + 1] : '\0';
@@ -161,10 +184,19 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
       const auto count = wholeNumber(tagAttribute(text, at, "count"), 0);
       if (!count) return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) + " has a count that is not a whole number");
       std::uint64_t offsets = 1;
+      struct Input {
+        std::uint64_t offset, items;
+        std::string semantic;
+      };
+      std::vector<Input> inputs;
       for (auto in = text.find("<input", at); in != std::string::npos && in < end; in = text.find("<input", in + 1)) {
         const auto offset = wholeNumber(tagAttribute(text, in, "offset"), 0);
         if (!offset || *offset > 1000) return Error::parse(path.string() + ": malformed COLLADA: <input> at offset " + std::to_string(in) + " has an unusable offset");
         offsets = std::max(offsets, *offset + 1);
+        const auto src = tagAttribute(text, in, "source");
+        if (!src || src->size() < 2) continue;
+        if (const auto it = items.find(src->substr(1)); it != items.end())
+          inputs.push_back({*offset, it->second, tagAttribute(text, in, "semantic").value_or("?")});
       }
       const auto p = content("p", at, end);
       if (!p) continue;  // no index list: assimp reads no faces
@@ -178,6 +210,19 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
         return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) + " needs " +
                             std::to_string(points * offsets) + " indices (" + std::to_string(points) + " points x " +
                             std::to_string(offsets) + " inputs), its <p> holds " + std::to_string(indices));
+      // every index within the items of its input's source (assimp 5.2 throws "Invalid data
+      // index" and leaks the mesh: fuzz_mesh)
+      std::istringstream list(text.substr(p->first, p->second - p->first));
+      std::uint64_t k = 0;
+      for (std::string v; list >> v; ++k) {
+        std::uint64_t index = 0;
+        std::from_chars(v.data(), v.data() + v.size(), index);
+        for (const Input& input : inputs)
+          if (input.offset == k % offsets && index >= input.items)
+            return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) + ": index " +
+                                v.substr(0, 20) + " of input " + input.semantic + " is beyond its " + std::to_string(input.items) +
+                                " items");
+      }
       at = end;
     }
   }

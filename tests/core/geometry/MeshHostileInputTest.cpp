@@ -173,6 +173,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "<input semantic=\"NORMAL\" source=\"#g\" offset=\"1\"/><p>0 0 1 0 2 0 0 0 2 0 3</p></triangles>"
                 "</mesh></geometry></library_geometries></COLLADA>",
                 "<triangles> at offset 89 needs 12 indices (6 points x 2 inputs), its <p> holds 11"},
+        // found by fuzz_mesh: an index beyond its source made assimp 5.2 leak
+        Hostile{"index-beyond-source.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<source id=\"pos\"><float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common>"
+                "<accessor source=\"#pa\" count=\"3\" stride=\"3\"/></technique_common></source>"
+                "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#pos\"/></vertices>"
+                "<triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 3</p></triangles>"
+                "</mesh></geometry></library_geometries></COLLADA>",
+                "index 3 of input VERTEX is beyond its 3 items"},
         Hostile{"polylist-vcount-mismatch.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<polylist count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><vcount>3 4</vcount>"
