@@ -22,6 +22,7 @@ CropBoxEditor::CropBoxEditor(CellDocument* doc, Viewport* viewport, QWidget* par
     handle_ = std::make_unique<CropBoxHandle>(viewport_, [this](const Eigen::AlignedBox3d& box) { setBox(box); });
   }
   auto* form = new QFormLayout(this);
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrow dock puts the fields under their labels
   show_ = new QCheckBox(tr("Show crop box"), this);
   show_->setChecked(false);  // ticked by the first capture or load: the cell's view stays clean until then
   show_->setToolTip(tr("In the 3D view, drag a sphere to move that face of the box, the cube to move the whole box"));

@@ -115,6 +115,7 @@ RegistrationPanel::~RegistrationPanel() = default;
 QWidget* RegistrationPanel::buildCapture() {
   auto* box = new QGroupBox(tr("Scene clouds"), this);
   auto* form = new QFormLayout(box);
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrow dock puts the fields under their labels
   auto* offsets = new QHBoxLayout;
   const QString tips[4] = {tr("Real workpiece offset along world x"), tr("along world y"), tr("along world z"),
                            tr("Real workpiece turn about world z")};
@@ -151,6 +152,7 @@ QWidget* RegistrationPanel::buildCapture() {
 QWidget* RegistrationPanel::buildSettings() {
   auto* box = new QGroupBox(tr("Filter and method"), this);
   auto* form = new QFormLayout(box);
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrow dock puts the fields under their labels
   donOn_ = new QCheckBox(tr("Difference of Normals"), box);
   donOn_->setChecked(true);
   donOn_->setToolTip(tr("Keep the points where the normals at two scales differ: edges and the weld region"));
