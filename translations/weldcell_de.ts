@@ -1308,6 +1308,11 @@
     </message>
     <message>
         <location line="+3"/>
+        <source>Weighted c_pos + c_orient (the cell&apos;s weights)</source>
+        <translation>Gewichtet c_pos + c_orient (Gewichte der Zelle)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>c_pos (TCP position)</source>
         <translation>c_pos (TCP-Position)</translation>
     </message>

@@ -31,6 +31,9 @@ class PlanningPanelTest : public QObject {
     CellDocument doc;
     doc.reset(model, test::demoProjectPath());
     PlanningPanel panel(&doc);
+    // the cell's objective (integral_cost: weighted c_pos + c_orient) is the one shown and used
+    QCOMPARE(panel.findChild<QComboBox*>("objective")->currentData().toInt(), static_cast<int>(planning::ObjectiveType::Weighted));
+    QCOMPARE(panel.request().objective, planning::ObjectiveType::Weighted);
     panel.findChild<QComboBox*>("planner")->setCurrentText("BiTRRT");
     panel.findChild<QSpinBox*>("seed")->setValue(7);
     panel.findChild<QDoubleSpinBox*>("timeLimit")->setValue(20.0);

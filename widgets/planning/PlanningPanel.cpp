@@ -40,6 +40,7 @@ PlanningPanel::PlanningPanel(CellDocument* document, QWidget* parent)
   planner_->setToolTip(tr("OMPL planner: BiTRRT (the paper's choice), PRM*, LBTRRT, RRT-Connect or RRT*"));
   objective_ = new QComboBox(this);
   objective_->setObjectName("objective");
+  objective_->addItem(tr("Weighted c_pos + c_orient (the cell's weights)"), static_cast<int>(planning::ObjectiveType::Weighted));
   objective_->addItem(tr("c_pos (TCP position)"), static_cast<int>(planning::ObjectiveType::CPos));
   objective_->addItem(tr("c_orient (TCP orientation)"), static_cast<int>(planning::ObjectiveType::COrient));
   objective_->addItem(tr("Joint path length"), static_cast<int>(planning::ObjectiveType::Length));
