@@ -55,10 +55,15 @@ Status checkColladaReferences(const std::filesystem::path& path, const std::stri
   const auto idList = attributeValues(text, "id");
   const std::set<std::string> ids(idList.begin(), idList.end());
   for (const std::string attribute : {"url", "source"})
-    for (const auto& ref : attributeValues(text, attribute))
-      if (ref.size() > 1 && ref[0] == '#' && ids.count(ref.substr(1)) == 0)
+    for (const auto& ref : attributeValues(text, attribute)) {
+      // assimp 5.2 knows references into the file only and throws (and leaks) on any other
+      if (ref.empty() || ref[0] != '#')
+        return Error::parse(path.string() + ": malformed COLLADA: " + attribute + "=\"" + ref.substr(0, 60) +
+                            "\" is not a reference into the file ('#id')");
+      if (ids.count(ref.substr(1)) == 0)
         return Error::parse(path.string() + ": malformed COLLADA: " + attribute + "=\"" + ref.substr(0, 60) +
                             "\" names no element of the file (no id=\"" + ref.substr(1, 59) + "\")");
+    }
   return Status::success();
 }
 

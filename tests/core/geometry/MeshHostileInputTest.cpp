@@ -193,6 +193,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "<source id=\"pos\"><float_array id=\"pa\" count=\"4\">0 0 14)8.5 1</float_array></source></mesh></geometry>"
                 "</library_geometries></COLLADA>",
                 "<float_array> at offset 106 holds '14)8.5', which is not a number"},
+        // found by fuzz_mesh: a scene url that is no '#id' reference made assimp 5.2 leak
+        Hostile{"not-a-reference.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">"
+                "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"\xff\xff#s\"/></scene></COLLADA>",
+                "url=\"\xff\xff#s\" is not a reference into the file ('#id')"},
         // found by fuzz_mesh: an <input source> naming no element made assimp 5.2 leak
         Hostile{"dangling-source.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
