@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "common/InputFile.hpp"
@@ -26,6 +27,36 @@ std::string lowerExtension(const std::filesystem::path& p) {
 
 bool hasField(const pcl::PCLPointCloud2& c, const std::string& name) {
   return std::any_of(c.fields.begin(), c.fields.end(), [&](const auto& f) { return f.name == name; });
+}
+
+/// Reads an uncompressed binary PCD itself, from the header already checked: PCL 1.13's reader
+/// crashed (a segmentation fault inside PCDReader::read) on a binary PCD fuzz_cloud made.
+Result<pcl::PCLPointCloud2> readBinaryPcd(const std::filesystem::path& path, const detail::PcdHeader& h) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> data(static_cast<std::size_t>(h.points * h.pointBytes));
+  in.seekg(static_cast<std::streamoff>(h.headerBytes));
+  if (!in || !in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size())))
+    return Error::io(path.string() + ": cannot read the PCD's binary data");
+  pcl::PCLPointCloud2 blob;
+  blob.width = static_cast<std::uint32_t>(h.width);
+  blob.height = static_cast<std::uint32_t>(h.height);
+  blob.point_step = static_cast<std::uint32_t>(h.pointBytes);
+  blob.row_step = static_cast<std::uint32_t>(h.pointBytes * h.width);
+  for (const auto& f : h.fields) {
+    pcl::PCLPointField pf;
+    pf.name = f.name;
+    pf.offset = static_cast<std::uint32_t>(f.offset);
+    pf.count = static_cast<std::uint32_t>(f.count);
+    if (f.type != 'F' && f.size == 8) continue;  // a 64-bit integer field: skipped (its offset stays counted)
+    using T = pcl::PCLPointField::PointFieldTypes;
+    if (f.type == 'F') pf.datatype = f.size == 8 ? T::FLOAT64 : T::FLOAT32;
+    else if (f.type == 'I') pf.datatype = f.size == 1 ? T::INT8 : f.size == 2 ? T::INT16 : T::INT32;
+    else pf.datatype = f.size == 1 ? T::UINT8 : f.size == 2 ? T::UINT16 : T::UINT32;
+    blob.fields.push_back(pf);
+  }
+  blob.data = std::move(data);
+  blob.is_dense = false;
+  return blob;
 }
 
 /// Checks the file before PCL sees it: PCL 1.13 crashes on empty PCDs and trusts header sizes.
@@ -60,8 +91,20 @@ Result<PointCloud> loadCloud(const std::filesystem::path& path, const std::strin
   int rc = -1;
   try {
     if (ext == ".pcd") {
-      pcl::PCDReader reader;
-      rc = reader.read(path.string(), blob);
+      auto head = readFileHead(path, 64u << 10);
+      std::error_code ec;
+      const auto bytes = std::filesystem::file_size(path, ec);
+      auto pcd = head && !ec ? detail::parsePcdHeader(*head, bytes, limits.maxPoints, path.string()) : Result<detail::PcdHeader>(Error::io(path.string() + ": cannot read the file"));
+      if (!pcd) return pcd.error();
+      if (pcd->data == detail::PcdHeader::Data::Binary) {
+        auto read = readBinaryPcd(path, *pcd);
+        if (!read) return read.error();
+        blob = std::move(*read);
+        rc = 0;
+      } else {
+        pcl::PCDReader reader;
+        rc = reader.read(path.string(), blob);
+      }
     } else {
       pcl::PLYReader reader;
       rc = reader.read(path.string(), blob);

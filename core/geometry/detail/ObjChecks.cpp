@@ -15,8 +15,14 @@ namespace weldcell::geometry::detail {
 Status checkObjContent(const std::filesystem::path& path, const std::string& text) {
   std::array<long long, 3> total{0, 0, 0};  // v, vt, vn
   auto kind = [](std::string_view w) { return w == "v" ? 0 : w == "vt" ? 1 : w == "vn" ? 2 : -1; };
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    return Error::parse(path.string() + ": not a text OBJ file (a NUL byte at offset " + std::to_string(nul) + ")");
+  // assimp 5.2 reads a statement only at the start of a line: an indented one is skipped (and
+  // must not count here, or an index this check passes would be out of range for assimp)
+  auto indented = [](const std::string& line) { return !line.empty() && (line[0] == ' ' || line[0] == '\t'); };
   std::istringstream first(text);
   for (std::string line; std::getline(first, line);) {
+    if (indented(line)) continue;
     std::istringstream l(line);
     std::string w;
     if (l >> w && kind(w) >= 0) ++total[static_cast<std::size_t>(kind(w))];
@@ -27,6 +33,7 @@ Status checkObjContent(const std::filesystem::path& path, const std::string& tex
   long long lineNo = 0;
   for (std::string line; std::getline(in, line);) {
     ++lineNo;
+    if (indented(line)) continue;
     std::istringstream l(line);
     std::string w;
     if (!(l >> w)) continue;

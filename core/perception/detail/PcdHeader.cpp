@@ -92,6 +92,7 @@ Result<PcdHeader> parsePcdHeader(std::string_view head, std::uint64_t fileBytes,
     if (t != "I" && t != "U" && t != "F") return bad("field '" + fields[i] + "' has TYPE '" + t + "' (use I, U or F)");
     if (t == "F" && s != 4 && s != 8) return bad("float field '" + fields[i] + "' has SIZE " + std::to_string(s));
     if (counts[i] == 0 || counts[i] > 4096) return bad("field '" + fields[i] + "' has COUNT " + std::to_string(counts[i]));
+    h.fields.push_back({fields[i], s, t[0], counts[i], h.pointBytes});
     h.pointBytes += s * counts[i];
   }
   for (const char* c : {"x", "y", "z"})

@@ -130,6 +130,10 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"word-vertex.obj", "v 0 0 0\nv 1 0 x\nv 0 1 0\nf 1 2 3\n", "line 2: 'x' is not a number"},
         // found by fuzz_mesh: "f2 8 4" is a face to assimp 5.2 (index 8 out of range: a leak)
         Hostile{"glued-statement.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\nf2  8 3\n", "line 6: unknown statement 'f2'"},
+        // found by fuzz_mesh: assimp 5.2 skips an indented "v" line, so index 4 was out of range
+        Hostile{"indented-vertex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\n   v 0 0 1\nf 1 2 4\n",
+                "line 7 names vertex '4', the file has 3"},
+        Hostile{"late-nul.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n\0v 0 0 1\n", 41), "not a text OBJ file"},
         Hostile{"zero-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "names vertex '0'"},
         Hostile{"not-collada.dae", "<?xml version=\"1.0\"?><X3D/>", "not a COLLADA file"},
         Hostile{"truncated.dae", "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geo",
