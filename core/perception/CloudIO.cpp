@@ -69,6 +69,11 @@ Status checkCloudFile(const std::filesystem::path& path, const std::string& ext,
     auto ply = parsePlyHeader(*head, *bytes, limits.maxPoints, path.string());
     if (!ply) return ply.error();
     if (ply->count("vertex") == 0) return Error::parse(path.string() + ": the file holds no points (element vertex 0)");
+    // PCL 1.13's PLY reader aborts on a failed assert for a list property of the vertices (fuzz_cloud)
+    for (const auto& p : ply->element("vertex")->properties)
+      if (p.isList())
+        return Error::parse(path.string() + ": PLY vertices have a list property '" + p.name +
+                            "' (the points of a cloud hold numbers, not lists)");
     return Status::success();
   }
   const std::string& h = *head;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "geometry/detail/MeshContentChecks.hpp"
@@ -51,6 +52,20 @@ Status checkColladaReferences(const std::filesystem::path& path, const std::stri
     if (url && url->size() > 1 && (*url)[0] == '#' && scenes.count(url->substr(1)) == 0)
       return Error::parse(path.string() + ": malformed COLLADA: <instance_visual_scene> names '" + *url +
                           "', which is no <visual_scene> of the file");
+  }
+  // every <instance_...> names what it instantiates (assimp 5.2 throws on a missing url and leaks)
+  for (auto at = text.find("<instance_"); at != std::string::npos; at = text.find("<instance_", at + 1)) {
+    const auto nameEnd = text.find_first_of(" \t\r\n/>", at + 1);
+    const auto tagEnd = text.find('>', at);
+    if (nameEnd == std::string::npos || tagEnd == std::string::npos) break;
+    const std::string tag = text.substr(at + 1, nameEnd - at - 1);
+    const std::string need = tag == "instance_material" ? "target" : "url";
+    bool found = false;
+    for (auto k = text.find(need + "=\"", at); k != std::string::npos && k < tagEnd; k = text.find(need + "=\"", k + 1))
+      found = found || std::string_view(" \t\r\n").find(text[k - 1]) != std::string_view::npos;
+    if (!found)
+      return Error::parse(path.string() + ": malformed COLLADA: <" + tag.substr(0, 40) + "> at offset " + std::to_string(at) +
+                          " has no " + need + " attribute");
   }
   const auto idList = attributeValues(text, "id");
   const std::set<std::string> ids(idList.begin(), idList.end());

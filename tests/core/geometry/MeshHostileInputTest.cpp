@@ -197,6 +197,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "<source id=\"pos\"><float_array id=\"pa\" count=\"4\">0 0 14)8.5 1</float_array></source></mesh></geometry>"
                 "</library_geometries></COLLADA>",
                 "<float_array> at offset 106 holds '14)8.5', which is not a number"},
+        // found by fuzz_mesh: an <instance_geometry> without url made assimp 5.2 leak
+        Hostile{"instance-without-url.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">"
+                "<node id=\"n\"><instance_geometry urd=\"#g\"/></node></visual_scene></library_visual_scenes>"
+                "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
+                "<instance_geometry> at offset 103 has no url attribute"},
         // found by fuzz_mesh: a scene url that is no '#id' reference made assimp 5.2 leak
         Hostile{"not-a-reference.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">"

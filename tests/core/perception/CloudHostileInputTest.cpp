@@ -84,6 +84,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "truncated binary PLY"},
         Hostile{"huge.ply", "ply\nformat ascii 1.0\nelement vertex 900000000000\nproperty float x\nend_header\n",
                 "more than the limit"},
+        // found by fuzz_cloud: a list property of the vertices made PCL 1.13 abort on an assert
+        Hostile{"vertex-list.ply",
+                "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                "property list uchar int vertex_indices\nend_header\n0 0 0 3 0 1 2\n",
+                "PLY vertices have a list property 'vertex_indices'"},
         Hostile{"junk.ply", "\x7f\x45LF junk", "not a PLY file"}),
     [](const auto& param) {
       std::string n = param.param.name;
