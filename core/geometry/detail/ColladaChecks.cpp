@@ -59,6 +59,11 @@ Status checkColladaReferences(const std::filesystem::path& path, const std::stri
     const auto tagEnd = text.find('>', at);
     if (nameEnd == std::string::npos || tagEnd == std::string::npos) break;
     const std::string tag = text.substr(at + 1, nameEnd - at - 1);
+    // the instances assimp resolves (physics ones such as <instance_rigid_body> have no url)
+    static const std::set<std::string> resolved{"instance_geometry", "instance_node",   "instance_visual_scene",
+                                                "instance_controller", "instance_camera", "instance_light",
+                                                "instance_effect",   "instance_material"};
+    if (resolved.count(tag) == 0) continue;
     const std::string need = tag == "instance_material" ? "target" : "url";
     bool found = false;
     for (auto k = text.find(need + "=\"", at); k != std::string::npos && k < tagEnd; k = text.find(need + "=\"", k + 1))

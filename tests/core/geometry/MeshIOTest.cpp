@@ -66,6 +66,26 @@ TEST(MeshIOTest, ObjWithObjectsSlashedAndRelativeIndicesLoads) {
   EXPECT_NEAR(loaded->bounds().max().z(), 1.0, 1e-12);
 }
 
+TEST(MeshIOTest, ColladaWithPhysicsInstancesWithoutUrlLoads) {
+  // <instance_rigid_body> names its body and target, not a url: only what assimp resolves needs one
+  test::TempDir dir;
+  const auto path = dir / "with-physics.dae";
+  writeBytes(path,
+             "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+             "<source id=\"pos\"><float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common>"
+             "<accessor source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" "
+             "type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common></source>"
+             "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#pos\"/></vertices><triangles count=\"1\">"
+             "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 2</p></triangles></mesh></geometry>"
+             "</library_geometries><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
+             "<instance_geometry url=\"#g\"/></node></visual_scene></library_visual_scenes><scene>"
+             "<instance_physics_scene url=\"#s\"><instance_rigid_body body=\"b\" target=\"#n\"/></instance_physics_scene>"
+             "<instance_visual_scene url=\"#s\"/></scene></COLLADA>");
+  auto loaded = loadMesh(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->triangleCount(), 1u);
+}
+
 TEST(MeshIOTest, MissingEmptyAndGarbageFilesNameTheFile) {
   test::TempDir dir;
   const auto missing = dir / "nothing.stl";
