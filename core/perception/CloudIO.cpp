@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <optional>
 
 #include "common/InputFile.hpp"
 #include "common/PlyHeader.hpp"
@@ -60,7 +61,9 @@ Result<pcl::PCLPointCloud2> readBinaryPcd(const std::filesystem::path& path, con
 }
 
 /// Checks the file before PCL sees it: PCL 1.13 crashes on empty PCDs and trusts header sizes.
-Status checkCloudFile(const std::filesystem::path& path, const std::string& ext, const CloudLoadLimits& limits) {
+/// Returns the checked PCD header (nothing for a PLY).
+Result<std::optional<detail::PcdHeader>> checkCloudFile(const std::filesystem::path& path, const std::string& ext,
+                                                        const CloudLoadLimits& limits) {
   auto bytes = checkInputFile(path, "point cloud", limits.maxFileBytes);
   if (!bytes) return bytes.error();
   auto head = readFileHead(path, 64u << 10);
@@ -74,14 +77,14 @@ Status checkCloudFile(const std::filesystem::path& path, const std::string& ext,
       if (p.isList())
         return Error::parse(path.string() + ": PLY vertices have a list property '" + p.name +
                             "' (the points of a cloud hold numbers, not lists)");
-    return Status::success();
+    return std::optional<detail::PcdHeader>{};
   }
   const std::string& h = *head;
   const bool pcdLike = h.find("FIELDS") != std::string::npos || h.find("VERSION") != std::string::npos || h.rfind("#", 0) == 0;
   if (!pcdLike) return Error::parse(path.string() + ": not a PCD file (no PCD header)");
   auto pcd = detail::parsePcdHeader(*head, *bytes, limits.maxPoints, path.string());
   if (!pcd) return pcd.error();
-  return Status::success();
+  return std::optional<detail::PcdHeader>(std::move(*pcd));
 }
 
 }  // namespace
@@ -90,17 +93,14 @@ Result<PointCloud> loadCloud(const std::filesystem::path& path, const std::strin
   const std::string ext = lowerExtension(path);
   if (ext != ".pcd" && ext != ".ply")
     return Error::unsupported(path.string() + ": unsupported cloud extension '" + ext + "' (use .pcd or .ply)");
-  if (auto s = checkCloudFile(path, ext, limits); !s) return s.error();
+  auto checked = checkCloudFile(path, ext, limits);
+  if (!checked) return checked.error();
+  const std::optional<detail::PcdHeader>& pcd = *checked;
 
   pcl::PCLPointCloud2 blob;
   int rc = -1;
   try {
-    if (ext == ".pcd") {
-      auto head = readFileHead(path, 64u << 10);
-      std::error_code ec;
-      const auto bytes = std::filesystem::file_size(path, ec);
-      auto pcd = head && !ec ? detail::parsePcdHeader(*head, bytes, limits.maxPoints, path.string()) : Result<detail::PcdHeader>(Error::io(path.string() + ": cannot read the file"));
-      if (!pcd) return pcd.error();
+    if (pcd) {
       if (pcd->data == detail::PcdHeader::Data::Binary) {
         auto read = readBinaryPcd(path, *pcd);
         if (!read) return read.error();

@@ -14,6 +14,13 @@
 namespace weldcell::geometry::detail {
 namespace {
 
+/// True when `<tag` found at `at` opens that element itself, not a longer name (<p> vs <param>).
+bool opensElement(const std::string& text, std::size_t at, const std::string& tag) {
+  const std::size_t after = at + tag.size() + 1;
+  const char next = after < text.size() ? text[after] : '\0';
+  return next == '>' || next == ' ' || next == '\t' || next == '\n' || next == '\r';
+}
+
 /// The value of attribute `name` in the tag starting at `at`, or nothing.
 std::optional<std::string> tagAttribute(const std::string& text, std::size_t at, const std::string& name) {
   const auto end = text.find('>', at);
@@ -166,8 +173,7 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
   // the content of the first <tag> inside [from, to), or nothing
   auto content = [&text](const std::string& tag, std::size_t from, std::size_t to) -> std::optional<std::pair<std::size_t, std::size_t>> {
     for (auto at = text.find("<" + tag, from); at != std::string::npos && at < to; at = text.find("<" + tag, at + 1)) {
-      const char next = text[at + tag.size() + 1];
-      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;
+      if (!opensElement(text, at, tag)) continue;
       const auto body = text.find('>', at);
       if (body == std::string::npos || body >= to) return std::nullopt;
       if (text[body - 1] == '/') return std::pair{body + 1, body + 1};
@@ -202,8 +208,7 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
   }
   for (const std::string tag : {"triangles", "lines", "polylist"}) {
     for (auto at = text.find("<" + tag); at != std::string::npos; at = text.find("<" + tag, at + 1)) {
-      const char next = at + tag.size() + 1 < text.size() ? text[at + tag.size() + 1] : '\0';
-      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;
+      if (!opensElement(text, at, tag)) continue;
       const auto end = text.find("</" + tag + ">", at);
       if (end == std::string::npos) break;  // assimp reports the truncated element
       const auto count = wholeNumber(tagAttribute(text, at, "count"), 0);
@@ -274,8 +279,7 @@ Status checkColladaNumberLists(const std::filesystem::path& path, const std::str
   for (const Kind& k : kinds) {
     const std::string tag = k.tag, open = "<" + tag, close = "</" + tag + ">";
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
-      const char next = at + open.size() < text.size() ? text[at + open.size()] : '\0';
-      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r') continue;  // <param>, <float_array> ...
+      if (!opensElement(text, at, tag)) continue;  // <param>, <float_array> ...
       const auto body = text.find('>', at);
       if (body == std::string::npos) break;
       if (text[body - 1] == '/') continue;  // <p/>
