@@ -259,36 +259,70 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
   return Status::success();
 }
 
+/// The number of white-space separated words in text[begin, end).
+std::size_t wordCount(const std::string& text, std::size_t begin, std::size_t end) {
+  std::size_t words = 0;
+  bool inWord = false;
+  for (std::size_t i = begin; i < end; ++i) {
+    const bool space = text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r';
+    if (!space && !inWord) ++words;
+    inWord = !space;
+  }
+  return words;
+}
+
+/// True when offset `at` lies inside a <light> element (whose colours have three values).
+bool insideLight(const std::string& text, std::size_t at) {
+  const auto open = text.rfind("<light", at);
+  if (open == std::string::npos || !opensElement(text, open, "light")) return false;
+  const auto close = text.rfind("</light>", at);
+  return close == std::string::npos || close < open;
+}
+
 /// COLLADA elements whose content assimp reads as numbers hold numbers only: index lists (<p>,
 /// <vcount>, <h>) digits and white space, transforms, colours and floats also signs, points and
 /// exponents. assimp 5.2 loops without end (growing memory) on another character in an index
 /// list, and throws and leaks what it had read on one in a <matrix> (both found by fuzz_mesh).
+/// Transforms, colours and floats also hold as many values as assimp reads from them: it throws
+/// on the missing one ("Cannot parse string \"\" as a real number") and leaks (fuzz_mesh: a
+/// <matrix> of 15 values).
 Status checkColladaNumberLists(const std::filesystem::path& path, const std::string& text) {
+  static const char* const kIndex = "0123456789 \t\r\n";
+  static const char* const kReal = "0123456789+-.eE \t\r\n";
   struct Kind {
     const char* tag;
     const char* allowed;
     const char* what;
+    std::size_t values;  // at least this many (0: any number)
   };
   static const Kind kinds[] = {
-      {"p", "0123456789 \t\r\n", "a digit"},         {"vcount", "0123456789 \t\r\n", "a digit"},
-      {"h", "0123456789 \t\r\n", "a digit"},         {"matrix", "0123456789+-.eE \t\r\n", "part of a number"},
-      {"translate", "0123456789+-.eE \t\r\n", "part of a number"}, {"rotate", "0123456789+-.eE \t\r\n", "part of a number"},
-      {"scale", "0123456789+-.eE \t\r\n", "part of a number"},     {"lookat", "0123456789+-.eE \t\r\n", "part of a number"},
-      {"skew", "0123456789+-.eE \t\r\n", "part of a number"},      {"bind_shape_matrix", "0123456789+-.eE \t\r\n", "part of a number"},
-      {"color", "0123456789+-.eE \t\r\n", "part of a number"},     {"float", "0123456789+-.eE \t\r\n", "part of a number"}};
+      {"p", kIndex, "a digit", 0},           {"vcount", kIndex, "a digit", 0},     {"h", kIndex, "a digit", 0},
+      {"matrix", kReal, "part of a number", 16}, {"translate", kReal, "part of a number", 3},
+      {"rotate", kReal, "part of a number", 4},  {"scale", kReal, "part of a number", 3},
+      {"lookat", kReal, "part of a number", 9},  {"skew", kReal, "part of a number", 7},
+      {"bind_shape_matrix", kReal, "part of a number", 16}, {"color", kReal, "part of a number", 4},
+      {"float", kReal, "part of a number", 1}};
   for (const Kind& k : kinds) {
     const std::string tag = k.tag, open = "<" + tag, close = "</" + tag + ">";
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
       if (!opensElement(text, at, tag)) continue;  // <param>, <float_array> ...
       const auto body = text.find('>', at);
       if (body == std::string::npos) break;
-      if (text[body - 1] == '/') continue;  // <p/>
-      const auto end = text.find(close, body);
+      const bool empty = text[body - 1] == '/';  // <p/>
+      const auto end = empty ? body : text.find(close, body);
       if (end == std::string::npos) break;  // assimp reports the truncated element
-      const auto bad = text.find_first_not_of(k.allowed, body + 1);
+      const auto bad = empty ? std::string::npos : text.find_first_not_of(k.allowed, body + 1);
       if (bad < end)
         return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> holds a character that is not " + k.what +
                             " at offset " + std::to_string(bad));
+      std::size_t needed = k.values;
+      if (tag == "color" && insideLight(text, at)) needed = 3;
+      if (needed > 0) {
+        const std::size_t have = empty ? 0 : wordCount(text, body + 1, end);
+        if (have < needed)
+          return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) +
+                              " holds " + std::to_string(have) + " values, " + std::to_string(needed) + " needed");
+      }
       at = end;
     }
   }

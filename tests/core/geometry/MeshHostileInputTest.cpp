@@ -170,6 +170,22 @@ INSTANTIATE_TEST_SUITE_P(
                 "<matrix sid=\"t\">1 0 0 0 0 1 0 0 0 0 1 0.\xff\xff" "5 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
                 "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
                 "malformed COLLADA: <matrix> holds a character that is not part of a number at offset 143"},
+        // found by fuzz_mesh: a <matrix> of 15 values made assimp 5.2 throw on the 16th and leak
+        Hostile{"short-matrix.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
+                "<matrix sid=\"t\">1 0 0 0.08  10 0 0 0 0 1 -1.32 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
+                "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
+                "malformed COLLADA: <matrix> at offset 103 holds 15 values, 16 needed"},
+        Hostile{"empty-float.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_effects><effect id=\"e\"><profile_COMMON>"
+                "<technique sid=\"c\"><phong><shininess><float sid=\"s\"/></shininess></phong></technique></profile_COMMON>"
+                "</effect></library_effects></COLLADA>",
+                "malformed COLLADA: <float> at offset 131 holds 0 values, 1 needed"},
+        Hostile{"three-value-effect-colour.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_effects><effect id=\"e\"><profile_COMMON>"
+                "<technique sid=\"c\"><phong><diffuse><color>0.5 0.5 0.5</color></diffuse></phong></technique></profile_COMMON>"
+                "</effect></library_effects></COLLADA>",
+                "malformed COLLADA: <color> at offset 129 holds 3 values, 4 needed"},
         // found by fuzz_mesh: a <p> with fewer indices than its count and inputs made assimp 5.2 leak
         Hostile{"short-index-list.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
