@@ -50,6 +50,7 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
   std::size_t pos = 0;
   int lineNo = 0;
   bool formatSeen = false;
+  int commentLine = 0;  // a comment or obj_info since the last element line
   while (true) {
     const std::size_t nl = head.find('\n', pos);
     if (nl == std::string_view::npos)
@@ -65,7 +66,11 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
       if (w.size() != 1 || w[0] != "ply") return bad(where + ": the first line must be 'ply'");
       continue;
     }
-    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w.empty()) continue;
+    if (w[0] == "comment" || w[0] == "obj_info") {
+      if (!h.elements.empty() && commentLine == 0) commentLine = lineNo;
+      continue;
+    }
     if (w[0] == "end_header") break;
     if (w[0] == "format") {
       if (w.size() != 3) return bad(where + ": expected 'format <ascii|binary_little_endian|binary_big_endian> 1.0'");
@@ -84,12 +89,14 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
       if (n > maxCount)
         return Error::invalid(file + ": PLY element '" + w[1] + "' has " + w[2] + " items, more than the limit of " +
                               std::to_string(maxCount));
-      h.elements.push_back({w[1], n, 0, 0, {}});
+      h.elements.push_back({w[1], n, 0, 0, {}, 0});
+      commentLine = 0;
       continue;
     }
     if (w[0] == "property") {
       if (h.elements.empty()) return bad(where + ": property before any element");
       auto& e = h.elements.back();
+      if (commentLine != 0 && e.commentAmidPropertiesLine == 0) e.commentAmidPropertiesLine = commentLine;
       if (w.size() == 5 && w[1] == "list") {
         const int c = plyTypeBytes(w[2]);
         if (c == 0 || plyTypeBytes(w[3]) == 0) return bad(where + ": unknown list type");
@@ -105,6 +112,10 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
     return bad(where + ": unknown keyword '" + w[0] + "'");
   }
   if (!formatSeen) return bad("no 'format' line");
+  for (const auto& e : h.elements)
+    if (e.count > 0 && e.properties.empty())
+      return bad("element '" + e.name + "' announces " + std::to_string(e.count) + (e.count == 1 ? " item" : " items") +
+                 " but has no property");
   h.headerBytes = pos;
   if (h.format != PlyHeader::Format::Ascii) {
     // lower bound of the body: every item's scalars and list counts (lists may be empty)

@@ -26,6 +26,9 @@ struct PlyElement {
   std::uint64_t fixedBytes = 0;  ///< bytes of the scalar properties of one item (binary)
   std::uint64_t listCountBytes = 0;  ///< bytes of the count fields of list properties of one item
   std::vector<PlyProperty> properties;  ///< in order
+  /// Line of a comment or obj_info that some property of this element follows (0: none):
+  /// assimp 5.2 ends an element's properties at such a line and drops the rest.
+  int commentAmidPropertiesLine = 0;
   [[nodiscard]] bool hasProperty(std::string_view property) const;
 };
 
@@ -41,7 +44,8 @@ struct PlyHeader {
 
 /// @brief Parses the header at the start of `head` (the first bytes of the file) and checks it
 /// against the file size: every element count <= maxCount, and for binary files a body at least
-/// as long as its fixed-size part. Errors start with `file`.
+/// as long as its fixed-size part, and no element with items but no property (nothing would
+/// say what an item holds; assimp 5.2 leaks on such a face element). Errors start with `file`.
 Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes, std::uint64_t maxCount,
                                  const std::string& file);
 

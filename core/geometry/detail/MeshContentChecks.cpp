@@ -103,6 +103,11 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
       for (const char* axis : {"x", "y", "z"})
         if (!v->hasProperty(axis))
           return Error::parse(name + ": PLY vertices have no property '" + axis + "' (a mesh needs x, y and z)");
+    for (const PlyElement& e : ply->elements)
+      if (e.commentAmidPropertiesLine != 0)
+        return Error::parse(name + ": PLY header line " + std::to_string(e.commentAmidPropertiesLine) +
+                            ": a comment amid the properties of element '" + e.name +
+                            "' (the mesh reader would drop the properties after it; move it above the element)");
     if (ply->count("face") > options.maxTriangles)
       return Error::invalid(name + ": PLY announces " + std::to_string(ply->count("face")) +
                             " faces, more than the limit of " + std::to_string(options.maxTriangles));

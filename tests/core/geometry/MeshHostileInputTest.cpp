@@ -89,6 +89,17 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"bad-count.ply", "ply\nformat ascii 1.0\nelement vertex -3\nend_header\n", "not a non-negative integer"},
         Hostile{"bad-keyword.ply", "ply\nformat ascii 1.0\nbogus\nend_header\n", "unknown keyword 'bogus'"},
         Hostile{"not.ply", "solid x\nendsolid\n", "not a PLY file"},
+        // found by fuzz_mesh: a face element without properties made assimp 5.2 leak
+        Hostile{"face-without-properties.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 1\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                "malformed PLY header: element 'face' announces 1 item but has no property"},
+        // assimp 5.2 drops the properties after a comment (here y and z: a flat, wrong mesh)
+        Hostile{"comment-amid-properties.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nobj_info scanner 2\nproperty float y\n"
+                "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n"
+                "0 1 0\n3 0 1 2\n",
+                "PLY header line 5: a comment amid the properties of element 'vertex'"},
         // found by fuzz_mesh: faces over vertices without z made assimp 5.2 abort (ai_assert)
         Hostile{"no-z.ply",
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float r\n"
