@@ -85,7 +85,12 @@ std::string number(double v) {
 
 Status checkPlyMeshFaces(const PlyHeader& header, std::string_view body, std::uint64_t bodyOffset, const std::string& file) {
   const PlyElement* faces = header.element("face");
-  if (faces == nullptr || faces->count == 0) return Status::success();
+  // Walk while there are faces to check or lists, whose counts assimp trusts: a negative count
+  // in a vertex element's list made it allocate 32 GB (fuzz_mesh).
+  bool lists = false;
+  for (const PlyElement& e : header.elements)
+    for (const PlyProperty& p : e.properties) lists = lists || (p.isList() && e.count > 0);
+  if ((faces == nullptr || faces->count == 0) && !lists) return Status::success();
   const double vertices = static_cast<double>(header.count("vertex"));
   ValueReader in(header, body);
   auto ended = [&](const PlyElement& e, std::uint64_t item) {

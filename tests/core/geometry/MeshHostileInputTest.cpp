@@ -123,6 +123,13 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"face-without-indices.ply", binaryPlyFaces({{}, {0, 2, 1}}), "face 0 has 0 vertex indices (a face needs at least 3)"},
         Hostile{"two-index-face.ply", asciiTetraHeader + "3 0 2 1\n2 0 1\n", "face 1 has 2 vertex indices"},
         Hostile{"index-out-of-range.ply", binaryPlyFaces({{0, 2, 1}, {0, 1, 4}}), "face 1 names vertex 4, the file has 4"},
+        // found by fuzz_mesh: a negative count of a list in a vertex element (no faces) made
+        // assimp 5.2 allocate 32 GB
+        Hostile{"negative-list-count.ply",
+                std::string("ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty uchar blue\n"
+                            "property list short int vertex_indices\nend_header\n") +
+                    std::string("\x01\x03\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x02\xff\xff", 18),
+                "malformed PLY: vertex 1 has a list count of -1"},
         Hostile{"negative-index.ply", asciiTetraHeader + "3 0 2 1\n3 0 -1 3\n", "face 1 names vertex -1"},
         Hostile{"face-list-cut-short.ply", binaryPlyFaces({{0, 2, 1}, {0, 1, 3}}).substr(0, 230),
                 "truncated PLY: the body ends in face 1 of 2"},
