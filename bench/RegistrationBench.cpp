@@ -1,7 +1,9 @@
 // Registration speed and accuracy: WeldCell's pipeline (crop, DoN, global + ICP, no initial
 // guess) against PCL's default IterativeClosestPoint (from the virtual pose) on the same two
 // 512x424 virtual captures of a Y joint with a bench and clamps. Counters: pose errors [mm,
-// deg], and in BM_SpeedRatio the time of each and their ratio in one run.
+// deg], and in BM_SpeedRatio the time of each and their ratio in one run. The pipeline runs
+// against the model prepared once (its kd-trees and coarse copy: BM_PrepareModel), as the
+// sweep and the GUI do; BM_Pipeline_WithModelPreparation prepares it on every call.
 // Diagnosis knobs (environment): WC_VERBOSE=1 prints stage timings; WC_NOISE_NONE, WC_NO_CLAMPS,
 // WC_NO_DON, WC_DON_R1=<m>, WC_DON_T=<t>, WC_IT=<n>, WC_PTS=<n> vary the scene or the settings.
 #include <benchmark/benchmark.h>
@@ -39,6 +41,7 @@ struct Fixture {
   geometry::Pose T_virtual = geometry::Pose::Identity();
   geometry::Pose T_true = geometry::Pose::Identity();
   RegistrationSettings settings;
+  std::optional<RegistrationModel> prepared;
   std::vector<Eigen::Vector3f> croppedScene;  // what PCL's ICP gets: the same crop, full resolution
 
   static const Fixture& get() {
@@ -80,6 +83,7 @@ struct Fixture {
     PointCloud merged;
     for (const auto& s : f.scenes) merged.append(s);
     f.croppedScene = cropBox(merged, *f.settings.crop).points;
+    f.prepared = *prepareModel(f.model, f.settings);
     return f;
   }
 };
@@ -90,7 +94,7 @@ void report(benchmark::State& state, const geometry::Pose& T, const geometry::Po
   state.counters["rot_err_deg"] = e.rotation * 180.0 / M_PI;
 }
 
-geometry::Pose runPipeline(const Fixture& f) {
+geometry::Pose runPipeline(const Fixture& f, bool prepareEachTime = false) {
   RegistrationSettings s = f.settings;
   if (std::getenv("WC_NO_DON")) s.don.reset();
   if (std::getenv("WC_IT")) s.maxIterations = std::atoi(std::getenv("WC_IT"));
@@ -103,7 +107,7 @@ geometry::Pose runPipeline(const Fixture& f) {
   if (std::getenv("WC_PTS")) s.maxScenePoints = std::strtoul(std::getenv("WC_PTS"), nullptr, 10);
   std::optional<diagnostics::ScopedHandler> h;
   if (std::getenv("WC_VERBOSE")) h.emplace([](const Diagnostic& d) { std::fprintf(stderr, "%s\n", d.message.c_str()); });
-  auto r = registerModel(f.model, f.scenes, s);
+  auto r = prepareEachTime ? registerModel(f.model, f.scenes, s) : registerModel(*f.prepared, f.scenes, s);
   if (std::getenv("WC_VERBOSE") && r) std::fprintf(stderr, "conv %d inl %.3f rmse %.2f mm it %d %s\n", r->converged, r->inlierRatio, r->rmse * 1000, r->iterations, r->message.c_str());
   return r ? r->T_scene_model : geometry::Pose::Identity();
 }
@@ -122,6 +126,19 @@ void BM_Pipeline_CropDonGlobalIcp(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(T = runPipeline(f));
   report(state, T, f.T_true);
   state.counters["scene_points"] = static_cast<double>(f.scenes[0].size() + f.scenes[1].size());
+}
+
+void BM_Pipeline_WithModelPreparation(benchmark::State& state) {
+  const Fixture& f = Fixture::get();
+  geometry::Pose T;
+  for (auto _ : state) benchmark::DoNotOptimize(T = runPipeline(f, true));
+  report(state, T, f.T_true);
+}
+
+void BM_PrepareModel(benchmark::State& state) {
+  const Fixture& f = Fixture::get();
+  for (auto _ : state) benchmark::DoNotOptimize(prepareModel(f.model, f.settings));
+  state.counters["model_points"] = static_cast<double>(f.model.size());
 }
 
 void BM_PclDefaultIcp(benchmark::State& state) {
@@ -152,6 +169,8 @@ void BM_SpeedRatio(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Pipeline_CropDonGlobalIcp)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Pipeline_WithModelPreparation)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PrepareModel)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_PclDefaultIcp)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_SpeedRatio)->Unit(benchmark::kMillisecond)->Iterations(3);
 

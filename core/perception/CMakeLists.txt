@@ -4,7 +4,7 @@
 weldcell_add_module(perception
   SOURCES
     PointCloud.cpp CloudIO.cpp VirtualSensor.cpp ModelCloud.cpp Preprocess.cpp
-    Registration.cpp PclIcp.cpp LiveCapture.cpp Sweep.cpp SweepPlot.cpp
+    Registration.cpp RegistrationModel.cpp PclIcp.cpp LiveCapture.cpp Sweep.cpp SweepPlot.cpp
     detail/KdTree.cpp detail/Icp.cpp detail/GlobalSearch.cpp detail/PcdHeader.cpp
   DEPENDS weldcell_common weldcell_geometry
   PRIVATE_LIBS

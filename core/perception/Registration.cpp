@@ -13,6 +13,7 @@
 #include "perception/detail/GlobalSearch.hpp"
 #include "perception/detail/Icp.hpp"
 #include "perception/detail/KdTree.hpp"
+#include "perception/detail/PreparedModel.hpp"
 
 namespace weldcell::perception {
 
@@ -127,18 +128,38 @@ Result<PointCloud> preprocessScene(const std::vector<PointCloud>& scenes, const 
 }
 
 
-Result<RegistrationResult> registerModel(const PointCloud& modelIn, const std::vector<PointCloud>& scenes,
+Result<RegistrationModel> prepareModel(const PointCloud& model, const RegistrationSettings& s) {
+  return RegistrationModel::prepare(model, s.coarseVoxel, std::max(3.0 * s.voxel, 0.01));
+}
+
+Result<RegistrationResult> registerModel(const PointCloud& model, const std::vector<PointCloud>& scenes,
+                                         const RegistrationSettings& s, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto prepared = prepareModel(model, s);
+  if (!prepared) return prepared.error();
+  auto r = registerModel(*prepared, scenes, s, progress);
+  if (r) r->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();  // with preparing
+  return r;
+}
+
+Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel, const std::vector<PointCloud>& scenes,
                                          const RegistrationSettings& s, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  if (modelIn.empty()) return Error::invalid("registration: the model cloud is empty");
-  PointCloud model = modelIn;
-  model.removeNonFinite();
-  if (model.empty()) return Error::invalid("registration: the model cloud has no finite point");
   if (s.maxIterations < 1) return Error::invalid("registration: max iterations must be at least 1");
   if (!(s.maxCorrespondenceDistance > 0.0) || !(s.inlierDistance > 0.0))
     return Error::invalid("registration: correspondence and inlier distances must be positive");
+  std::optional<RegistrationModel> again;  // prepared at another coarse voxel: prepare for this call
+  if (std::abs(preparedModel.coarseVoxel() - s.coarseVoxel) > 1e-9) {
+    auto m = prepareModel(preparedModel.cloud(), s);
+    if (!m) return m.error();
+    again = std::move(*m);
+  }
+  const detail::PreparedModel& pm = (again ? *again : preparedModel).prepared();
+  const PointCloud& model = pm.cloud;
+  const detail::KdTree& tree = pm.tree;
 
+  const bool global = s.method == RegistrationMethod::GlobalIcp || !s.initialGuess;
   auto prepared = prepare(scenes, s, progress);
   if (!prepared) return prepared.error();
   const PointCloud& scene = prepared->filtered;
@@ -160,27 +181,23 @@ Result<RegistrationResult> registerModel(const PointCloud& modelIn, const std::v
     r.time_s = elapsed();
     return r;
   }
-  if (!model.hasNormals()) model.normals = estimateNormals(model.points, model.points, std::max(3.0 * s.voxel, 0.01));
 
   // The DoN-filtered points drive the global search; the final ICP runs on the filtered or,
   // by default, on the whole cropped cloud (DoN favours edges, where flying pixels live).
   const PointCloud& refineCloud = s.refineOnFiltered ? scene : prepared->voxels;
   const std::vector<Eigen::Vector3f> source = subsample(refineCloud.points, s.maxScenePoints, s.seed);
   r.scenePoints = source.size();
-  const detail::KdTree tree(model.points);
 
   // T_model_scene is what ICP estimates (scene points onto the complete model surface).
   std::vector<geometry::Pose> starts{r.T_scene_model.inverse()};
-  const bool global = s.method == RegistrationMethod::GlobalIcp || !s.initialGuess;
   std::string how;
   if (global) {
     progress.report(0.3, "global search");
     detail::GlobalSearchOptions g;
     g.yawHypotheses = s.yawHypotheses;
-    g.coarseVoxel = s.coarseVoxel;
     g.uprightRotation = s.uprightRotation;
     g.seed = s.seed;
-    auto found = detail::globalSearch(scene, refineCloud, model, tree, g, progress);
+    auto found = detail::globalSearch(scene, refineCloud, pm, g, progress);
     diagnostics::debug("registration", "global search done at " + std::to_string(elapsed()) + " s");
     if (!found) return found.error();
     starts = found->T_model_scene;

@@ -11,6 +11,7 @@
 #include "common/Result.hpp"
 #include "perception/PointCloud.hpp"
 #include "perception/Preprocess.hpp"
+#include "perception/RegistrationModel.hpp"
 
 namespace weldcell::perception {
 
@@ -78,6 +79,16 @@ struct RegistrationResult {
 Result<RegistrationResult> registerModel(const PointCloud& model, const std::vector<PointCloud>& scenes,
                                          const RegistrationSettings& settings = {},
                                          const Progress& progress = Progress::none());
+
+/// @brief The same against a model prepared once (RegistrationModel::prepare, or
+/// prepareModel below). A model prepared at another coarse voxel than `settings` asks for is
+/// prepared again for this call.
+Result<RegistrationResult> registerModel(const RegistrationModel& model, const std::vector<PointCloud>& scenes,
+                                         const RegistrationSettings& settings = {},
+                                         const Progress& progress = Progress::none());
+
+/// @brief RegistrationModel::prepare with the coarse voxel and normal radius `settings` imply.
+Result<RegistrationModel> prepareModel(const PointCloud& model, const RegistrationSettings& settings = {});
 
 /// @brief The scene part of registerModel alone: merge, crop, voxel, DoN.
 Result<PointCloud> preprocessScene(const std::vector<PointCloud>& scenes, const RegistrationSettings& settings,

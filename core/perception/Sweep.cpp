@@ -43,6 +43,8 @@ Result<std::vector<SweepRow>> runSweep(const SweepScene& scene, const SweepSetti
   if (scene.sensors.empty()) return Error::invalid("sweep: the cell has no sensor");
   if (scene.workpiece.empty()) return Error::invalid("sweep: the workpiece mesh has no faces");
   if (scene.modelCloud.empty()) return Error::invalid("sweep: the model cloud is empty");
+  auto model = prepareModel(scene.modelCloud, s.registration);  // once for every step
+  if (!model) return model.error();
   std::vector<SweepRow> rows;
   for (int i = 0; i < s.steps; ++i) {
     if (progress.cancelled()) return Error::cancelled("sweep: cancelled by the user");
@@ -60,7 +62,7 @@ Result<std::vector<SweepRow>> runSweep(const SweepScene& scene, const SweepSetti
       clouds.push_back(sensor->capture(scene.sensors[k], s.seed + 1000u * static_cast<std::uint64_t>(i) + k));
     RegistrationSettings rs = s.registration;
     rs.initialGuess = scene.T_world_part;
-    auto r = registerModel(scene.modelCloud, clouds, rs, Progress::none());
+    auto r = registerModel(*model, clouds, rs, Progress::none());
     if (!r) {
       row.error = r.error().message;
       row.result.message = row.error;

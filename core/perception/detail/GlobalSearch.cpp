@@ -29,25 +29,33 @@ struct Candidate {
 
 constexpr double kSameBasinAngle = 1.5 * M_PI / 180.0;  ///< [rad]
 
+/// The coarse ICP runs accept neighbours up to three times as far as the nearest (a coarse
+/// alignment from a wrong yaw needs no exact ones, and far queries get much cheaper). Measured
+/// on bench_registration: the 48 coarse runs take ~100 instead of 255 ms; the answer moves by
+/// < 0.01 mm; the demo cell's sweeps over four seeds (x, y, z, yaw; 128 registrations) fail in
+/// 11 cases against 10 with exact neighbours, nearly all the same ones.
+constexpr float kCoarseApproximation = 2.0f;
+
 bool better(const Score& a, const Score& b) { return a.truncatedCost < b.truncatedCost; }
 
 }  // namespace
 
-Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointCloud& refineScene, const PointCloud& model,
-                                        const KdTree& fineTree, const GlobalSearchOptions& o,
+Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointCloud& refineScene,
+                                        const PreparedModel& prepared, const GlobalSearchOptions& o,
                                         const Progress& progress) {
   if (o.yawHypotheses < 1) return Error::invalid("global search: at least one yaw hypothesis is needed");
-  PointCloud coarseModel = voxelGrid(model, o.coarseVoxel);
-  if (!coarseModel.hasNormals())
-    coarseModel.normals = estimateNormals(coarseModel.points, coarseModel.points, 3.0 * o.coarseVoxel);
-  const KdTree coarseTree(coarseModel.points);
-  const PointCloud coarseScene = voxelGrid(scene, o.coarseVoxel);
+  const PointCloud& model = prepared.cloud;
+  const KdTree& fineTree = prepared.tree;
+  const PointCloud& coarseModel = prepared.coarse;
+  const KdTree& coarseTree = prepared.coarseTree;
+  const double coarseVoxel = prepared.coarseVoxel;
+  const PointCloud coarseScene = voxelGrid(scene, coarseVoxel);
   // Two sets of hypotheses: driven by the given (DoN-filtered) points, whose edges pin the
   // braces, and by the whole visible surface, which the fixtures' corners do not distract. Both
   // are ranked on the whole surface. Measured on the demo cell: either set alone lands in a
   // wrong basin somewhere in the sweep (DoN alone: 23 mm off or turned by 180 deg with the part
   // 200 mm toward the robot or 600 mm up; the surface alone: 10 mm off at -600 mm in x).
-  const PointCloud coarseSurface = voxelGrid(refineScene, o.coarseVoxel);
+  const PointCloud coarseSurface = voxelGrid(refineScene, coarseVoxel);
   const std::vector<Eigen::Vector3f> drivers[2] = {pick(coarseScene.points, o.maxPoints, o.seed),
                                                    pick(coarseSurface.points, o.maxPoints, o.seed + 3)};
   const auto rankSrc = pick(coarseSurface.points, 2 * o.maxPoints, o.seed + 2);
@@ -59,9 +67,10 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   std::vector<Candidate> cands(2 * yaws);
   IcpOptions icpO;
   icpO.maxIterations = 25;
-  icpO.maxDistance = std::max(4.0 * o.coarseVoxel, 0.5 * modelRadius);
-  icpO.minDistance = 2.0 * o.coarseVoxel;
+  icpO.maxDistance = std::max(4.0 * coarseVoxel, 0.5 * modelRadius);
+  icpO.minDistance = 2.0 * coarseVoxel;
   icpO.epsilon = 1e-5;
+  icpO.approximation = kCoarseApproximation;
   tbb::parallel_for(std::size_t{0}, cands.size(), [&](std::size_t k) {
     if (progress.cancelled()) return;
     const double yaw = 2.0 * M_PI * static_cast<double>(k % yaws) / static_cast<double>(yaws);
@@ -70,7 +79,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
     T_scene_model.translation() = cs - T_scene_model.linear() * cm;
     const auto out = icp(drivers[k / yaws], coarseModel, coarseTree, T_scene_model.inverse(), icpO, progress);
     cands[k].T = out.T_target_source;
-    cands[k].score = score(rankSrc, coarseTree, out.T_target_source, 1.5 * o.coarseVoxel);
+    cands[k].score = score(rankSrc, coarseTree, out.T_target_source, 1.5 * coarseVoxel);
   });
   if (progress.cancelled()) return Error::cancelled("global search: cancelled by the user");
   std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
@@ -83,7 +92,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   for (const Candidate& c : cands) {
     const bool seen = std::any_of(distinct.begin(), distinct.end(), [&](const Candidate& d) {
       const auto e = geometry::poseError(c.T, d.T);
-      return e.translation < o.coarseVoxel && e.rotation < kSameBasinAngle;
+      return e.translation < coarseVoxel && e.rotation < kSameBasinAngle;
     });
     if (!seen) distinct.push_back(c);
   }
@@ -91,10 +100,10 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
 
   // Refine the best few at full model resolution and keep the best.
   const auto fineSrc = pick(refineScene.points, 4 * o.maxPoints, o.seed + 1);
-  const double fineInlier = std::max(0.004, 0.75 * o.coarseVoxel);
+  const double fineInlier = std::max(0.004, 0.75 * coarseVoxel);
   IcpOptions fineO;
   fineO.maxIterations = 15;
-  fineO.maxDistance = 3.0 * o.coarseVoxel;
+  fineO.maxDistance = 3.0 * coarseVoxel;
   fineO.minDistance = fineInlier;
   fineO.epsilon = 1e-5;
   const std::size_t keep = std::min<std::size_t>(cands.size(), static_cast<std::size_t>(std::max(1, o.keep)));
@@ -105,8 +114,21 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
     fine[k].score = score(fineSrc, fineTree, out.T_target_source, fineInlier);
   });
   std::sort(fine.begin(), fine.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
+  // Refinement often pulls two coarse basins into one pose; and a pose clearly worse than the
+  // best would only cost the caller a full ICP (measured on the bench scene: 2 of 4 refined
+  // poses were one basin, the other two cost 1.7x the best and took 40 final iterations each).
   GlobalSearchResult r;
-  for (const Candidate& c : fine) r.T_model_scene.push_back(c.T);
+  std::vector<const Candidate*> kept;
+  for (const Candidate& c : fine) {
+    if (c.score.truncatedCost > o.ambiguity * fine.front().score.truncatedCost) break;
+    const bool seen = std::any_of(kept.begin(), kept.end(), [&](const Candidate* d) {
+      const auto e = geometry::poseError(c.T, d->T);
+      return e.translation < 0.25 * coarseVoxel && e.rotation < 0.25 * kSameBasinAngle;
+    });
+    if (seen) continue;
+    kept.push_back(&c);
+    r.T_model_scene.push_back(c.T);
+  }
   r.inlierRatio = fine.front().score.inlierRatio;
   r.hypotheses = o.yawHypotheses;
   return r;

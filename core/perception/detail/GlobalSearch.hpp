@@ -6,21 +6,24 @@
 #include "common/Progress.hpp"
 #include "common/Result.hpp"
 #include "perception/PointCloud.hpp"
-#include "perception/detail/KdTree.hpp"
+#include "perception/detail/PreparedModel.hpp"
 
 namespace weldcell::perception::detail {
 
 struct GlobalSearchOptions {
   int yawHypotheses = 24;
-  double coarseVoxel = 0.012;  ///< [m]
   Eigen::Matrix3d uprightRotation = Eigen::Matrix3d::Identity();
   std::size_t maxPoints = 400;  ///< scene points per hypothesis
   int keep = 4;                 ///< distinct hypotheses (one per basin) refined at full resolution
+  /// Refined hypotheses whose truncated cost is within this factor of the best's are returned
+  /// (for the caller's final ICP to decide); the others are clearly worse and dropped.
+  double ambiguity = 1.5;
   std::uint64_t seed = 1;
 };
 
 struct GlobalSearchResult {
-  /// The refined hypotheses, one per basin, best first (at most `keep`). A nearly symmetric
+  /// The refined hypotheses, one per basin, best first (at most `keep`, only those within
+  /// `ambiguity` of the best). A nearly symmetric
   /// part (a K joint turned by 180 deg) can score almost alike in two basins at this stage;
   /// the caller's final ICP decides between them.
   std::vector<geometry::Pose> T_model_scene;
@@ -28,9 +31,11 @@ struct GlobalSearchResult {
   int hypotheses = 0;
 };
 
-/// `scene` drives the yaw hypotheses (e.g. DoN-filtered), `refineScene` the refinement of the best.
-Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointCloud& refineScene, const PointCloud& model,
-                                        const KdTree& modelTree, const GlobalSearchOptions& options,
+/// `scene` drives the yaw hypotheses (e.g. DoN-filtered), `refineScene` the refinement of the
+/// best; the hypotheses run on the model's coarse copy (at its coarse voxel), the refinement on
+/// the full model.
+Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointCloud& refineScene,
+                                        const PreparedModel& model, const GlobalSearchOptions& options,
                                         const Progress& progress);
 
 }  // namespace weldcell::perception::detail

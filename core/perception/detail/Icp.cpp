@@ -29,7 +29,7 @@ IcpOutcome icp(const std::vector<Eigen::Vector3f>& source, const PointCloud& tar
     for (const auto& s : source) {
       const Eigen::Vector3f p = R * s + t;
       float d2 = 0.0f;
-      const auto j = tree.nearest(p, d2max, d2);
+      const auto j = tree.nearest(p, d2max, d2, o.approximation);
       if (j < 0) continue;
       const Eigen::Vector3d pd = p.cast<double>();
       const Eigen::Vector3d q = target.points[static_cast<std::size_t>(j)].cast<double>();
@@ -70,9 +70,14 @@ IcpOutcome icp(const std::vector<Eigen::Vector3f>& source, const PointCloud& tar
     }
     out.T_target_source = dT * out.T_target_source;
     const double rmse = std::sqrt(sum2 / static_cast<double>(n));
+    const double previousDmax = dmax;
     dmax = std::clamp(3.0 * rmse, o.minDistance, dmax);
     const double dRot = Eigen::AngleAxisd(dT.linear()).angle();
-    if (dT.translation().norm() < o.epsilon && dRot < o.epsilon && dmax <= o.minDistance * 1.0001) {
+    // Converged: the update is below epsilon and the correspondence distance has stopped
+    // shrinking (at its floor, or held by the residual: a pose in another basin settles above
+    // the floor and would otherwise iterate to the limit on the same correspondences).
+    const bool settled = dmax <= o.minDistance * 1.0001 || dmax >= previousDmax * (1.0 - 1e-4);
+    if (dT.translation().norm() < o.epsilon && dRot < o.epsilon && settled) {
       out.converged = true;
       break;
     }

@@ -18,6 +18,9 @@ struct IcpOptions {
   double minDistance = 0.01;   ///< it shrinks to 3 x rmse, not below this [m]
   double epsilon = 1e-6;       ///< stop when the update is smaller [m, rad]
   bool pointToPlane = true;    ///< needs target normals
+  /// Neighbours up to (1 + approximation) times farther than the nearest are accepted (0:
+  /// exact): fast, and enough for a coarse alignment.
+  float approximation = 0.0f;
 };
 
 struct IcpOutcome {

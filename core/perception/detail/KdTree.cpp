@@ -44,31 +44,45 @@ std::int32_t KdTree::build(std::uint32_t begin, std::uint32_t end, int depth) {
   return id;
 }
 
-std::int64_t KdTree::nearest(const Eigen::Vector3f& q, float maxDist2, float& dist2) const {
-  float best2 = maxDist2;
+struct KdTree::NearestQuery {
+  Eigen::Vector3f q;
+  Eigen::Vector3f off = Eigen::Vector3f::Zero();  // per axis, distance from q to the current cell
+  float best2;
+  float shrink2;  // 1 / (1 + approx)^2
   std::int64_t best = -1;
-  if (!nodes_.empty()) nearestRec(0, q, best2, best);
-  dist2 = best2;
-  return best;
+};
+
+std::int64_t KdTree::nearest(const Eigen::Vector3f& q, float maxDist2, float& dist2, float approx) const {
+  NearestQuery query{q, Eigen::Vector3f::Zero(), maxDist2, 1.0f / ((1.0f + approx) * (1.0f + approx)), -1};
+  if (!nodes_.empty()) nearestRec(0, query, 0.0f);
+  dist2 = query.best2;
+  return query.best;
 }
 
-void KdTree::nearestRec(std::int32_t node, const Eigen::Vector3f& q, float& best2, std::int64_t& best) const {
+// The far child is skipped when its cell lies beyond the best distance so far: `offDist2` is
+// the squared distance from q to the cell of `node`, kept incrementally per axis (Arya and
+// Mount's incremental distance), a tighter bound than the one splitting plane.
+void KdTree::nearestRec(std::int32_t node, NearestQuery& query, float offDist2) const {
   const Node& n = nodes_[node];
   if (n.left < 0) {
     for (std::uint32_t i = n.begin; i < n.end; ++i) {
-      const float d2 = (local_[i] - q).squaredNorm();
-      if (d2 < best2) {
-        best2 = d2;
-        best = index_[i];
+      const float d2 = (local_[i] - query.q).squaredNorm();
+      if (d2 < query.best2) {
+        query.best2 = d2;
+        query.best = index_[i];
       }
     }
     return;
   }
-  const float diff = q[n.axis] - n.split;
-  const std::int32_t first = diff < 0 ? n.left : n.right;
-  const std::int32_t second = diff < 0 ? n.right : n.left;
-  nearestRec(first, q, best2, best);
-  if (diff * diff < best2) nearestRec(second, q, best2, best);
+  const float diff = query.q[n.axis] - n.split;
+  nearestRec(diff < 0 ? n.left : n.right, query, offDist2);
+  const float old = query.off[n.axis];
+  const float farDist2 = offDist2 - old * old + diff * diff;
+  if (farDist2 < query.best2 * query.shrink2) {
+    query.off[n.axis] = diff;
+    nearestRec(diff < 0 ? n.right : n.left, query, farDist2);
+    query.off[n.axis] = old;
+  }
 }
 
 void KdTree::radius(const Eigen::Vector3f& q, float r, std::vector<std::uint32_t>& out) const {

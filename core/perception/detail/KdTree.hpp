@@ -19,7 +19,10 @@ class KdTree {
   [[nodiscard]] std::size_t size() const { return index_.size(); }
 
   /// @brief Index of the nearest point within sqrt(maxDist2), or -1. `dist2` gets its squared distance.
-  [[nodiscard]] std::int64_t nearest(const Eigen::Vector3f& q, float maxDist2, float& dist2) const;
+  /// With `approx` > 0 the answer may be up to (1 + approx) times farther than the nearest
+  /// (cells beyond best / (1 + approx) are skipped): the short coarse ICP runs of the global
+  /// search need no exact neighbours, and far queries get much cheaper.
+  [[nodiscard]] std::int64_t nearest(const Eigen::Vector3f& q, float maxDist2, float& dist2, float approx = 0.0f) const;
 
   /// @brief Appends the indices of all points within `radius` of q to `out` (cleared first).
   void radius(const Eigen::Vector3f& q, float radius, std::vector<std::uint32_t>& out) const;
@@ -32,7 +35,8 @@ class KdTree {
     std::uint8_t axis = 0;
   };
   std::int32_t build(std::uint32_t begin, std::uint32_t end, int depth);
-  void nearestRec(std::int32_t node, const Eigen::Vector3f& q, float& best2, std::int64_t& best) const;
+  struct NearestQuery;
+  void nearestRec(std::int32_t node, NearestQuery& query, float offDist2) const;
   void radiusRec(std::int32_t node, const Eigen::Vector3f& q, float r2, std::vector<std::uint32_t>& out) const;
 
   const std::vector<Eigen::Vector3f>* points_ = nullptr;

@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// @brief A model cloud made ready for registration once: its finite points with normals, their
+/// kd-tree, and the coarse copy (with its tree) the global search runs on. Registering many
+/// captures against one workpiece — the sweep, the GUI, a re-capture after moving the part —
+/// prepares the model once instead of on every call (on bench_registration's 224k-point model
+/// the preparation is ~65 ms of the pipeline's time).
+
+#include <memory>
+
+#include "common/Result.hpp"
+#include "perception/PointCloud.hpp"
+
+namespace weldcell::perception {
+namespace detail {
+struct PreparedModel;
+}
+
+class RegistrationModel {
+ public:
+  /// @brief Prepares `model` (part frame). Normals are estimated within `normalRadius` [m] when
+  /// the cloud has none; the coarse copy is voxel-filtered at `coarseVoxel` [m]. Errors: an
+  /// empty model, one without a finite point, a non-positive voxel or radius.
+  static Result<RegistrationModel> prepare(const PointCloud& model, double coarseVoxel, double normalRadius);
+
+  [[nodiscard]] const PointCloud& cloud() const;  ///< the finite points, with normals
+  [[nodiscard]] double coarseVoxel() const;
+  [[nodiscard]] const detail::PreparedModel& prepared() const { return *data_; }
+
+ private:
+  explicit RegistrationModel(std::shared_ptr<const detail::PreparedModel> data) : data_(std::move(data)) {}
+  std::shared_ptr<const detail::PreparedModel> data_;
+};
+
+}  // namespace weldcell::perception

@@ -1,0 +1,19 @@
+#pragma once
+/// @file
+/// @brief Internal: what RegistrationModel holds — the model at full and at coarse resolution,
+/// each with normals and a kd-tree.
+
+#include "perception/PointCloud.hpp"
+#include "perception/detail/KdTree.hpp"
+
+namespace weldcell::perception::detail {
+
+struct PreparedModel {
+  PointCloud cloud;  ///< finite points with normals (part frame)
+  KdTree tree;       ///< over cloud.points
+  double coarseVoxel = 0.0;
+  PointCloud coarse;  ///< cloud voxel-filtered at coarseVoxel, with normals
+  KdTree coarseTree;  ///< over coarse.points
+};
+
+}  // namespace weldcell::perception::detail

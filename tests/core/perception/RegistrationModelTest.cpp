@@ -1,0 +1,110 @@
+// A model prepared once registers as the model cloud does; bad models are errors; a model
+// prepared at another coarse voxel is prepared again; ICP stops once it has settled.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "PerceptionTestScenes.hpp"
+#include "perception/Registration.hpp"
+#include "perception/detail/Icp.hpp"
+#include "perception/detail/PreparedModel.hpp"
+
+namespace weldcell::perception {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+geometry::Pose shiftedTruth() {
+  geometry::Pose T = scenes::nominalPose();
+  T.translation() += Eigen::Vector3d(0.12, -0.05, 0.0);
+  T.linear() = Eigen::AngleAxisd(7.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return T;
+}
+
+TEST(RegistrationModel, APreparedModelRegistersAsTheCloudDoes) {
+  RegistrationSettings s;
+  s.crop = scenes::benchCrop();
+  const auto truth = shiftedTruth();
+  const auto clouds = scenes::capture(truth, 31);
+  auto model = prepareModel(scenes::jointModelCloud(), s);
+  ASSERT_TRUE(model.ok()) << model.error().message;
+  EXPECT_TRUE(model->cloud().hasNormals());
+  EXPECT_EQ(model->prepared().tree.size(), model->cloud().size());
+  EXPECT_LT(model->prepared().coarse.size(), model->cloud().size());
+  EXPECT_EQ(model->prepared().coarseTree.size(), model->prepared().coarse.size());
+
+  auto viaPrepared = registerModel(*model, clouds, s);
+  auto viaCloud = registerModel(scenes::jointModelCloud(), clouds, s);
+  ASSERT_TRUE(viaPrepared.ok()) << viaPrepared.error().message;
+  ASSERT_TRUE(viaCloud.ok()) << viaCloud.error().message;
+  EXPECT_TRUE(viaPrepared->converged) << viaPrepared->message;
+  EXPECT_TRUE(viaPrepared->T_scene_model.isApprox(viaCloud->T_scene_model, 1e-9));
+  const auto e = geometry::poseError(viaPrepared->T_scene_model, truth);
+  EXPECT_LT(e.translation, 0.002);
+  EXPECT_LT(e.rotation, 0.5 * kDeg);
+
+  // the same prepared model again (as the sweep does): the same answer
+  auto again = registerModel(*model, clouds, s);
+  ASSERT_TRUE(again.ok());
+  EXPECT_TRUE(again->T_scene_model.isApprox(viaPrepared->T_scene_model, 1e-12));
+}
+
+TEST(RegistrationModel, AModelPreparedAtAnotherCoarseVoxelIsPreparedAgain) {
+  RegistrationSettings s;
+  s.crop = scenes::benchCrop();
+  const auto clouds = scenes::capture(shiftedTruth(), 32);
+  RegistrationSettings other = s;
+  other.coarseVoxel = 0.03;
+  auto model = prepareModel(scenes::jointModelCloud(), other);
+  ASSERT_TRUE(model.ok());
+  auto viaMismatch = registerModel(*model, clouds, s);
+  auto viaCloud = registerModel(scenes::jointModelCloud(), clouds, s);
+  ASSERT_TRUE(viaMismatch.ok() && viaCloud.ok());
+  EXPECT_TRUE(viaMismatch->T_scene_model.isApprox(viaCloud->T_scene_model, 1e-9));
+}
+
+TEST(RegistrationModel, EmptyNaNAndBadParametersAreErrors) {
+  auto r = RegistrationModel::prepare(PointCloud{}, 0.012, 0.012);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("the model cloud is empty"), std::string::npos);
+  PointCloud nan;
+  nan.points.assign(10, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
+  r = RegistrationModel::prepare(nan, 0.012, 0.012);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("no finite point"), std::string::npos);
+  r = RegistrationModel::prepare(scenes::jointModelCloud(), 0.0, 0.012);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("must be positive"), std::string::npos);
+}
+
+TEST(DetailIcp, StopsWhenSettledAboveTheDistanceFloor) {
+  // A noisy plane (sigma 5 mm) onto a clean one: 3 x rmse stays above the 10 mm floor, and the
+  // run must end when its updates vanish, not at the iteration limit.
+  PointCloud target;
+  for (int i = -40; i <= 40; ++i)
+    for (int j = -40; j <= 40; ++j) {
+      target.points.emplace_back(0.005f * static_cast<float>(i), 0.005f * static_cast<float>(j),
+                                 0.0005f * static_cast<float>(i % 3));
+      target.normals.emplace_back(0.0f, 0.0f, 1.0f);
+    }
+  const detail::KdTree tree(target.points);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<float> noise(0.0f, 0.005f);
+  std::vector<Eigen::Vector3f> source;
+  for (std::size_t i = 0; i < target.points.size(); i += 3)
+    source.push_back(target.points[i] + Eigen::Vector3f(0.0f, 0.0f, 0.01f + noise(rng)));
+  detail::IcpOptions o;
+  o.maxIterations = 60;
+  o.maxDistance = 0.05;
+  o.minDistance = 0.01;
+  o.epsilon = 1e-6;
+  const auto out = detail::icp(source, target, tree, geometry::Pose::Identity(), o, Progress::none());
+  EXPECT_TRUE(out.converged);
+  EXPECT_LT(out.iterations, 30);
+  EXPECT_NEAR(out.T_target_source.translation().z(), -0.01, 0.002);
+}
+
+}  // namespace
+}  // namespace weldcell::perception
