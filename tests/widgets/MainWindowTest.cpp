@@ -34,6 +34,20 @@ class MainWindowTest : public QObject {
     QVERIFY(w.statusBar() != nullptr);
   }
 
+  void logCountsARepeatedMessageOnOneLine() {
+    weldcell::widgets::LogDock log;
+    log.append("info", "collision", "matrix loaded");
+    log.append("info", "collision", "matrix loaded");
+    log.append("info", "collision", "matrix loaded");
+    log.append("warning", "planning", "slow");
+    log.append("info", "collision", "matrix loaded");
+    const QStringList lines = log.text().split('\n');
+    QCOMPARE(lines.size(), 3);
+    QVERIFY2(lines[0].endsWith("[collision] matrix loaded  (\u00d73)"), qPrintable(lines[0]));
+    QVERIFY(lines[1].endsWith("[planning] slow"));
+    QVERIFY(lines[2].endsWith("[collision] matrix loaded"));
+  }
+
   void aboutNamesLibraryVersions() {
     const QString text = weldcell::widgets::aboutText();
     for (const char* lib : {"Qt", "VTK", "PCL", "OMPL", "FCL", "assimp", "Eigen"}) QVERIFY2(text.contains(lib), lib);

@@ -4,6 +4,7 @@
 #include <QMetaObject>
 #include <QPlainTextEdit>
 #include <QPointer>
+#include <QTextCursor>
 
 #include "common/Diagnostics.hpp"
 
@@ -34,7 +35,20 @@ LogDock::~LogDock() { diagnostics::setHandler(nullptr); }
 
 void LogDock::append(const QString& severity, const QString& source, const QString& message) {
   const QString time = QDateTime::currentDateTime().toString("HH:mm:ss");
-  view_->appendPlainText(QString("%1  %2  [%3] %4").arg(time, severity.leftJustified(7), source, message));
+  QString line = QString("%1  %2  [%3] %4").arg(time, severity.leftJustified(7), source, message);
+  const QString key = severity + '\n' + source + '\n' + message;
+  if (key == last_ && repeats_ > 0) {
+    ++repeats_;
+    line += QString("  (\u00d7%1)").arg(repeats_);
+    QTextCursor c = view_->textCursor();
+    c.movePosition(QTextCursor::End);
+    c.select(QTextCursor::BlockUnderCursor);  // the last line and the break before it
+    c.removeSelectedText();
+  } else {
+    last_ = key;
+    repeats_ = 1;
+  }
+  view_->appendPlainText(line);
   if (severity == "warning" || severity == "error") emit problemReported(message);
 }
 

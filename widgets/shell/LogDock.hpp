@@ -15,7 +15,9 @@ class LogDock : public QDockWidget {
   explicit LogDock(QWidget* parent = nullptr);
   ~LogDock() override;
 
-  /// @brief Appends a line; safe to call from the GUI thread only (diagnostics are queued).
+  /// @brief Appends a line; safe to call from the GUI thread only (diagnostics are queued). A
+  /// message equal to the last one replaces it, counted ("(x2)"): the GUI builds a collision
+  /// world for goals and another for each planning run, and each says where its matrix came from.
   void append(const QString& severity, const QString& source, const QString& message);
   [[nodiscard]] QString text() const;
 
@@ -25,6 +27,8 @@ class LogDock : public QDockWidget {
 
  private:
   QPlainTextEdit* view_;
+  QString last_;    // severity, source and message of the last line
+  int repeats_ = 0;  // how often the last line came
 };
 
 }  // namespace weldcell::widgets
