@@ -2,6 +2,7 @@
 // the demo cell on its pedestal, a goal in collision in red with the robot at it, and the
 // registration before/after views. Picking in the view selects in the tree and the properties.
 #include <QDockWidget>
+#include <vtkCamera.h>
 #include <vtkRenderer.h>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -132,6 +133,25 @@ class PanelsRenderTest : public QObject {
       QVERIFY(doc->model()->tcpInWorld(doc->displayedJoints()).isApprox(doc->model()->cell.goals[1].T_world_tcp, 1e-6));
     doc->undoStack()->undo();
     QVERIFY(doc->model()->cell.goals[1].T_world_tcp.translation().isApprox(p0));
+  }
+
+  void fitToViewFramesTheCellNotTheGoalHandle() {
+    Window win;
+    CellDocument* doc = win.w.document();
+    doc->selection()->setCurrent({Kind::Goal, 1});  // the robot at the goal, the handle on it
+    auto* goals = win.w.findChild<GoalsPanel*>();
+    QVERIFY(goals->handle() && goals->handle()->goal() == 1);
+    win.w.viewport()->setStandardView(Viewport::StandardView::Iso);
+    win.view();
+    for (int k = 0; k < 3; ++k) win.w.viewport()->fitToView();  // must not zoom out step by step
+    double with[3];
+    win.w.viewport()->renderer()->GetActiveCamera()->GetPosition(with);
+    goals->handle()->setGoal(-1);  // the same scene without the handle
+    win.w.viewport()->fitToView();
+    double without[3];
+    win.w.viewport()->renderer()->GetActiveCamera()->GetPosition(without);
+    for (int i = 0; i < 3; ++i)
+      QVERIFY2(std::abs(with[i] - without[i]) < 1e-6, qPrintable(QString::number(with[i] - without[i])));
   }
 
   void registrationBeforeAndAfter() {

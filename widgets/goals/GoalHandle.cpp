@@ -86,6 +86,7 @@ GoalHandle::GoalHandle(CellDocument* doc, Viewport* viewport)
     actor->GetProperty()->SetAmbient(0.3);
     actor->SetVisibility(false);
     actor->PickableOn();
+    actor->UseBoundsOff();  // a tool scaled to the view, not part of the scene: fit-to-view ignores it
     viewport_->renderer()->AddActor(actor);
     pickList_->AddItem(actor);
     actors_[static_cast<std::size_t>(i)] = actor;
