@@ -8,6 +8,7 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -30,14 +31,8 @@ bool hasField(const pcl::PCLPointCloud2& c, const std::string& name) {
   return std::any_of(c.fields.begin(), c.fields.end(), [&](const auto& f) { return f.name == name; });
 }
 
-/// Reads an uncompressed binary PCD itself, from the header already checked: PCL 1.13's reader
-/// crashed (a segmentation fault inside PCDReader::read) on a binary PCD fuzz_cloud made.
-Result<pcl::PCLPointCloud2> readBinaryPcd(const std::filesystem::path& path, const detail::PcdHeader& h) {
-  std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> data(static_cast<std::size_t>(h.points * h.pointBytes));
-  in.seekg(static_cast<std::streamoff>(h.headerBytes));
-  if (!in || !in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size())))
-    return Error::io(path.string() + ": cannot read the PCD's binary data");
+/// A PCL cloud blob laid out as the header says (its data not yet allocated).
+pcl::PCLPointCloud2 blobFor(const detail::PcdHeader& h) {
   pcl::PCLPointCloud2 blob;
   blob.width = static_cast<std::uint32_t>(h.width);
   blob.height = static_cast<std::uint32_t>(h.height);
@@ -55,8 +50,77 @@ Result<pcl::PCLPointCloud2> readBinaryPcd(const std::filesystem::path& path, con
     else pf.datatype = f.size == 1 ? T::UINT8 : f.size == 2 ? T::UINT16 : T::UINT32;
     blob.fields.push_back(pf);
   }
-  blob.data = std::move(data);
   blob.is_dense = false;
+  return blob;
+}
+
+/// Reads an uncompressed binary PCD itself, from the header already checked: PCL 1.13's reader
+/// crashed (a segmentation fault inside PCDReader::read) on a binary PCD fuzz_cloud made.
+Result<pcl::PCLPointCloud2> readBinaryPcd(const std::filesystem::path& path, const detail::PcdHeader& h) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> data(static_cast<std::size_t>(h.points * h.pointBytes));
+  in.seekg(static_cast<std::streamoff>(h.headerBytes));
+  if (!in || !in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size())))
+    return Error::io(path.string() + ": cannot read the PCD's binary data");
+  pcl::PCLPointCloud2 blob = blobFor(h);
+  blob.data = std::move(data);
+  return blob;
+}
+
+/// Stores `v` as a field value of `type` and `size` at `to`.
+void storeValue(unsigned char* to, char type, std::uint64_t size, double v) {
+  const auto clamped = [&](double lo, double hi) { return std::isfinite(v) ? std::clamp(std::round(v), lo, hi) : 0.0; };
+  if (type == 'F' && size == 4) {
+    const auto f = static_cast<float>(v);
+    std::memcpy(to, &f, 4);
+  } else if (type == 'F') {
+    std::memcpy(to, &v, 8);
+  } else if (size == 8) {
+    // a 64-bit integer field: not used (blobFor leaves it out)
+  } else if (type == 'I') {
+    const double lo = -std::ldexp(1.0, static_cast<int>(8 * size - 1)), hi = -lo - 1.0;
+    const auto i = static_cast<std::int32_t>(clamped(lo, hi));
+    std::memcpy(to, &i, size);  // little-endian: the low bytes
+  } else {
+    const auto u = static_cast<std::uint32_t>(clamped(0.0, std::ldexp(1.0, static_cast<int>(8 * size)) - 1.0));
+    std::memcpy(to, &u, size);
+  }
+}
+
+/// Reads an ASCII PCD itself, from the header already checked: PCL 1.13's reader used freed
+/// memory on an ASCII PCD fuzz_cloud made (a heap-use-after-free inside PCDReader::read).
+Result<pcl::PCLPointCloud2> readAsciiPcd(const std::filesystem::path& path, const detail::PcdHeader& h) {
+  std::error_code ec;
+  const std::uint64_t bytes = std::filesystem::file_size(path, ec);
+  if (ec) return Error::io(path.string() + ": cannot read the PCD's ASCII data: " + ec.message());
+  std::ifstream in(path, std::ios::binary);
+  std::string text(static_cast<std::size_t>(bytes - std::min<std::uint64_t>(bytes, h.headerBytes)), '\0');
+  in.seekg(static_cast<std::streamoff>(h.headerBytes));
+  if (!in || !in.read(text.data(), static_cast<std::streamsize>(text.size())))
+    return Error::io(path.string() + ": cannot read the PCD's ASCII data");
+  pcl::PCLPointCloud2 blob = blobFor(h);
+  blob.data.assign(static_cast<std::size_t>(h.points * h.pointBytes), 0);
+  std::size_t at = 0;
+  const auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  for (std::uint64_t i = 0; i < h.points; ++i) {
+    unsigned char* point = blob.data.data() + i * h.pointBytes;
+    for (const auto& f : h.fields)
+      for (std::uint64_t k = 0; k < f.count; ++k) {
+        while (at < text.size() && isSpace(text[at])) ++at;
+        const std::size_t begin = at;
+        while (at < text.size() && !isSpace(text[at])) ++at;
+        if (begin == at)
+          return Error::parse(path.string() + ": truncated PCD: the ASCII data ends in point " + std::to_string(i + 1) +
+                              " of " + std::to_string(h.points));
+        double v = 0.0;
+        const auto parsed = std::from_chars(text.data() + begin, text.data() + at, v);
+        if (parsed.ec != std::errc() || parsed.ptr != text.data() + at)
+          return Error::parse(path.string() + ": malformed PCD: point " + std::to_string(i + 1) + " has '" +
+                              text.substr(begin, std::min<std::size_t>(at - begin, 20)) + "' for field '" + f.name +
+                              "', not a number");
+        storeValue(point + f.offset + k * f.size, f.type, f.size, v);
+      }
+  }
   return blob;
 }
 
@@ -106,8 +170,13 @@ Result<PointCloud> loadCloud(const std::filesystem::path& path, const std::strin
         if (!read) return read.error();
         blob = std::move(*read);
         rc = 0;
+      } else if (pcd->data == detail::PcdHeader::Data::Ascii) {
+        auto read = readAsciiPcd(path, *pcd);
+        if (!read) return read.error();
+        blob = std::move(*read);
+        rc = 0;
       } else {
-        pcl::PCDReader reader;
+        pcl::PCDReader reader;  // binary_compressed (LZF)
         rc = reader.read(path.string(), blob);
       }
     } else {

@@ -42,6 +42,39 @@ INSTANTIATE_TEST_SUITE_P(Encodings, CloudRoundTrip,
                                            std::make_pair("c.pcd", PcdEncoding::BinaryCompressed),
                                            std::make_pair("d.ply", PcdEncoding::Binary)));
 
+TEST(CloudIO, ColoursSurviveEveryEncoding) {
+  // ASCII and binary PCD are read by WeldCell itself, compressed PCD and PLY by PCL: all agree
+  test::TempDir dir;
+  PointCloud c = sample();
+  c.normals.clear();  // saveCloud writes normals or colours
+  for (std::size_t i = 0; i < c.size(); ++i)
+    c.colors.push_back({static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(255 - i), static_cast<std::uint8_t>(2 * i)});
+  for (const auto& [name, enc] : {std::make_pair("a.pcd", PcdEncoding::Ascii), std::make_pair("b.pcd", PcdEncoding::Binary),
+                                  std::make_pair("c.pcd", PcdEncoding::BinaryCompressed), std::make_pair("d.ply", PcdEncoding::Binary)}) {
+    ASSERT_TRUE(saveCloud(dir / name, c, enc).ok()) << name;
+    auto back = loadCloud(dir / name);
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    ASSERT_TRUE(back->hasColors()) << name;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      EXPECT_EQ(back->colors[i], c.colors[i]) << name << " point " << i;
+      EXPECT_NEAR((back->points[i] - c.points[i]).norm(), 0.0f, 1e-5f) << name;
+    }
+  }
+}
+
+TEST(CloudIO, AsciiPcdWithIntegerAndMultiValueFieldsLoads) {
+  test::TempDir dir;
+  const auto path = dir / "fields.pcd";
+  std::ofstream(path) << "VERSION 0.7\nFIELDS label x y z hist\nSIZE 2 4 4 4 1\nTYPE U F F F I\nCOUNT 1 1 1 1 3\n"
+                         "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n"
+                         "7 0.5 -1.25 2 -1 0 1\r\n65535 1e-3 2.5e2 -3 4 5 6\n";
+  auto c = loadCloud(path);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  ASSERT_EQ(c->size(), 2u);
+  EXPECT_TRUE(c->points[0].isApprox(Eigen::Vector3f(0.5f, -1.25f, 2.0f)));
+  EXPECT_TRUE(c->points[1].isApprox(Eigen::Vector3f(0.001f, 250.0f, -3.0f)));
+}
+
 TEST(CloudIO, NaNPointsOfAnOrganizedCloudAreDropped) {
   test::TempDir dir;
   const auto path = dir / "organized.pcd";
