@@ -35,6 +35,8 @@ std::optional<RegistrationMethod> registrationMethodFromString(const std::string
 
 namespace {
 
+constexpr double kChordTurn = 2.0 * M_PI / 180.0;  ///< [rad] see chordTurnStarts
+
 std::string mm(double m) {
   std::ostringstream s;
   s.precision(4);
@@ -203,6 +205,12 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
     starts = found->T_model_scene;
     how = "global search (" + std::to_string(found->hypotheses) + " hypotheses, " + std::to_string(starts.size()) +
           " refined) + ";
+    if (s.method != RegistrationMethod::Icp) {
+      // Two more starts: the best turned about the part's long axis, out of a near basin (see
+      // chordTurnStarts). Measured: 11 -> 4 misses in 128 demo-cell sweep registrations.
+      const auto more = detail::chordTurnStarts(pm, s.uprightRotation, starts.front(), kChordTurn);
+      starts.insert(starts.end(), more.begin(), more.end());
+    }
   }
   if (progress.cancelled()) return Error::cancelled("registration: cancelled by the user");
   progress.report(0.7, "ICP");

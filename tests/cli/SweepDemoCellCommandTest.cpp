@@ -34,6 +34,23 @@ TEST_P(SweepDemoCell, FindsTheWorkpieceTo2mmAndHalfADegree) {
   }
 }
 
+TEST(SweepDemoCellNearBasin, ThePartTurnedByNinetyDegreesIsFoundNotTwentyMillimetresBeside) {
+  // Seed 7 at -90 deg of yaw: ICP settled in a near basin 22 mm / 2.1 deg off (a turn about the
+  // chord) until the final stage also started from the best turned about the part's long axis.
+  TempDir dir;
+  const std::string project = (sourceDir() / "projects/tky-demo/tky-demo.wcell").string();
+  const auto r = runCli({"sweep", project, "--axis", "yaw", "--max", "-90", "--steps", "4", "--seed", "7", "--csv",
+                         (dir / "sweep.csv").string(), "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 4u);
+  for (const auto& row : j["rows"]) {
+    EXPECT_TRUE(row["converged"].get<bool>()) << row.dump();
+    EXPECT_LE(row["translation_error"].get<double>(), 0.002) << row.dump();
+    EXPECT_LE(row["rotation_error_deg"].get<double>(), 0.5) << row.dump();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Extremes, SweepDemoCell,
     ::testing::Values(Offset{"x200mm", "x", "0.2"}, Offset{"xMinus200mm", "x", "-0.2"}, Offset{"x600mm", "x", "0.6"},

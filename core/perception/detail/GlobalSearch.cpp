@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -132,6 +133,33 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   r.inlierRatio = fine.front().score.inlierRatio;
   r.hypotheses = o.yawHypotheses;
   return r;
+}
+
+std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Eigen::Matrix3d& uprightRotation,
+                                            const geometry::Pose& T_model_scene, double angle) {
+  const PointCloud& m = model.coarse;
+  if (m.size() < 3) return {};
+  const Eigen::Vector3d c = m.centroid();
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const auto& p : m.points) {
+    const Eigen::Vector3d d = p.cast<double>() - c;
+    C.noalias() += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(C);
+  const Eigen::Vector3d axis = es.eigenvectors().col(2);
+  const Eigen::Vector3d up = uprightRotation.transpose() * Eigen::Vector3d::UnitZ();  // world up, part frame
+  double height = 0.0;
+  for (const auto& p : m.points) height = std::max(height, (p.cast<double>() - c).dot(up));
+  const Eigen::Vector3d top = c + height * up;
+  std::vector<geometry::Pose> starts;
+  for (const double a : {-angle, angle}) {
+    geometry::Pose turn = geometry::Pose::Identity();  // about `axis` through `top` (part frame)
+    turn.linear() = Eigen::AngleAxisd(a, axis).toRotationMatrix();
+    turn.translation() = top - turn.linear() * top;
+    starts.push_back(turn.inverse() * T_model_scene);  // T_model_scene' = (T_scene_model * turn)^-1
+  }
+  return starts;
 }
 
 }  // namespace weldcell::perception::detail

@@ -31,6 +31,14 @@ struct GlobalSearchResult {
   int hypotheses = 0;
 };
 
+/// @brief Starts beside a refined pose `T_model_scene` for one more ICP each: the part turned by
+/// ±`angle` [rad] about its long (principal) axis through its top (the highest point when
+/// upright, `uprightRotation` as in the options). A tubular joint's long chord and its braces'
+/// tips hold ICP in a near basin ~20 mm / 2 deg off, a turn about such an axis away (measured:
+/// 8 of 128 demo-cell sweep registrations); from these starts ICP finds the true one.
+std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Eigen::Matrix3d& uprightRotation,
+                                            const geometry::Pose& T_model_scene, double angle);
+
 /// `scene` drives the yaw hypotheses (e.g. DoN-filtered), `refineScene` the refinement of the
 /// best; the hypotheses run on the model's coarse copy (at its coarse voxel), the refinement on
 /// the full model.

@@ -8,6 +8,7 @@
 
 #include "PerceptionTestScenes.hpp"
 #include "perception/Registration.hpp"
+#include "perception/detail/GlobalSearch.hpp"
 #include "perception/detail/Icp.hpp"
 #include "perception/detail/PreparedModel.hpp"
 
@@ -77,6 +78,28 @@ TEST(RegistrationModel, EmptyNaNAndBadParametersAreErrors) {
   r = RegistrationModel::prepare(scenes::jointModelCloud(), 0.0, 0.012);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("must be positive"), std::string::npos);
+}
+
+TEST(ChordTurnStarts, TurnThePoseAboutThePartsLongAxisThroughItsTop) {
+  // A bar along x, 1 m long, with a post on top: its long axis is x, its top the post's tip.
+  PointCloud bar;
+  for (int i = 0; i <= 100; ++i) bar.points.emplace_back(0.01f * static_cast<float>(i) - 0.5f, 0.0f, 0.0f);
+  for (int i = 0; i <= 20; ++i) bar.points.emplace_back(0.0f, 0.0f, 0.01f * static_cast<float>(i));
+  auto model = RegistrationModel::prepare(bar, 0.005, 0.02);
+  ASSERT_TRUE(model.ok()) << model.error().message;
+  geometry::Pose T = geometry::Pose::Identity();  // T_model_scene
+  T.translation() = Eigen::Vector3d(0.3, -0.2, 0.1);
+  T.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto starts = detail::chordTurnStarts(model->prepared(), Eigen::Matrix3d::Identity(), T, 2.0 * kDeg);
+  ASSERT_EQ(starts.size(), 2u);
+  const Eigen::Vector3d top = model->prepared().coarse.centroid() +
+                              Eigen::Vector3d(0, 0, 0.2 - model->prepared().coarse.centroid().z());
+  for (const auto& S : starts) {
+    const geometry::Pose turn = T * S.inverse();  // part-frame motion between the two T_scene_model
+    EXPECT_NEAR(Eigen::AngleAxisd(turn.linear()).angle(), 2.0 * kDeg, 1e-9);
+    EXPECT_NEAR(std::abs(Eigen::AngleAxisd(turn.linear()).axis().x()), 1.0, 1e-3);
+    EXPECT_LT((turn * top - top).norm(), 1e-3) << "the top stays";
+  }
 }
 
 TEST(DetailIcp, StopsWhenSettledAboveTheDistanceFloor) {
