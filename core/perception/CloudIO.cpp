@@ -118,7 +118,15 @@ Result<pcl::PCLPointCloud2> readAsciiPcd(const std::filesystem::path& path, cons
           return Error::parse(path.string() + ": malformed PCD: point " + std::to_string(i + 1) + " has '" +
                               text.substr(begin, std::min<std::size_t>(at - begin, 20)) + "' for field '" + f.name +
                               "', not a number");
-        storeValue(point + f.offset + k * f.size, f.type, f.size, v);
+        unsigned char* to = point + f.offset + k * f.size;
+        if (f.type == 'F' && f.size == 4 && (f.name == "rgb" || f.name == "rgba") &&
+            text.find_first_not_of("0123456789", begin) >= at) {
+          // PCL writes a float rgb field as the uint32 of its bits (opaque colours are NaNs as floats)
+          const auto packed = static_cast<std::uint32_t>(std::clamp(v, 0.0, 4294967295.0));
+          std::memcpy(to, &packed, 4);
+        } else {
+          storeValue(to, f.type, f.size, v);
+        }
       }
   }
   return blob;

@@ -62,6 +62,21 @@ TEST(CloudIO, ColoursSurviveEveryEncoding) {
   }
 }
 
+TEST(CloudIO, AsciiPcdFloatRgbAsPclWritesIt) {
+  // TYPE F rgb: PCL writes the uint32 of the float's bits (0xFF00FF00: opaque green), older
+  // writers the float itself (4.2108e+06 has the bits 0x4A8080E0: r 0x80, g 0x80, b 0xE0)
+  test::TempDir dir;
+  const auto path = dir / "rgb.pcd";
+  std::ofstream(path) << "VERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n"
+                         "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n"
+                         "0 0 1 4278255360\n1 0 1 4.2108e+06\n";
+  auto c = loadCloud(path);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  ASSERT_TRUE(c->hasColors());
+  EXPECT_EQ(c->colors[0], (std::array<std::uint8_t, 3>{0, 255, 0}));
+  EXPECT_EQ(c->colors[1], (std::array<std::uint8_t, 3>{0x80, 0x80, 0xE0}));
+}
+
 TEST(CloudIO, AsciiPcdWithIntegerAndMultiValueFieldsLoads) {
   test::TempDir dir;
   const auto path = dir / "fields.pcd";
