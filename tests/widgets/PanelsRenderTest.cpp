@@ -135,6 +135,33 @@ class PanelsRenderTest : public QObject {
     QVERIFY(doc->model()->cell.goals[1].T_world_tcp.translation().isApprox(p0));
   }
 
+  void goalHandleIsDrawnOverTheWorkpiece() {
+    // The saddle goal lies on the seam, half of the handle inside the chord and brace: every
+    // arrow and ring must still show its colour where it is grabbed.
+    Window win;
+    CellDocument* doc = win.w.document();
+    doc->selection()->setCurrent({Kind::Goal, 1});
+    GoalHandle* handle = win.w.findChild<GoalsPanel*>()->handle();
+    QVERIFY(handle && handle->goal() == 1);
+    const QImage img = win.view();
+    using P = GoalHandle::Part;
+    const P parts[6] = {P::MoveX, P::MoveY, P::MoveZ, P::TurnX, P::TurnY, P::TurnZ};
+    for (int i = 0; i < 6; ++i) {
+      const auto g = handle->grabPoint(parts[i]);
+      const int channel = i % 3;  // x red, y green, z blue
+      bool seen = false;
+      for (int dy = -2; dy <= 2 && !seen; ++dy)
+        for (int dx = -2; dx <= 2 && !seen; ++dx) {
+          const QPoint at(g[0] + dx, img.height() - 1 - (g[1] + dy));
+          if (!img.rect().contains(at)) continue;
+          const QColor c = img.pixelColor(at);
+          const int v[3] = {c.red(), c.green(), c.blue()};
+          seen = v[channel] > v[(channel + 1) % 3] + 40 && v[channel] > v[(channel + 2) % 3] + 40;
+        }
+      QVERIFY2(seen, qPrintable(QString("part %1 is hidden at %2, %3").arg(i).arg(g[0]).arg(g[1])));
+    }
+  }
+
   void fitToViewFramesTheCellNotTheGoalHandle() {
     Window win;
     CellDocument* doc = win.w.document();

@@ -87,7 +87,7 @@ GoalHandle::GoalHandle(CellDocument* doc, Viewport* viewport)
     actor->SetVisibility(false);
     actor->PickableOn();
     actor->UseBoundsOff();  // a tool scaled to the view, not part of the scene: fit-to-view ignores it
-    viewport_->renderer()->AddActor(actor);
+    viewport_->overlayRenderer()->AddActor(actor);  // over the scene: never hidden inside the part
     pickList_->AddItem(actor);
     actors_[static_cast<std::size_t>(i)] = actor;
   }
@@ -103,7 +103,7 @@ GoalHandle::GoalHandle(CellDocument* doc, Viewport* viewport)
 GoalHandle::~GoalHandle() {
   viewport_->renderer()->RemoveObserver(renderObserver_);
   viewport_->removeInteraction(this);
-  for (auto& a : actors_) viewport_->renderer()->RemoveActor(a);
+  for (auto& a : actors_) viewport_->overlayRenderer()->RemoveActor(a);
 }
 
 void GoalHandle::setGoal(int index) {
@@ -153,7 +153,7 @@ GoalHandle::Part GoalHandle::partAt(int x, int y) const {
   picker->SetTolerance(0.004);
   picker->PickFromListOn();
   for (auto& a : actors_) picker->AddPickList(a);
-  if (picker->Pick(x, y, 0, viewport_->renderer()) == 0) return Part::None;
+  if (picker->Pick(x, y, 0, viewport_->overlayRenderer()) == 0) return Part::None;
   for (int i = 0; i < 6; ++i)
     if (picker->GetActor() == actors_[static_cast<std::size_t>(i)].Get()) return static_cast<Part>(i + 1);
   return Part::None;

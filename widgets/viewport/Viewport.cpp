@@ -27,6 +27,7 @@ namespace weldcell::widgets {
 struct Viewport::Impl {
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> overlay = vtkSmartPointer<vtkRenderer>::New();  // tools over the scene
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor =
       vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
   vtkSmartPointer<vtkCallbackCommand> makeCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -67,7 +68,15 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_uni
 
   auto& d = *impl_;
   d.window->SetMultiSamples(0);
+  d.window->SetNumberOfLayers(2);
+  d.renderer->SetLayer(0);
   d.window->AddRenderer(d.renderer);
+  // Layer 1, same camera, its own (cleared) depth buffer: the 3D handles stay visible and
+  // grabbable inside or behind the workpiece and the robot.
+  d.overlay->SetLayer(1);
+  d.overlay->SetActiveCamera(d.renderer->GetActiveCamera());
+  d.overlay->InteractiveOff();
+  d.window->AddRenderer(d.overlay);
   d.window->SetInteractor(d.interactor);
   d.interactor->SetRenderWindow(d.window);
   d.interactor->EnableRenderOff();  // renders happen in paintGL only
@@ -126,11 +135,13 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_uni
 Viewport::~Viewport() {
   makeCurrent();
   impl_->renderer->RemoveAllViewProps();
+  impl_->overlay->RemoveAllViewProps();
   impl_->window->Finalize();
   doneCurrent();
 }
 
 vtkRenderer* Viewport::renderer() const { return impl_->renderer; }
+vtkRenderer* Viewport::overlayRenderer() const { return impl_->overlay; }
 vtkGenericOpenGLRenderWindow* Viewport::renderWindow() const { return impl_->window; }
 vtkRenderWindowInteractor* Viewport::interactor() const { return impl_->interactor; }
 long long Viewport::framesRendered() const { return impl_->frames; }

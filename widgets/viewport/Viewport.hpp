@@ -45,6 +45,8 @@ class Viewport : public QOpenGLWidget {
   static QSurfaceFormat defaultFormat();
 
   [[nodiscard]] vtkRenderer* renderer() const;
+  /// @brief Drawn over the scene with the same camera (depth cleared first): for 3D handles.
+  [[nodiscard]] vtkRenderer* overlayRenderer() const;
   [[nodiscard]] vtkGenericOpenGLRenderWindow* renderWindow() const;
   [[nodiscard]] vtkRenderWindowInteractor* interactor() const;
 
