@@ -19,9 +19,11 @@ class KdTree {
   [[nodiscard]] std::size_t size() const { return index_.size(); }
 
   /// @brief Index of the nearest point within sqrt(maxDist2), or -1. `dist2` gets its squared distance.
-  /// With `approx` > 0 the answer may be up to (1 + approx) times farther than the nearest
-  /// (cells beyond best / (1 + approx) are skipped): the short coarse ICP runs of the global
-  /// search need no exact neighbours, and far queries get much cheaper.
+  /// With `approx` > 0, cells farther than best / (1 + approx) are skipped, best starting at
+  /// sqrt(maxDist2): the answer may be up to (1 + approx) times farther than the nearest, and a
+  /// query whose nearest lies beyond sqrt(maxDist2) / (1 + approx) may find none (a shorter
+  /// reach). The short coarse ICP runs of the global search need no exact neighbours, and far
+  /// queries get much cheaper.
   [[nodiscard]] std::int64_t nearest(const Eigen::Vector3f& q, float maxDist2, float& dist2, float approx = 0.0f) const;
 
   /// @brief Appends the indices of all points within `radius` of q to `out` (cleared first).
