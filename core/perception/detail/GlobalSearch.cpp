@@ -30,7 +30,8 @@ struct Candidate {
 
 constexpr double kSameBasinAngle = 1.5 * M_PI / 180.0;  ///< [rad]
 
-/// The coarse ICP runs accept neighbours up to three times as far as the nearest (a coarse
+/// The coarse ICP runs accept neighbours up to three times as far as the nearest, and may find
+/// none for a point whose nearest lies beyond a third of the correspondence distance (a coarse
 /// alignment from a wrong yaw needs no exact ones, and far queries get much cheaper). Measured
 /// on bench_registration: the 48 coarse runs take ~100 instead of 255 ms; the answer moves by
 /// < 0.01 mm; the demo cell's sweeps over four seeds (x, y, z, yaw; 128 registrations) fail in
