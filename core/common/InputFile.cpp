@@ -46,4 +46,15 @@ Result<std::string> readFileHead(const std::filesystem::path& path, std::size_t 
   return head;
 }
 
+Result<std::string> readFileFrom(const std::filesystem::path& path, std::uint64_t from) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return Error::io(path.string() + ": cannot open for reading");
+  const auto end = static_cast<std::uint64_t>(in.tellg());
+  std::string text(static_cast<std::size_t>(end > from ? end - from : 0), '\0');
+  in.seekg(static_cast<std::streamoff>(from));
+  if (!in || !in.read(text.data(), static_cast<std::streamsize>(text.size())))
+    return Error::io(path.string() + ": cannot read the file");
+  return text;
+}
+
 }  // namespace weldcell

@@ -29,6 +29,10 @@ Result<std::string> readInputFile(const std::filesystem::path& path, std::string
 /// @brief At most `maxBytes` from the start of the file (for magic numbers and headers).
 Result<std::string> readFileHead(const std::filesystem::path& path, std::size_t maxBytes);
 
+/// @brief The file from byte `from` to its end (a body after a checked header; check the file's
+/// size with checkInputFile first).
+Result<std::string> readFileFrom(const std::filesystem::path& path, std::uint64_t from);
+
 /// @brief True when `v` is finite and |v| <= limit.
 [[nodiscard]] inline bool saneNumber(double v, double limit = kAbsurdMagnitude) {
   return v == v && v <= limit && v >= -limit;

@@ -90,14 +90,9 @@ void storeValue(unsigned char* to, char type, std::uint64_t size, double v) {
 /// Reads an ASCII PCD itself, from the header already checked: PCL 1.13's reader used freed
 /// memory on an ASCII PCD fuzz_cloud made (a heap-use-after-free inside PCDReader::read).
 Result<pcl::PCLPointCloud2> readAsciiPcd(const std::filesystem::path& path, const detail::PcdHeader& h) {
-  std::error_code ec;
-  const std::uint64_t bytes = std::filesystem::file_size(path, ec);
-  if (ec) return Error::io(path.string() + ": cannot read the PCD's ASCII data: " + ec.message());
-  std::ifstream in(path, std::ios::binary);
-  std::string text(static_cast<std::size_t>(bytes - std::min<std::uint64_t>(bytes, h.headerBytes)), '\0');
-  in.seekg(static_cast<std::streamoff>(h.headerBytes));
-  if (!in || !in.read(text.data(), static_cast<std::streamsize>(text.size())))
-    return Error::io(path.string() + ": cannot read the PCD's ASCII data");
+  auto body = readFileFrom(path, h.headerBytes);
+  if (!body) return body.error();
+  const std::string& text = *body;
   pcl::PCLPointCloud2 blob = blobFor(h);
   blob.data.assign(static_cast<std::size_t>(h.points * h.pointBytes), 0);
   std::size_t at = 0;

@@ -1,5 +1,6 @@
 #include "perception/RegistrationModel.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <string>
 
 #include "perception/Preprocess.hpp"
@@ -22,6 +23,15 @@ Result<RegistrationModel> RegistrationModel::prepare(const PointCloud& model, do
   d->coarse = voxelGrid(d->cloud, coarseVoxel);
   if (!d->coarse.hasNormals()) d->coarse.normals = estimateNormals(d->coarse.points, d->coarse.points, 3.0 * coarseVoxel);
   d->coarseTree = detail::KdTree(d->coarse.points);
+  d->coarseCentroid = d->coarse.centroid();
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const auto& p : d->coarse.points) {
+    const Eigen::Vector3d q = p.cast<double>() - d->coarseCentroid;
+    C.noalias() += q * q.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(C);
+  d->longAxis = es.eigenvectors().col(2);
   return RegistrationModel(std::move(d));
 }
 

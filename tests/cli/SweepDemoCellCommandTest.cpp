@@ -19,14 +19,17 @@ struct Offset {
 
 class SweepDemoCell : public ::testing::TestWithParam<Offset> {};
 
-TEST_P(SweepDemoCell, FindsTheWorkpieceTo2mmAndHalfADegree) {
+/// Runs `weldcell-cli sweep` on the demo cell with `args` and checks every row: converged,
+/// within 2 mm and 0.5 deg of the truth; `rows` of them.
+void expectEveryRowFound(const std::vector<std::string>& args, std::size_t rows) {
   TempDir dir;
-  const std::string project = (sourceDir() / "projects/tky-demo/tky-demo.wcell").string();
-  const auto r = runCli({"sweep", project, "--axis", GetParam().axis, "--max", GetParam().max, "--steps", "2", "--csv",
-                         (dir / "sweep.csv").string(), "--json"});
+  std::vector<std::string> cmd{"sweep", (sourceDir() / "projects/tky-demo/tky-demo.wcell").string()};
+  cmd.insert(cmd.end(), args.begin(), args.end());
+  cmd.insert(cmd.end(), {"--csv", (dir / "sweep.csv").string(), "--json"});
+  const auto r = runCli(cmd);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["rows"].size(), 2u);
+  ASSERT_EQ(j["rows"].size(), rows);
   for (const auto& row : j["rows"]) {
     EXPECT_TRUE(row["converged"].get<bool>()) << row.dump();
     EXPECT_LE(row["translation_error"].get<double>(), 0.002) << row.dump();
@@ -34,21 +37,14 @@ TEST_P(SweepDemoCell, FindsTheWorkpieceTo2mmAndHalfADegree) {
   }
 }
 
+TEST_P(SweepDemoCell, FindsTheWorkpieceTo2mmAndHalfADegree) {
+  expectEveryRowFound({"--axis", GetParam().axis, "--max", GetParam().max, "--steps", "2"}, 2);
+}
+
 TEST(SweepDemoCellNearBasin, ThePartTurnedByNinetyDegreesIsFoundNotTwentyMillimetresBeside) {
   // Seed 7 at -90 deg of yaw: ICP settled in a near basin 22 mm / 2.1 deg off (a turn about the
   // chord) until the final stage also started from the best turned about the part's long axis.
-  TempDir dir;
-  const std::string project = (sourceDir() / "projects/tky-demo/tky-demo.wcell").string();
-  const auto r = runCli({"sweep", project, "--axis", "yaw", "--max", "-90", "--steps", "4", "--seed", "7", "--csv",
-                         (dir / "sweep.csv").string(), "--json"});
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["rows"].size(), 4u);
-  for (const auto& row : j["rows"]) {
-    EXPECT_TRUE(row["converged"].get<bool>()) << row.dump();
-    EXPECT_LE(row["translation_error"].get<double>(), 0.002) << row.dump();
-    EXPECT_LE(row["rotation_error_deg"].get<double>(), 0.5) << row.dump();
-  }
+  expectEveryRowFound({"--axis", "yaw", "--max", "-90", "--steps", "4", "--seed", "7"}, 4);
 }
 
 INSTANTIATE_TEST_SUITE_P(

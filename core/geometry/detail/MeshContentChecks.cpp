@@ -1,7 +1,6 @@
 // The checks of a mesh file's bytes before assimp 5.2 sees them: STL and PLY here, OBJ and
 // COLLADA in their own files.
 #include <cstring>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -12,16 +11,6 @@
 
 namespace weldcell::geometry::detail {
 namespace {
-
-/// The file's bytes from offset `from` on (the checks below look at one in-memory copy).
-Result<std::string> readFrom(const std::filesystem::path& path, std::uint64_t from, std::uint64_t bytes) {
-  std::ifstream in(path, std::ios::binary);
-  std::string text(static_cast<std::size_t>(bytes > from ? bytes - from : 0), '\0');
-  in.seekg(static_cast<std::streamoff>(from));
-  if (!in || !in.read(text.data(), static_cast<std::streamsize>(text.size())))
-    return Error::io(path.string() + ": cannot read the file");
-  return text;
-}
 
 /// Looks in `text` (the file from byte `base` on) for a byte a text format cannot hold: a C0
 /// control character but tab, line feed and carriage return, and with `asciiOnly` any byte >=
@@ -111,7 +100,7 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
     if (ply->count("face") > options.maxTriangles)
       return Error::invalid(name + ": PLY announces " + std::to_string(ply->count("face")) +
                             " faces, more than the limit of " + std::to_string(options.maxTriangles));
-    auto body = readFrom(path, ply->headerBytes, bytes);
+    auto body = readFileFrom(path, ply->headerBytes);
     if (!body) return body.error();
     if (ply->format == PlyHeader::Format::Ascii) {
       if (auto st = checkTextBytes(path, *body, ply->headerBytes, true, "ASCII PLY body is not text"); !st) return st;
@@ -121,12 +110,12 @@ Status checkMeshContent(const std::filesystem::path& path, const std::string& ex
   }
   if (ext == ".obj") {
     if (h.find('\0') != std::string::npos) return Error::parse(name + ": not a text OBJ file (binary data)");
-    auto text = readFrom(path, 0, bytes);
+    auto text = readFileFrom(path, 0);
     if (!text) return text.error();
     return checkObjContent(path, *text);
   }
   if (h.find("<COLLADA") == std::string::npos) return Error::parse(name + ": not a COLLADA file (no <COLLADA> element)");
-  auto text = readFrom(path, 0, bytes);
+  auto text = readFileFrom(path, 0);
   if (!text) return text.error();
   if (auto st = checkTextBytes(path, *text, 0, false, "not well-formed XML (a control character)"); !st) return st;
   return checkColladaContent(path, *text);

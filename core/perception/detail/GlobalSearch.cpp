@@ -2,7 +2,6 @@
 
 #include <tbb/parallel_for.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -39,6 +38,12 @@ constexpr double kSameBasinAngle = 1.5 * M_PI / 180.0;  ///< [rad]
 constexpr float kCoarseApproximation = 2.0f;
 
 bool better(const Score& a, const Score& b) { return a.truncatedCost < b.truncatedCost; }
+
+/// Two poses in one basin: closer than `scale` coarse voxels and `scale` x kSameBasinAngle.
+bool sameBasin(const geometry::Pose& a, const geometry::Pose& b, double coarseVoxel, double scale) {
+  const auto e = geometry::poseError(a, b);
+  return e.translation < scale * coarseVoxel && e.rotation < scale * kSameBasinAngle;
+}
 
 }  // namespace
 
@@ -92,10 +97,8 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   // four copies of a pose 23 mm / 2.3 deg off).
   std::vector<Candidate> distinct;
   for (const Candidate& c : cands) {
-    const bool seen = std::any_of(distinct.begin(), distinct.end(), [&](const Candidate& d) {
-      const auto e = geometry::poseError(c.T, d.T);
-      return e.translation < coarseVoxel && e.rotation < kSameBasinAngle;
-    });
+    const bool seen = std::any_of(distinct.begin(), distinct.end(),
+                                  [&](const Candidate& d) { return sameBasin(c.T, d.T, coarseVoxel, 1.0); });
     if (!seen) distinct.push_back(c);
   }
   cands = std::move(distinct);
@@ -120,16 +123,11 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   // best would only cost the caller a full ICP (measured on the bench scene: 2 of 4 refined
   // poses were one basin, the other two cost 1.7x the best and took 40 final iterations each).
   GlobalSearchResult r;
-  std::vector<const Candidate*> kept;
   for (const Candidate& c : fine) {
     if (c.score.truncatedCost > o.ambiguity * fine.front().score.truncatedCost) break;
-    const bool seen = std::any_of(kept.begin(), kept.end(), [&](const Candidate* d) {
-      const auto e = geometry::poseError(c.T, d->T);
-      return e.translation < 0.25 * coarseVoxel && e.rotation < 0.25 * kSameBasinAngle;
-    });
-    if (seen) continue;
-    kept.push_back(&c);
-    r.T_model_scene.push_back(c.T);
+    const bool seen = std::any_of(r.T_model_scene.begin(), r.T_model_scene.end(),
+                                  [&](const geometry::Pose& T) { return sameBasin(c.T, T, coarseVoxel, 0.25); });
+    if (!seen) r.T_model_scene.push_back(c.T);
   }
   r.inlierRatio = fine.front().score.inlierRatio;
   r.hypotheses = o.yawHypotheses;
@@ -140,15 +138,8 @@ std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Ei
                                             const geometry::Pose& T_model_scene, double angle) {
   const PointCloud& m = model.coarse;
   if (m.size() < 3) return {};
-  const Eigen::Vector3d c = m.centroid();
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const auto& p : m.points) {
-    const Eigen::Vector3d d = p.cast<double>() - c;
-    C.noalias() += d * d.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(C);
-  const Eigen::Vector3d axis = es.eigenvectors().col(2);
+  const Eigen::Vector3d& c = model.coarseCentroid;
+  const Eigen::Vector3d& axis = model.longAxis;
   const Eigen::Vector3d up = uprightRotation.transpose() * Eigen::Vector3d::UnitZ();  // world up, part frame
   double height = 0.0;
   for (const auto& p : m.points) height = std::max(height, (p.cast<double>() - c).dot(up));

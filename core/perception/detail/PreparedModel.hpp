@@ -14,6 +14,8 @@ struct PreparedModel {
   double coarseVoxel = 0.0;
   PointCloud coarse;  ///< cloud voxel-filtered at coarseVoxel, with normals
   KdTree coarseTree;  ///< over coarse.points
+  Eigen::Vector3d coarseCentroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d longAxis = Eigen::Vector3d::UnitX();  ///< principal axis of `coarse` (unit)
 };
 
 }  // namespace weldcell::perception::detail

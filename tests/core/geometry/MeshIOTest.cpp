@@ -66,21 +66,30 @@ TEST(MeshIOTest, ObjWithObjectsSlashedAndRelativeIndicesLoads) {
   EXPECT_NEAR(loaded->bounds().max().z(), 1.0, 1e-12);
 }
 
+/// A COLLADA file of one triangle (geometry "g") in node "n" of scene "s": `libraries` before
+/// the geometry library, `node` the contents of node "n" and what follows it in the scene
+/// (it closes "n"), `scene` more instances in <scene> before the visual scene's.
+std::string oneTriangleCollada(const std::string& libraries, const std::string& node, const std::string& scene) {
+  return "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\">" + libraries +
+         "<library_geometries><geometry id=\"g\"><mesh>"
+         "<source id=\"pos\"><float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common>"
+         "<accessor source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" "
+         "type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common></source>"
+         "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#pos\"/></vertices><triangles count=\"1\">"
+         "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 2</p></triangles></mesh></geometry>"
+         "</library_geometries>"
+         "<library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">" +
+         node + "</visual_scene></library_visual_scenes><scene>" + scene +
+         "<instance_visual_scene url=\"#s\"/></scene></COLLADA>";
+}
+
 TEST(MeshIOTest, ColladaWithPhysicsInstancesWithoutUrlLoads) {
   // <instance_rigid_body> names its body and target, not a url: only what assimp resolves needs one
   test::TempDir dir;
   const auto path = dir / "with-physics.dae";
-  writeBytes(path,
-             "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
-             "<source id=\"pos\"><float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common>"
-             "<accessor source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" "
-             "type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common></source>"
-             "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#pos\"/></vertices><triangles count=\"1\">"
-             "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 2</p></triangles></mesh></geometry>"
-             "</library_geometries><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
-             "<instance_geometry url=\"#g\"/></node></visual_scene></library_visual_scenes><scene>"
-             "<instance_physics_scene url=\"#s\"><instance_rigid_body body=\"b\" target=\"#n\"/></instance_physics_scene>"
-             "<instance_visual_scene url=\"#s\"/></scene></COLLADA>");
+  writeBytes(path, oneTriangleCollada("", "<instance_geometry url=\"#g\"/></node>",
+                                      "<instance_physics_scene url=\"#s\"><instance_rigid_body body=\"b\" "
+                                      "target=\"#n\"/></instance_physics_scene>"));
   auto loaded = loadMesh(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   EXPECT_EQ(loaded->triangleCount(), 1u);
@@ -90,19 +99,12 @@ TEST(MeshIOTest, ColladaLightColoursOfThreeValuesLoad) {
   // effect colours need four values (assimp reads four), a light's colour three
   test::TempDir dir;
   const auto path = dir / "with-light.dae";
-  writeBytes(path,
-             "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_lights><light id=\"l\"><technique_common>"
-             "<point><color sid=\"color\">1 1 1</color><constant_attenuation>1</constant_attenuation></point>"
-             "</technique_common></light></library_lights><library_geometries><geometry id=\"g\"><mesh>"
-             "<source id=\"pos\"><float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common>"
-             "<accessor source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" "
-             "type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common></source>"
-             "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#pos\"/></vertices><triangles count=\"1\">"
-             "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 2</p></triangles></mesh></geometry>"
-             "</library_geometries><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
-             "<matrix>1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1</matrix><instance_geometry url=\"#g\"/></node>"
-             "<node id=\"ln\"><translate>0 0 1</translate><instance_light url=\"#l\"/></node></visual_scene>"
-             "</library_visual_scenes><scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>");
+  writeBytes(path, oneTriangleCollada("<library_lights><light id=\"l\"><technique_common><point><color sid=\"color\">"
+                                      "1 1 1</color><constant_attenuation>1</constant_attenuation></point>"
+                                      "</technique_common></light></library_lights>",
+                                      "<matrix>1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1</matrix><instance_geometry url=\"#g\"/>"
+                                      "</node><node id=\"ln\"><translate>0 0 1</translate><instance_light url=\"#l\"/></node>",
+                                      ""));
   auto loaded = loadMesh(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   EXPECT_EQ(loaded->triangleCount(), 1u);
