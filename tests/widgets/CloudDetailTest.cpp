@@ -1,7 +1,8 @@
 // Level of detail of the cloud layer in the main window: while the camera moves under the
 // user's hand (a left drag, a burst of wheel steps) a big cloud draws its every-k-th-point
 // subsample; when it stops, every point again. Asserted on what the actor's mapper draws. The
-// registration's single-colour cloud actor thins out the same way.
+// registration's single-colour cloud actor thins out the same way, and big meshes (the demo
+// cell's K joint) are drawn decimated (MeshDetail.hpp).
 #include <vtkActor.h>
 #include <vtkMapper.h>
 #include <vtkRenderer.h>
@@ -10,9 +11,11 @@
 #include "QtTestMain.hpp"
 #include "clouds/CloudPanel.hpp"
 #include "flow/FlowDocks.hpp"
+#include "scene/CellScene.hpp"
 #include "scene/CloudActor.hpp"
 #include "scene/CloudDetail.hpp"
 #include "scene/CloudLayer.hpp"
+#include "scene/MeshDetail.hpp"
 #include "shell/MainWindow.hpp"
 #include "viewport/Viewport.hpp"
 
@@ -49,7 +52,7 @@ class CloudDetailTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     CloudLayer* layer = w.flowDocks()->cloudLayer();
-    constexpr std::size_t kBig = 400'000, kSmall = 20'000;
+    constexpr std::size_t kBig = 400'000, kSmall = 15'000;
     w.flowDocks()->clouds()->addCloud("big", gridCloud(kBig));
     w.flowDocks()->clouds()->addCloud("small", gridCloud(kSmall));
     QCOMPARE(layer->count(), 2);
@@ -57,15 +60,17 @@ class CloudDetailTest : public QObject {
     Viewport* v = w.viewport();
     std::vector<std::size_t> drawn;  // the big cloud's points in every frame rendered
     connect(v, &Viewport::frameRendered, this, [&] { drawn.push_back(layer->drawnPointCount(0)); });
-    v->repaint();
+    v->renderNow();
     QCOMPARE(drawn.back(), kBig);
+    const std::size_t jointTriangles = w.scene()->drawnTriangleCount("workpiece");
+    QVERIFY(jointTriangles > kLowDetailTriangles);
 
     // a left drag in an empty corner orbits
     const QPointF at(20, 20);
     send(v, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
     for (int k = 1; k <= 4; ++k) {
       send(v, QEvent::MouseMove, at + QPointF(10 * k, 2 * k), Qt::NoButton, Qt::LeftButton);
-      v->repaint();
+      v->renderNow();
     }
     QVERIFY(v->isCameraMoving());
     QVERIFY(!v->renderer()->GetUseFXAA());  // the moving frames skip the full-screen pass
@@ -74,16 +79,18 @@ class CloudDetailTest : public QObject {
     QVERIFY(thin <= CloudLayer::kLowDetailPoints);
     QCOMPARE(layer->drawnPointCount(0), thin);
     QCOMPARE(layer->drawnPointCount(1), kSmall);  // small clouds stay whole
+    QVERIFY(w.scene()->drawnTriangleCount("workpiece") <= kLowDetailTriangles);
     // a frame drawn while moving holds the subsample (asked for again: a synchronous repaint
     // of the GL widget does not always reach paintGL under Xvfb)
     const std::size_t framesBefore = drawn.size();
-    v->update();
+    v->requestRender();
     QTRY_VERIFY(drawn.size() > framesBefore);
     QCOMPARE(drawn.back(), thin);
     send(v, QEvent::MouseButtonRelease, at + QPointF(40, 8), Qt::LeftButton, Qt::NoButton);
     QVERIFY(!v->isCameraMoving());
     QVERIFY(v->renderer()->GetUseFXAA());
     QCOMPARE(layer->drawnPointCount(0), kBig);
+    QCOMPARE(w.scene()->drawnTriangleCount("workpiece"), jointTriangles);
     // the stop asks for a frame at full detail
     QTRY_COMPARE(drawn.back(), kBig);
 
@@ -118,8 +125,8 @@ class CloudDetailTest : public QObject {
     QCOMPARE(actor.drawnPointCount(), std::size_t{400'000});
     actor.setLowDetail(true);
     QCOMPARE(actor.drawnPointCount(), thin);
-    actor.setCloud(gridCloud(20'000));  // a small cloud is drawn whole even in low detail
-    QCOMPARE(actor.drawnPointCount(), std::size_t{20'000});
+    actor.setCloud(gridCloud(15'000));  // a small cloud is drawn whole even in low detail
+    QCOMPARE(actor.drawnPointCount(), std::size_t{15'000});
     actor.setCloud(gridCloud(400'000));
     QCOMPARE(actor.drawnPointCount(), thin);
     actor.setLowDetail(false);

@@ -6,6 +6,7 @@
 #include <vtkCellPicker.h>
 #include <vtkConeSource.h>
 #include <vtkCubeSource.h>
+#include <vtkMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -57,12 +58,15 @@ vtkSmartPointer<vtkPolyData> lines(const std::vector<std::pair<Eigen::Vector3d, 
 }  // namespace
 
 CellScene::CellScene(vtkRenderer* renderer) : renderer_(renderer) {}
-CellScene::~CellScene() { clear(); }
+CellScene::~CellScene() {
+  clear();
+}
 
 void CellScene::clear() {
   for (auto& [group, props] : props_)
     for (auto& p : props) renderer_->RemoveViewProp(p);
   props_.clear();
+  detail_.clear();
   tagged_.clear();
   flaggedGoals_.clear();
   if (robot_) robot_->removeFrom(renderer_);
@@ -72,6 +76,7 @@ void CellScene::clear() {
 
 void CellScene::add(const std::string& group, vtkSmartPointer<vtkProp3D> prop, ObjectRef ref) {
   renderer_->AddViewProp(prop);
+  detail_.track(vtkActor::SafeDownCast(prop));
   if (auto* actor = vtkActor::SafeDownCast(prop); actor && !ref.isNone()) {
     const double* c = actor->GetProperty()->GetColor();
     tagged_.push_back({actor, ref, Eigen::Vector3d(c[0], c[1], c[2])});
@@ -87,6 +92,7 @@ void CellScene::show(std::shared_ptr<const project::CellModel> model) {
   robot_ = std::make_unique<RobotActors>(m.robot, m.tool, m.cell.robot.T_world_base);
   robot_->setConfiguration(m.home);
   robot_->addTo(renderer_);
+  for (vtkActor* a : robot_->actors()) detail_.track(a);
   addPedestal(m);
   addWorkbench(m);
   addWorkpiece(m);
@@ -185,7 +191,8 @@ void CellScene::addFixtures(const project::CellModel& m) {
     const auto& f = m.cell.fixtures[i];
     const auto mesh = i < m.fixtureMeshes.size() ? m.fixtureMeshes[i] : nullptr;
     auto poly = mesh ? cachedPolyData(*mesh) : box(f.boxSize);
-    add("fixtures", polyActor(poly, {0.85, 0.45, 0.12}, f.T_world_fixture), {ObjectRef::Kind::Fixture, static_cast<int>(i)});
+    add("fixtures", polyActor(poly, {0.85, 0.45, 0.12}, f.T_world_fixture),
+        {ObjectRef::Kind::Fixture, static_cast<int>(i)});
   }
 }
 
@@ -240,7 +247,8 @@ void CellScene::addGoals(const project::CellModel& m) {
     cone->SetDirection(0, 0, 1);
     cone->SetCenter(0, 0, -0.025);
     cone->Update();
-    add("goals", polyActor(cone->GetOutput(), {0.15, 0.75, 0.30}, g.T_world_tcp), {ObjectRef::Kind::Goal, static_cast<int>(gi)});
+    add("goals", polyActor(cone->GetOutput(), {0.15, 0.75, 0.30}, g.T_world_tcp),
+        {ObjectRef::Kind::Goal, static_cast<int>(gi)});
   }
 }
 
@@ -252,13 +260,30 @@ void CellScene::addSeams(const project::CellModel& m) {
     if (!seam.ok()) continue;
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> seg;
     const auto& pts = *seam;
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      seg.emplace_back(pts[i].position, pts[(i + 1) % pts.size()].position);
+    for (std::size_t i = 0; i < pts.size(); ++i) seg.emplace_back(pts[i].position, pts[(i + 1) % pts.size()].position);
     auto a = polyActor(lines(seg), {0.95, 0.80, 0.10}, m.cell.workpiece.T_world_part);
     a->GetProperty()->SetLineWidth(3.0f);
     a->GetProperty()->LightingOff();
     add("seams", a);
   }
+}
+
+void CellScene::setLowDetail(bool low) {
+  detail_.setLowDetail(low);
+}
+
+std::size_t CellScene::drawnTriangleCount(const std::string& group) const {
+  std::size_t n = 0;
+  const auto it = props_.find(group);
+  if (it == props_.end()) return 0;
+  for (const auto& prop : it->second) {
+    auto* actor = vtkActor::SafeDownCast(prop);
+    auto* poly = actor != nullptr && actor->GetMapper() != nullptr
+                     ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())
+                     : nullptr;
+    if (poly != nullptr) n += static_cast<std::size_t>(poly->GetNumberOfPolys());
+  }
+  return n;
 }
 
 void CellScene::setGroupVisible(const std::string& group, bool visible) {
@@ -273,7 +298,8 @@ std::vector<std::string> CellScene::groups() const {
 }
 
 std::size_t CellScene::propCount(const std::string& group) const {
-  if (group == "robot") return (robot_ ? robot_->actorCount() : 0) + (props_.count("robot") ? props_.at("robot").size() : 0);
+  if (group == "robot")
+    return (robot_ ? robot_->actorCount() : 0) + (props_.count("robot") ? props_.at("robot").size() : 0);
   auto it = props_.find(group);
   return it == props_.end() ? 0 : it->second.size();
 }

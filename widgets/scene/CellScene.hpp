@@ -12,6 +12,7 @@
 
 #include "document/ObjectRef.hpp"
 #include "project/CellModel.hpp"
+#include "scene/MeshDetail.hpp"
 
 class vtkActor;
 class vtkProp3D;
@@ -49,6 +50,11 @@ class CellScene {
   void setHighlighted(const ObjectRef& ref);
   /// @brief Colours goal markers red (unreachable or in collision) or green.
   void setGoalFlagged(int goal, bool flagged);
+  /// @brief Draws big meshes (workpiece, fixtures, robot links) decimated while true (the
+  /// camera moving: MeshDetail.hpp), in full otherwise.
+  void setLowDetail(bool low);
+  /// @brief Triangles the group's actors draw now (level of detail included).
+  [[nodiscard]] std::size_t drawnTriangleCount(const std::string& group) const;
   /// @brief The colour an actor is drawn with now (tests).
   [[nodiscard]] Eigen::Vector3d colourOf(const ObjectRef& ref) const;
 
@@ -75,6 +81,7 @@ class CellScene {
   std::vector<Tagged> tagged_;
   ObjectRef highlighted_;
   std::vector<int> flaggedGoals_;
+  MeshDetailSwitch detail_;
 };
 
 }  // namespace weldcell::widgets

@@ -11,7 +11,7 @@
 namespace weldcell::widgets {
 
 /// @brief At most this many points of one cloud are drawn while the camera moves.
-inline constexpr std::size_t kLowDetailPoints = 60'000;
+inline constexpr std::size_t kLowDetailPoints = 20'000;
 
 /// @brief Every k-th point of `cloud` (positions only), at most `budget` of them.
 [[nodiscard]] perception::PointCloud everyKthPoint(const perception::PointCloud& cloud, std::size_t budget = kLowDetailPoints);
