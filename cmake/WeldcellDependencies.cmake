@@ -40,7 +40,7 @@ target_compile_definitions(weldcell_pcl INTERFACE ${PCL_DEFINITIONS})
 target_link_libraries(weldcell_pcl INTERFACE FLANN::FLANN Boost::system Boost::filesystem)
 
 if(WELDCELL_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg Test LinguistTools)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL Svg Test LinguistTools)
   # VTK rendering modules only; never VTK::GUISupportQt (Debian builds it for Qt5).
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonTransforms FiltersSources FiltersGeneral FiltersCore

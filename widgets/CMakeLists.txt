@@ -1,5 +1,5 @@
 # weldcell_widgets: the Qt6 widgets of the application. VTK is used for rendering only, through
-# our own QOpenGLWidget bridge (never VTK::GUISupportQt, which Debian builds for Qt5).
+# our own native-window bridge (never VTK::GUISupportQt, which Debian builds for Qt5).
 set(CMAKE_AUTOMOC ON)
 file(GLOB_RECURSE WELDCELL_WIDGETS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
@@ -8,7 +8,7 @@ add_library(weldcell::widgets ALIAS weldcell_widgets)
 weldcell_configure_target(weldcell_widgets)
 target_include_directories(weldcell_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(weldcell_widgets
-  PUBLIC weldcell_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
+  PUBLIC weldcell_core Qt6::Widgets Qt6::OpenGL
   PRIVATE ${VTK_LIBRARIES})
 # Compiled with no Qt keywords clash: VTK and Qt both fine with signals/slots macros.
 vtk_module_autoinit(TARGETS weldcell_widgets MODULES ${VTK_LIBRARIES})

@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     const bool whole = parser.isSet(screenshotWindow);
     QTimer::singleShot(1500, &window, [&window, out, whole] {
       if (!whole) QApplication::exit(window.saveScreenshot(out) ? 0 : 1);
-      else QApplication::exit(window.grab().save(out, "PNG") ? 0 : 1);
+      else QApplication::exit(window.grabWindow().save(out, "PNG") ? 0 : 1);
     });
   }
   return QApplication::exec();

@@ -59,7 +59,7 @@ struct Window {
   }
   void settle() {
     QCoreApplication::processEvents();
-    w.viewport()->repaint();  // the handles take their on-screen size in the render
+    w.viewport()->renderNow();  // the handles take their on-screen size in the render
   }
   /// The display position of world point p.
   std::array<int, 2> display(const Eigen::Vector3d& p) {

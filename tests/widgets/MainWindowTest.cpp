@@ -4,15 +4,19 @@
 #include <QMenuBar>
 #include <QStatusBar>
 
-#include "QtTestMain.hpp"
-#include "TestData.hpp"
-#include "shell/AboutDialog.hpp"
-#include "shell/LogDock.hpp"
-#include "shell/MainWindow.hpp"
-#include "document/CellDocument.hpp"
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include "QtTestMain.hpp"
+#include "TestData.hpp"
+#include "document/CellDocument.hpp"
+#include "shell/AboutDialog.hpp"
+#include "shell/LogDock.hpp"
+#include "shell/MainWindow.hpp"
+#include "viewport/Viewport.hpp"
 
 using weldcell::widgets::MainWindow;
 
@@ -32,6 +36,53 @@ class MainWindowTest : public QObject {
       QVERIFY2(docks.contains(name), name);
     QVERIFY(w.viewport() != nullptr);
     QVERIFY(w.statusBar() != nullptr);
+  }
+
+  void shortcutsWorkWithTheFocusInTheView() {
+    // the view is a native window: its keys must still reach the main window's shortcuts
+    MainWindow w;
+    w.resize(1200, 800);
+    QVERIFY(w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QWindow* view = w.viewport()->surface();
+    QTRY_VERIFY(view->isExposed());
+    view->requestActivate();
+    QTRY_COMPARE(QGuiApplication::focusWindow(), view);
+    vtkCamera* camera = w.viewport()->renderer()->GetActiveCamera();
+    QTest::keyClick(view, Qt::Key_7);  // View > Top
+    QTRY_VERIFY(camera->GetDirectionOfProjection()[2] < -0.999);
+    QTest::keyClick(view, Qt::Key_1);  // View > Front
+    QTRY_VERIFY(camera->GetDirectionOfProjection()[1] > 0.999);
+    // an edit, then Ctrl+Z typed in the view undoes it
+    QUndoStack* undo = w.undoStack();
+    QVERIFY(w.importFile(QString(WELDCELL_SOURCE_DIR) + "/resources/tools/swan_neck_torch/meshes/swan_neck_torch.stl",
+                         "fixture"));
+    const int edits = undo->index();
+    QVERIFY(edits > 0);
+    view->requestActivate();
+    QTRY_COMPARE(QGuiApplication::focusWindow(), view);
+    QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
+    QTRY_COMPARE(undo->index(), edits - 1);
+  }
+
+  void windowScreenshotHoldsTheView() {
+    // QWidget::grab leaves a native window out; grabWindow draws the view into the shot
+    MainWindow w;
+    w.resize(1200, 800);
+    QVERIFY(w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const QImage view = w.viewport()->grabFramebuffer();
+    const QImage shot = w.grabWindow().toImage();
+    QVERIFY(!view.isNull());
+    int same = 0, samples = 0;
+    for (int y = 10; y < view.height(); y += 37)
+      for (int x = 10; x < view.width(); x += 37, ++samples) {
+        const QPoint at = w.viewport()->mapTo(&w, QPoint(x, y));
+        if (shot.pixel(at) == view.pixel(x, y)) ++same;
+      }
+    QVERIFY2(same == samples, qPrintable(QString("%1 of %2 samples match").arg(same).arg(samples)));
   }
 
   void logCountsARepeatedMessageOnOneLine() {
@@ -94,7 +145,8 @@ class MainWindowTest : public QObject {
     QVERIFY(w.windowTitle().contains("moved.wcell"));
     MainWindow again;
     QVERIFY(again.openProject(path, true));
-    QVERIFY(std::abs(again.cellModel()->cell.workbench.T_world_bench.translation().x() - c.workbench.T_world_bench.translation().x()) < 1e-9);
+    QVERIFY(std::abs(again.cellModel()->cell.workbench.T_world_bench.translation().x() -
+                     c.workbench.T_world_bench.translation().x()) < 1e-9);
   }
 
   void importedMeshBecomesAFixtureAndCloudsAreRouted() {

@@ -44,7 +44,7 @@ struct Window {
   /// The whole window, for looking at the panels (not compared).
   void saveWindow(const QString& name) {
     QCoreApplication::processEvents();
-    w.grab().save(QDir::temp().filePath("weldcell-window-" + name + ".png"));
+    w.grabWindow().save(QDir::temp().filePath("weldcell-window-" + name + ".png"));
   }
 };
 

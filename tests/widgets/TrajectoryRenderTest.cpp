@@ -36,11 +36,11 @@ struct View {
     scene.show(doc.model());
     QObject::connect(&doc, &CellDocument::displayedJointsChanged, &viewport, [this] {
       scene.robot()->setConfiguration(doc.displayedJoints());
-      viewport.update();
+      viewport.requestRender();
     });
     QObject::connect(&timeline, &TimelinePanel::timeChanged, &viewport, [this](double t) {
       trail.setTime(t);
-      viewport.update();
+      viewport.requestRender();
     });
     viewport.resize(800, 600);
     viewport.show();

@@ -1,4 +1,4 @@
-// Render test: the VTK view inside the Qt6 QOpenGLWidget draws a known scene (a red cube in
+// Render test: the VTK view inside the Qt6 viewport (a native OpenGL window) draws a known scene (a red cube in
 // front of the grid) and the image is not blank: the centre is red, the corners are background.
 #include <vtkActor.h>
 #include <vtkCamera.h>

@@ -33,6 +33,16 @@ QDockWidget* dock(QMainWindow* w, const QString& title, const QString& objectNam
   return d;
 }
 
+/// The panel in a scroll area: a tall panel scrolls instead of making the window taller than
+/// the screen (the main window's minimum height is its docks' minimum heights stacked).
+QWidget* scrollable(QWidget* content) {
+  auto* area = new QScrollArea;
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  area->setWidget(content);
+  return area;
+}
+
 }  // namespace
 
 FlowDocks::FlowDocks(QMainWindow* window, CellDocument* document, Viewport* viewport)
@@ -47,11 +57,11 @@ FlowDocks::FlowDocks(QMainWindow* window, CellDocument* document, Viewport* view
       plots_(new TrajectoryPlotsPanel(window)),
       comparison_(new ComparisonPanel(document, window)),
       clouds_(new CloudPanel(document, cloudLayer_.get(), window)) {
-  planningDock_ = dock(window, tr("Planning"), "PlanningDock", planning_);
-  comparisonDock_ = dock(window, tr("Planner Comparison"), "ComparisonDock", comparison_);
+  planningDock_ = dock(window, tr("Planning"), "PlanningDock", scrollable(planning_));
+  comparisonDock_ = dock(window, tr("Planner Comparison"), "ComparisonDock", scrollable(comparison_));
   plotsDock_ = dock(window, tr("Plots"), "PlotsDock", plots_);
   timelineDock_ = dock(window, tr("Timeline"), "TimelineDock", timeline_);
-  cloudsDock_ = dock(window, tr("Point Clouds"), "CloudsDock", clouds_);
+  cloudsDock_ = dock(window, tr("Point Clouds"), "CloudsDock", scrollable(clouds_));
   timelineDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable);
   window->addDockWidget(Qt::RightDockWidgetArea, planningDock_);
   window->addDockWidget(Qt::RightDockWidgetArea, comparisonDock_);
@@ -71,12 +81,13 @@ FlowDocks::FlowDocks(QMainWindow* window, CellDocument* document, Viewport* view
   connect(timeline_, &TimelinePanel::timeChanged, this, [this](double t) {
     trail_->setTime(t);
     plots_->setTime(t);
-    viewport_->update();
+    viewport_->requestRender();
   });
-  connect(clouds_, &CloudPanel::changed, viewport_, qOverload<>(&QWidget::update));
+  connect(clouds_, &CloudPanel::changed, viewport_, &Viewport::requestRender);
   // level of detail: big clouds thin out while the camera moves (the view repaints on the stop)
   connect(viewport_, &Viewport::cameraMovingChanged, this, [this](bool moving) { cloudLayer_->setLowDetail(moving); });
-  connect(clouds_, &CloudPanel::problem, this, [this](const QString& m) { window_->statusBar()->showMessage(m, 10000); });
+  connect(clouds_, &CloudPanel::problem, this,
+          [this](const QString& m) { window_->statusBar()->showMessage(m, 10000); });
   connect(document_, &CellDocument::modelReset, this, [this] { showPath(nullptr); });
 }
 
@@ -96,7 +107,7 @@ void FlowDocks::arrange(QDockWidget* tabWith, QDockWidget* besidePlots) {
 void FlowDocks::followDisplayedJoints(CellScene* scene) {
   connect(document_, &CellDocument::displayedJointsChanged, this, [this, scene] {
     if (scene->robot() != nullptr) scene->robot()->setConfiguration(document_->displayedJoints());
-    viewport_->update();
+    viewport_->requestRender();
   });
 }
 
@@ -116,10 +127,11 @@ void FlowDocks::showPath(const std::shared_ptr<const PlannedPath>& path) {
   trail_->setPath(pts, t, failing);
   plots_->setPath(path);
   timeline_->setPath(path);
-  viewport_->update();
+  viewport_->requestRender();
   if (path) {
-    window_->statusBar()->showMessage(path->passed() ? tr("Planned: %1").arg(QString::fromStdString(path->result.message))
-                                                     : tr("Planning: %1").arg(QString::fromStdString(path->verdict())),
+    window_->statusBar()->showMessage(path->passed()
+                                          ? tr("Planned: %1").arg(QString::fromStdString(path->result.message))
+                                          : tr("Planning: %1").arg(QString::fromStdString(path->verdict())),
                                       10000);
   }
 }
@@ -174,7 +186,7 @@ void FlowDocks::addMenus(QMenu* viewMenu) {
   trail->setToolTip(tr("Show the planned TCP path in the view"));
   connect(trail, &QAction::toggled, this, [this](bool on) {
     trail_->setVisible(on);
-    viewport_->update();
+    viewport_->requestRender();
   });
   QAction* dark = viewMenu->addAction(tr("&Dark Palette"));
   dark->setObjectName("darkPalette");

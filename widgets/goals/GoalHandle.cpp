@@ -118,7 +118,7 @@ void GoalHandle::follow() {
   if (visible) T_world_handle_ = model->cell.goals[static_cast<std::size_t>(goal_)].T_world_tcp;
   for (auto& a : actors_) a->SetVisibility(visible);
   updateScale();
-  viewport_->update();
+  viewport_->requestRender();
 }
 
 void GoalHandle::updateScale() {
@@ -214,7 +214,7 @@ void GoalHandle::setHot(Part part) {
     const Eigen::Vector3d c = hot ? Eigen::Vector3d(1.0, 0.9, 0.2) : kColours[i % 3];
     actors_[static_cast<std::size_t>(i)]->GetProperty()->SetColor(c.x(), c.y(), c.z());
   }
-  viewport_->update();
+  viewport_->requestRender();
 }
 
 }  // namespace weldcell::widgets

@@ -199,7 +199,7 @@ void GoalsPanel::flagGoals() {
       item->setToolTip(ok ? tr("Reachable, collision-free") : QString::fromStdString(reachOf(i).message));
     }
   }
-  if (viewport_) viewport_->update();
+  if (viewport_) viewport_->requestRender();
 }
 
 void GoalsPanel::onSelectionChanged() {
@@ -277,7 +277,7 @@ void GoalsPanel::updateCollisions() {
     if (p.selfCollision) bodies.push_back(p.second);
   }
   scene_->robot()->setHighlightedBodies(bodies);
-  if (viewport_) viewport_->update();
+  if (viewport_) viewport_->requestRender();
 }
 
 void GoalsPanel::addFromSections() {

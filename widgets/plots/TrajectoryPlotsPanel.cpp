@@ -1,6 +1,7 @@
 #include "plots/TrajectoryPlotsPanel.hpp"
 
 #include <QTabWidget>
+#include <QHBoxLayout>
 #include <QVBoxLayout>
 
 #include "common/Units.hpp"
@@ -25,7 +26,7 @@ TrajectoryPlotsPanel::TrajectoryPlotsPanel(QWidget* parent)
   cOrient_->setTitle(tr("c_orient: TCP orientation distance to the target"));
   cOrient_->setAxisLabels(tr("time [s]"), tr("c_orient [-]"));
   auto* costs = new QWidget(this);
-  auto* costLayout = new QVBoxLayout(costs);
+  auto* costLayout = new QHBoxLayout(costs);  // side by side: the bottom dock is wide, not tall
   costLayout->setContentsMargins(0, 0, 0, 0);
   costLayout->addWidget(cPos_);
   costLayout->addWidget(cOrient_);

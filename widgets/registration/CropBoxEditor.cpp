@@ -107,7 +107,7 @@ void CropBoxEditor::update3d() {
   }
   actor_->setVisible(drawn);
   if (handle_->isVisible() != drawn) handle_->setVisible(drawn);
-  viewport_->update();
+  viewport_->requestRender();
 }
 
 }  // namespace weldcell::widgets

@@ -185,7 +185,7 @@ void CropBoxHandle::setHot(Part part) {
     const Eigen::Vector3d c = hot ? kHotColour : i == kCentre ? kCentreColour : kAxisColours[i / 2];
     actors_[i]->GetProperty()->SetColor(c.x(), c.y(), c.z());
   }
-  viewport_->update();
+  viewport_->requestRender();
 }
 
 }  // namespace weldcell::widgets

@@ -4,6 +4,7 @@
 /// Feature logic lives in panels and controllers, never here.
 
 #include <QMainWindow>
+#include <QPixmap>
 #include <QStringList>
 #include <memory>
 
@@ -56,6 +57,9 @@ class MainWindow : public QMainWindow {
 
   /// @brief Saves the current view as a PNG.
   bool saveScreenshot(const QString& path);
+  /// @brief The whole window as on screen, the 3D view in it (QWidget::grab alone leaves the
+  /// view's native window out).
+  [[nodiscard]] QPixmap grabWindow();
 
  signals:
   /// @brief A point cloud file was dropped or imported and is now in the cloud layer.

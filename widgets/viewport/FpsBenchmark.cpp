@@ -6,8 +6,6 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QOpenGLFunctions>
 
 #include "project/CellPerception.hpp"
 #include "viewport/Viewport.hpp"
@@ -27,14 +25,11 @@ void sendMouse(Viewport& viewport, QEvent::Type type, const QPointF& at, Qt::Mou
 FpsResult measureOrbitFps(Viewport& viewport, int frames, double degreesPerFrame, OrbitInput input) {
   FpsResult r;
   double paintSeconds = 0.0;
-  const auto conn = QObject::connect(&viewport, &Viewport::frameRendered, [&paintSeconds](double s) { paintSeconds += s; });
+  const auto conn =
+      QObject::connect(&viewport, &Viewport::frameRendered, [&paintSeconds](double s) { paintSeconds += s; });
   vtkCamera* camera = viewport.renderer()->GetActiveCamera();
-  auto finish = [&viewport] {
-    viewport.makeCurrent();
-    if (auto* ctx = QOpenGLContext::currentContext()) ctx->functions()->glFinish();
-    viewport.doneCurrent();
-  };
-  viewport.repaint();  // warm-up: uploads the buffers once
+  auto finish = [&viewport] { viewport.finishRendering(); };
+  viewport.renderNow();  // warm-up: uploads the buffers once
   finish();
   const long long before = viewport.framesRendered();
   // The trackball turns 200° per view width (20° times its motion factor of 10).
@@ -51,7 +46,7 @@ FpsResult measureOrbitFps(Viewport& viewport, int frames, double degreesPerFrame
       camera->Azimuth(degreesPerFrame);
       viewport.renderer()->ResetCameraClippingRange();
     }
-    viewport.repaint();
+    viewport.renderNow();
     finish();
     QCoreApplication::processEvents();
   }

@@ -14,13 +14,16 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
-#include <algorithm>
-#include <vector>
+#include <QOpenGLFunctions>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <QVBoxLayout>
 #include <QWheelEvent>
+#include <algorithm>
+#include <vector>
 
 #include "viewport/GroundGrid.hpp"
+#include "viewport/ViewportWindow.hpp"
 
 namespace weldcell::widgets {
 
@@ -41,8 +44,9 @@ struct Viewport::Impl {
   std::vector<ViewportInteraction*> interactions;
   ViewportInteraction* toolDrag = nullptr;  ///< the interaction that owns the current left drag
   bool cameraMoving = false;
-  QTimer settle;  ///< calls the camera still after the last wheel step
-  QPoint pressAt{-1, -1};  ///< display position of the left press, for clicks
+  QTimer settle;                      ///< calls the camera still after the last wheel step
+  QPoint pressAt{-1, -1};             ///< display position of the left press, for clicks
+  ViewportWindow* surface = nullptr;  ///< owned by its container
 };
 
 QSurfaceFormat Viewport::defaultFormat() {
@@ -61,12 +65,19 @@ QSurfaceFormat Viewport::defaultFormat() {
   return f;
 }
 
-Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_unique<Impl>()) {
+Viewport::Viewport(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
   setMinimumSize(200, 150);
 
   auto& d = *impl_;
+  d.surface = new ViewportWindow(
+      this, [this] { initializeGL(); }, [this](int w, int h) { paintGL(w, h); });
+  QWidget* container = QWidget::createWindowContainer(d.surface, this);
+  container->setFocusPolicy(Qt::NoFocus);  // keys reach the view through the surface
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(container);
   d.window->SetMultiSamples(0);
   d.window->SetNumberOfLayers(2);
   d.renderer->SetLayer(0);
@@ -89,25 +100,21 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_uni
   d.renderer->UseFXAAOn();
 
   // VTK asks to make its context current / whether it is current: answer with Qt's.
-  d.makeCurrent->SetClientData(this);
-  // QOpenGLWidget::makeCurrent() also rebinds Qt's framebuffer, behind the back of VTK's
-  // state cache: only call it when the context is not current already (outside paintGL).
+  d.makeCurrent->SetClientData(d.surface);
   d.makeCurrent->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    auto* self = static_cast<Viewport*>(client);
-    if (self->context() != nullptr && QOpenGLContext::currentContext() != self->context()) self->makeCurrent();
+    static_cast<ViewportWindow*>(client)->makeContextCurrent();  // a no-op when current already
   });
   d.window->AddObserver(vtkCommand::WindowMakeCurrentEvent, d.makeCurrent);
-  d.isCurrent->SetClientData(this);
+  d.isCurrent->SetClientData(d.surface);
   d.isCurrent->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* self = static_cast<Viewport*>(client);
-    *static_cast<bool*>(call) = self->context() != nullptr && QOpenGLContext::currentContext() == self->context();
+    QOpenGLContext* context = static_cast<ViewportWindow*>(client)->glContext();
+    *static_cast<bool*>(call) = context != nullptr && QOpenGLContext::currentContext() == context;
   });
   d.window->AddObserver(vtkCommand::WindowIsCurrentEvent, d.isCurrent);
   // The interactor's render requests become Qt repaints.
   d.renderRequest->SetClientData(this);
-  d.renderRequest->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    static_cast<Viewport*>(client)->update();
-  });
+  d.renderRequest->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void*) { static_cast<Viewport*>(client)->requestRender(); });
   d.interactor->AddObserver(vtkCommand::RenderEvent, d.renderRequest);
 
   // The trackball style brackets every camera motion with start/end interaction events.
@@ -133,18 +140,28 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_uni
 }
 
 Viewport::~Viewport() {
-  makeCurrent();
+  const bool current = impl_->initialized && impl_->surface->makeContextCurrent();
   impl_->renderer->RemoveAllViewProps();
   impl_->overlay->RemoveAllViewProps();
-  impl_->window->Finalize();
-  doneCurrent();
+  if (current) impl_->window->Finalize();  // frees VTK's OpenGL objects in their context
+  impl_->surface->doneContextCurrent();
 }
 
-vtkRenderer* Viewport::renderer() const { return impl_->renderer; }
-vtkRenderer* Viewport::overlayRenderer() const { return impl_->overlay; }
-vtkGenericOpenGLRenderWindow* Viewport::renderWindow() const { return impl_->window; }
-vtkRenderWindowInteractor* Viewport::interactor() const { return impl_->interactor; }
-long long Viewport::framesRendered() const { return impl_->frames; }
+vtkRenderer* Viewport::renderer() const {
+  return impl_->renderer;
+}
+vtkRenderer* Viewport::overlayRenderer() const {
+  return impl_->overlay;
+}
+vtkGenericOpenGLRenderWindow* Viewport::renderWindow() const {
+  return impl_->window;
+}
+vtkRenderWindowInteractor* Viewport::interactor() const {
+  return impl_->interactor;
+}
+long long Viewport::framesRendered() const {
+  return impl_->frames;
+}
 
 void Viewport::initializeGL() {
   auto& w = *impl_->window;
@@ -155,23 +172,54 @@ void Viewport::initializeGL() {
   impl_->initialized = true;
 }
 
-void Viewport::resizeGL(int w, int h) {
-  const double dpr = devicePixelRatioF();
-  const int pw = static_cast<int>(w * dpr);
-  const int ph = static_cast<int>(h * dpr);
-  impl_->window->SetSize(pw, ph);
-  impl_->interactor->SetSize(pw, ph);
-  impl_->interactor->ConfigureEvent();
+void Viewport::requestRender() {
+  impl_->surface->requestFrame();
 }
 
-void Viewport::paintGL() {
+void Viewport::renderNow() {
+  impl_->surface->renderNow();
+}
+
+QWindow* Viewport::surface() const {
+  return impl_->surface;
+}
+
+void Viewport::finishRendering() {
+  if (!impl_->surface->makeContextCurrent()) return;
+  impl_->surface->glContext()->functions()->glFinish();
+}
+
+QImage Viewport::grabFramebuffer() {
+  auto& d = *impl_;
+  if (!d.surface->makeContextCurrent()) return {};
+  const double dpr = devicePixelRatioF();
+  const int pw = std::max(1, static_cast<int>(width() * dpr));
+  const int ph = std::max(1, static_cast<int>(height() * dpr));
+  paintGL(pw, ph);
+  QImage image(pw, ph, QImage::Format_RGBA8888);
+  vtkOpenGLState* state = d.window->GetState();
+  state->PushFramebufferBindings();
+  d.window->GetDisplayFramebuffer()->Bind(GL_READ_FRAMEBUFFER);
+  d.window->GetDisplayFramebuffer()->ActivateReadBuffer(0);
+  QOpenGLFunctions* f = d.surface->glContext()->functions();
+  f->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  f->glReadPixels(0, 0, pw, ph, GL_RGBA, GL_UNSIGNED_BYTE, image.bits());
+  state->PopFramebufferBindings();
+  // OpenGL's rows run bottom up; a view is opaque whatever VTK left in alpha
+  return image.mirrored().convertToFormat(QImage::Format_RGB32);
+}
+
+void Viewport::resizeEvent(QResizeEvent* e) {
+  const double dpr = devicePixelRatioF();
+  impl_->interactor->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  QWidget::resizeEvent(e);
+}
+
+void Viewport::paintGL(int pw, int ph) {
   auto& d = *impl_;
   if (!d.initialized) return;
   QElapsedTimer timer;
   timer.start();
-  const double dpr = devicePixelRatioF();
-  const int pw = static_cast<int>(width() * dpr);
-  const int ph = static_cast<int>(height() * dpr);
   if (d.window->GetSize()[0] != pw || d.window->GetSize()[1] != ph) {
     d.window->SetSize(pw, ph);
     d.interactor->SetSize(pw, ph);
@@ -180,11 +228,12 @@ void Viewport::paintGL() {
   d.window->Render();  // into VTK's own framebuffer
 
   // Blit VTK's display framebuffer into the widget's framebuffer.
-  QOpenGLExtraFunctions* f = context()->extraFunctions();
+  QOpenGLContext* context = d.surface->glContext();
+  QOpenGLExtraFunctions* f = context->extraFunctions();
   state->PushFramebufferBindings();
   d.window->GetDisplayFramebuffer()->Bind(GL_READ_FRAMEBUFFER);
   d.window->GetDisplayFramebuffer()->ActivateReadBuffer(0);
-  f->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+  f->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, context->defaultFramebufferObject());
   state->vtkglDisable(GL_SCISSOR_TEST);
   f->glBlitFramebuffer(0, 0, pw, ph, 0, 0, pw, ph, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   state->PopFramebufferBindings();
@@ -211,9 +260,13 @@ void Viewport::removeInteraction(ViewportInteraction* interaction) {
   if (impl_->toolDrag == interaction) impl_->toolDrag = nullptr;
 }
 
-bool Viewport::isCameraMoving() const { return impl_->cameraMoving; }
+bool Viewport::isCameraMoving() const {
+  return impl_->cameraMoving;
+}
 
-void Viewport::setSettleDelayMs(int ms) { impl_->settle.setInterval(std::max(0, ms)); }
+void Viewport::setSettleDelayMs(int ms) {
+  impl_->settle.setInterval(std::max(0, ms));
+}
 
 void Viewport::setCameraMoving(bool moving) {
   if (moving == impl_->cameraMoving) return;
@@ -222,7 +275,7 @@ void Viewport::setCameraMoving(bool moving) {
   // moving frames go without it, the still frame after the stop has it again
   impl_->renderer->SetUseFXAA(!moving);
   emit cameraMovingChanged(moving);
-  update();  // the stop earns one more frame at full detail
+  requestRender();  // the stop earns one more frame at full detail
 }
 
 QPoint Viewport::displayPosition(const QPointF& pos) const {
@@ -243,10 +296,17 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
       }
   }
   switch (e->button()) {
-    case Qt::LeftButton: i->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
-    case Qt::MiddleButton: i->InvokeEvent(vtkCommand::MiddleButtonPressEvent); break;
-    case Qt::RightButton: i->InvokeEvent(vtkCommand::RightButtonPressEvent); break;
-    default: break;
+    case Qt::LeftButton:
+      i->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+      break;
+    case Qt::MiddleButton:
+      i->InvokeEvent(vtkCommand::MiddleButtonPressEvent);
+      break;
+    case Qt::RightButton:
+      i->InvokeEvent(vtkCommand::RightButtonPressEvent);
+      break;
+    default:
+      break;
   }
 }
 
@@ -274,10 +334,17 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
     return;
   }
   switch (e->button()) {
-    case Qt::LeftButton: i->InvokeEvent(vtkCommand::LeftButtonReleaseEvent); break;
-    case Qt::MiddleButton: i->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent); break;
-    case Qt::RightButton: i->InvokeEvent(vtkCommand::RightButtonReleaseEvent); break;
-    default: break;
+    case Qt::LeftButton:
+      i->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+      break;
+    case Qt::MiddleButton:
+      i->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent);
+      break;
+    case Qt::RightButton:
+      i->InvokeEvent(vtkCommand::RightButtonReleaseEvent);
+      break;
+    default:
+      break;
   }
   stopCameraOnRelease();
 }
@@ -315,19 +382,21 @@ void Viewport::wheelEvent(QWheelEvent* e) {
 void Viewport::keyPressEvent(QKeyEvent* e) {
   // Keys are the application's (shortcuts); VTK's own key bindings (e.g. 'q' quits,
   // 'w' wireframe) would surprise users, so only pass modifiers for shift-pan.
-  QOpenGLWidget::keyPressEvent(e);
+  QWidget::keyPressEvent(e);
 }
 
-void Viewport::keyReleaseEvent(QKeyEvent* e) { QOpenGLWidget::keyReleaseEvent(e); }
+void Viewport::keyReleaseEvent(QKeyEvent* e) {
+  QWidget::keyReleaseEvent(e);
+}
 
 void Viewport::enterEvent(QEnterEvent* e) {
   impl_->interactor->InvokeEvent(vtkCommand::EnterEvent);
-  QOpenGLWidget::enterEvent(e);
+  QWidget::enterEvent(e);
 }
 
 void Viewport::leaveEvent(QEvent* e) {
   impl_->interactor->InvokeEvent(vtkCommand::LeaveEvent);
-  QOpenGLWidget::leaveEvent(e);
+  QWidget::leaveEvent(e);
 }
 
 void Viewport::setStandardView(StandardView view) {
@@ -335,12 +404,39 @@ void Viewport::setStandardView(StandardView view) {
   double dir[3] = {1, 1, 1};
   double up[3] = {0, 0, 1};
   switch (view) {
-    case StandardView::Front: dir[0] = 0; dir[1] = -1; dir[2] = 0; break;
-    case StandardView::Back: dir[0] = 0; dir[1] = 1; dir[2] = 0; break;
-    case StandardView::Left: dir[0] = -1; dir[1] = 0; dir[2] = 0; break;
-    case StandardView::Right: dir[0] = 1; dir[1] = 0; dir[2] = 0; break;
-    case StandardView::Top: dir[0] = 0; dir[1] = 0; dir[2] = 1; up[0] = 0; up[1] = 1; up[2] = 0; break;
-    case StandardView::Iso: dir[0] = 1; dir[1] = -1.2; dir[2] = 0.8; break;
+    case StandardView::Front:
+      dir[0] = 0;
+      dir[1] = -1;
+      dir[2] = 0;
+      break;
+    case StandardView::Back:
+      dir[0] = 0;
+      dir[1] = 1;
+      dir[2] = 0;
+      break;
+    case StandardView::Left:
+      dir[0] = -1;
+      dir[1] = 0;
+      dir[2] = 0;
+      break;
+    case StandardView::Right:
+      dir[0] = 1;
+      dir[1] = 0;
+      dir[2] = 0;
+      break;
+    case StandardView::Top:
+      dir[0] = 0;
+      dir[1] = 0;
+      dir[2] = 1;
+      up[0] = 0;
+      up[1] = 1;
+      up[2] = 0;
+      break;
+    case StandardView::Iso:
+      dir[0] = 1;
+      dir[1] = -1.2;
+      dir[2] = 0.8;
+      break;
   }
   cam->SetFocalPoint(0, 0, 0);
   cam->SetPosition(dir);
@@ -351,17 +447,17 @@ void Viewport::setStandardView(StandardView view) {
 void Viewport::fitToView() {
   impl_->renderer->ResetCamera();
   impl_->renderer->ResetCameraClippingRange();
-  update();
+  requestRender();
 }
 
 void Viewport::setGridVisible(bool visible) {
   impl_->grid.setGridVisible(visible);
-  update();
+  requestRender();
 }
 
 void Viewport::setAxesVisible(bool visible) {
   impl_->grid.setAxesVisible(visible);
-  update();
+  requestRender();
 }
 
 }  // namespace weldcell::widgets

@@ -1,17 +1,21 @@
 #pragma once
 /// @file
-/// @brief Viewport: a VTK 3D view inside a Qt6 QOpenGLWidget.
+/// @brief Viewport: a VTK 3D view inside a Qt6 widget.
 ///
-/// Debian's VTK Qt module is built for Qt5, so WeldCell bridges VTK itself: the widget owns
-/// a vtkGenericOpenGLRenderWindow that renders into its own framebuffer inside Qt's context;
-/// paintGL blits that framebuffer into the widget's. Mouse, wheel and key events go to a
+/// Debian's VTK Qt module is built for Qt5, so WeldCell bridges VTK itself: the widget embeds
+/// a native OpenGL window (ViewportWindow.hpp says why not a QOpenGLWidget) and owns a
+/// vtkGenericOpenGLRenderWindow that renders into its own framebuffer inside that window's
+/// context; each frame blits that framebuffer into the window's. Mouse, wheel and key events go to a
 /// vtkGenericRenderWindowInteractor (trackball camera: left orbit, middle/shift-left pan,
 /// wheel/right zoom). Sizes are in device pixels, so the view is sharp on HiDPI screens.
 /// While the camera moves (a drag of the trackball, or a burst of wheel steps) the view says
 /// so (cameraMovingChanged), so heavy layers can draw less, and renders without FXAA; a full
 /// frame follows the stop.
 
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QSurfaceFormat>
+#include <QWidget>
+#include <QWindow>
 #include <memory>
 
 class vtkRenderer;
@@ -33,7 +37,9 @@ class ViewportInteraction {
   virtual void hover(int /*x*/, int /*y*/) {}
 };
 
-class Viewport : public QOpenGLWidget {
+class ViewportWindow;
+
+class Viewport : public QWidget {
   Q_OBJECT
 
  public:
@@ -67,6 +73,18 @@ class Viewport : public QOpenGLWidget {
   /// @brief Frames rendered since construction (for FPS measurement).
   [[nodiscard]] long long framesRendered() const;
 
+  /// @brief Asks for a frame (rendered when the event loop runs, once however often asked).
+  void requestRender();
+  /// @brief Renders a frame now (when the view is on screen).
+  void renderNow();
+  /// @brief Renders a frame and returns it (device pixels), on screen or not; null without OpenGL.
+  [[nodiscard]] QImage grabFramebuffer();
+  /// @brief Waits until OpenGL has finished the frames asked so far (for timing).
+  void finishRendering();
+  /// @brief The native window the view draws in (it has the keyboard focus when the user
+  /// clicked the view; its events come to this widget).
+  [[nodiscard]] QWindow* surface() const;
+
   QSize sizeHint() const override { return {900, 700}; }
 
  signals:
@@ -78,9 +96,6 @@ class Viewport : public QOpenGLWidget {
   void cameraMovingChanged(bool moving);
 
  protected:
-  void initializeGL() override;
-  void paintGL() override;
-  void resizeGL(int w, int h) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
@@ -90,8 +105,11 @@ class Viewport : public QOpenGLWidget {
   void keyReleaseEvent(QKeyEvent* e) override;
   void enterEvent(QEnterEvent* e) override;
   void leaveEvent(QEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
 
  private:
+  void initializeGL();
+  void paintGL(int pixelWidth, int pixelHeight);
   [[nodiscard]] QPoint displayPosition(const QPointF& pos) const;
   void setCameraMoving(bool moving);
   void stopCameraOnRelease();
