@@ -198,6 +198,7 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
     detail::GlobalSearchOptions g;
     g.yawHypotheses = s.yawHypotheses;
     g.uprightRotation = s.uprightRotation;
+    g.maxTilt = s.maxTilt;
     g.seed = s.seed;
     auto found = detail::globalSearch(scene, refineCloud, pm, g, progress);
     diagnostics::debug("registration", "global search done at " + std::to_string(elapsed()) + " s");
@@ -210,6 +211,7 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
       // chordTurnStarts). Measured: 11 -> 4 misses in 128 demo-cell sweep registrations.
       const auto more = detail::chordTurnStarts(pm, s.uprightRotation, starts.front(), kChordTurn);
       starts.insert(starts.end(), more.begin(), more.end());
+      if (s.maxTilt < M_PI) starts.push_back(detail::halfTurnStart(s.uprightRotation, starts.front()));
     }
   }
   if (progress.cancelled()) return Error::cancelled("registration: cancelled by the user");
@@ -247,7 +249,14 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
   } else {
     tbb::parallel_for(std::size_t{0}, starts.size(), refine);
   }
-  const auto best = std::min_element(refined.begin(), refined.end(), [](const Refined& a, const Refined& b) {
+  // Upright poses first (the final ICP may turn a start over, as the coarse one can), then
+  // the lowest truncated cost.
+  const auto tilted = [&](const Refined& x) {
+    return global && s.maxTilt < M_PI && detail::tiltFromUpright(x.T, s.uprightRotation) > s.maxTilt;
+  };
+  const auto best = std::min_element(refined.begin(), refined.end(), [&](const Refined& a, const Refined& b) {
+    const bool ta = tilted(a), tb = tilted(b);
+    if (ta != tb) return tb;
     return a.score.truncatedCost < b.score.truncatedCost;
   });
   const geometry::Pose T_model_scene = best->T;

@@ -3,6 +3,7 @@
 /// @brief Locating the workpiece: scene clouds (world frame) → crop → voxel → DoN → global
 /// first guess → ICP against the model cloud (part frame). Result: T_scene_model.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,10 @@ struct RegistrationSettings {
   /// Rotation of the part that is known (upright): T_scene_model.linear() = Rz(yaw) * uprightRotation.
   Eigen::Matrix3d uprightRotation = Eigen::Matrix3d::Identity();
   int yawHypotheses = 24;               ///< yaw samples over 360°
+  /// Global-stage poses whose upright axis (uprightRotation's z) leaves the vertical by more
+  /// than this are dropped while others are left [rad]: a part resting in its cell's fixtures
+  /// cannot lie upside down (kRestingMaxTilt). π: any orientation (a model without a cell).
+  double maxTilt = M_PI;
   double coarseVoxel = 0.012;           ///< model/scene voxel for the search [m]
 
   // Acceptance
@@ -59,6 +64,9 @@ struct RegistrationSettings {
   double maxModelToSceneExtent = 4.0;   ///< model diagonal / scene diagonal above this: refuse
   std::uint64_t seed = 1;               ///< subsampling
 };
+
+/// @brief maxTilt for a workpiece resting in its cell (its virtual rotation known): 30° [rad].
+inline constexpr double kRestingMaxTilt = 30.0 * M_PI / 180.0;
 
 struct RegistrationResult {
   geometry::Pose T_scene_model = geometry::Pose::Identity();  ///< model (part) frame → scene (world) frame

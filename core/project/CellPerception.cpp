@@ -87,6 +87,7 @@ Result<std::vector<perception::PointCloud>> captureCell(const CellModel& model, 
 perception::RegistrationSettings cellRegistrationSettings(const CellModel& model, double margin) {
   perception::RegistrationSettings s;
   s.uprightRotation = model.cell.workpiece.T_world_part.linear();
+  s.maxTilt = perception::kRestingMaxTilt;
   s.crop = defaultCropBox(model.cell, model.workpiece, margin);
   return s;
 }

@@ -1,6 +1,6 @@
 // The registration quality bar on the bundled demo cell (K joint on saddles, two Kinect-like
 // sensors): the real workpiece offset by the paper's 200 mm in x (both ways) and by the sweep's
-// extremes (600 mm along each axis but -x, see below; 18 and 180 deg of yaw) is found from no
+// extremes (600 mm along each axis both ways, but up only; 18 and 180 deg of yaw) is found from no
 // initial guess to 2 mm and 0.5 deg. Through `weldcell-cli sweep`, as a user runs it.
 #include <gtest/gtest.h>
 
@@ -47,12 +47,21 @@ TEST(SweepDemoCellNearBasin, ThePartTurnedByNinetyDegreesIsFoundNotTwentyMillime
   expectEveryRowFound({"--axis", "yaw", "--max", "-90", "--steps", "4", "--seed", "7"}, 4);
 }
 
+TEST(SweepDemoCellTurnedRound, ThePartIsFoundTheRightWayRound) {
+  // Seed 99, 600 mm up: every refined pose had the braces swapped (the part turned by 180 deg
+  // about the vertical, 73 % inliers) until the final stage also started from the best turned
+  // round; seed 5 at -60 and -90 deg of yaw: a pose turned over about a horizontal axis, braces
+  // down into the bench, won the coarse ranking until poses tilted from upright were dropped.
+  expectEveryRowFound({"--axis", "z", "--max", "0.6", "--steps", "4", "--seed", "99"}, 4);
+  expectEveryRowFound({"--axis", "yaw", "--max", "-90", "--steps", "4", "--seed", "5"}, 4);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Extremes, SweepDemoCell,
     ::testing::Values(Offset{"x200mm", "x", "0.2"}, Offset{"xMinus200mm", "x", "-0.2"}, Offset{"x600mm", "x", "0.6"},
-                      // -600 mm in x puts the part beside the robot's pedestal, which the sensors now see:
-                      // it registers 21 mm / 2.1 deg off (open, issue #4), so it is not asserted here.
-                      Offset{"y600mm", "y", "0.6"}, Offset{"yMinus600mm", "y", "-0.6"},
+                      // -600 mm in x puts the part beside the robot's pedestal, which the sensors see
+                      // (21 mm / 2.3 deg off before the upright check and the half-turn start)
+                      Offset{"xMinus600mm", "x", "-0.6"}, Offset{"y600mm", "y", "0.6"}, Offset{"yMinus600mm", "y", "-0.6"},
                       Offset{"z600mm", "z", "0.6"}, Offset{"yaw18deg", "yaw", "18"}, Offset{"yaw180deg", "yaw", "180"}),
     [](const ::testing::TestParamInfo<Offset>& p) { return std::string(p.param.name); });
 

@@ -67,6 +67,7 @@ int run(const Options& o, const Context& ctx) {
   if (!model) return ctx.fail(model.error().withContext(o.project));
   perception::RegistrationSettings rs;
   rs.uprightRotation = T_virtual.linear();
+  rs.maxTilt = perception::kRestingMaxTilt;
   rs.crop = defaultCrop(*pc, 0.35);
   auto reg = perception::registerModel(*model, clouds, rs);
   if (!reg) return ctx.fail(reg.error());

@@ -68,6 +68,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       if (!m) return ctx.fail(m.error().withContext(opt->project));
       model = std::move(*m);
       s.uprightRotation = pc->cell.workpiece.T_world_part.linear();
+      s.maxTilt = perception::kRestingMaxTilt;
       s.crop = defaultCrop(*pc, opt->margin);
     } else {
       auto m = loadModel(opt->model, ms);

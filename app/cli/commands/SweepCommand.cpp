@@ -54,6 +54,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     s.seed = opt->seed;
     s.registration.method = *method;
     s.registration.uprightRotation = scene.T_world_part.linear();
+    s.registration.maxTilt = perception::kRestingMaxTilt;
     const double reach = *axis == perception::SweepAxis::Yaw ? 0.0 : std::abs(opt->max);
     s.registration.crop = defaultCrop(*pc, 0.3 + reach);
     auto rows = perception::runSweep(scene, s);

@@ -37,7 +37,9 @@ constexpr double kSameBasinAngle = 1.5 * M_PI / 180.0;  ///< [rad]
 /// 11 cases against 10 with exact neighbours, nearly all the same ones.
 constexpr float kCoarseApproximation = 2.0f;
 
-bool better(const Score& a, const Score& b) { return a.truncatedCost < b.truncatedCost; }
+bool better(const Score& a, const Score& b) {
+  return a.truncatedCost < b.truncatedCost;
+}
 
 /// Two poses in one basin: closer than `scale` coarse voxels and `scale` x kSameBasinAngle.
 bool sameBasin(const geometry::Pose& a, const geometry::Pose& b, double coarseVoxel, double scale) {
@@ -45,7 +47,23 @@ bool sameBasin(const geometry::Pose& a, const geometry::Pose& b, double coarseVo
   return e.translation < scale * coarseVoxel && e.rotation < scale * kSameBasinAngle;
 }
 
+/// Drops the candidates tilted further than maxTilt from upright, unless none would be left
+/// (then the caller's inlier check decides). The order is kept.
+void dropTilted(std::vector<Candidate>& cands, const Eigen::Matrix3d& upright, double maxTilt) {
+  if (maxTilt >= M_PI) return;
+  std::vector<Candidate> upright_;
+  for (const Candidate& c : cands)
+    if (tiltFromUpright(c.T, upright) <= maxTilt) upright_.push_back(c);
+  if (!upright_.empty()) cands = std::move(upright_);
+}
+
 }  // namespace
+
+double tiltFromUpright(const geometry::Pose& T_model_scene, const Eigen::Matrix3d& uprightRotation) {
+  const Eigen::Matrix3d R = T_model_scene.linear().transpose();  // the part's rotation in the scene
+  const Eigen::Vector3d up = R * uprightRotation.transpose() * Eigen::Vector3d::UnitZ();
+  return std::acos(std::clamp(up.z() / up.norm(), -1.0, 1.0));
+}
 
 Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointCloud& refineScene,
                                         const PreparedModel& prepared, const GlobalSearchOptions& o,
@@ -89,7 +107,13 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
     cands[k].score = score(rankSrc, coarseTree, out.T_target_source, 1.5 * coarseVoxel);
   });
   if (progress.cancelled()) return Error::cancelled("global search: cancelled by the user");
-  std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
+  std::sort(cands.begin(), cands.end(),
+            [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
+  // A coarse ICP from a yaw far off can turn the part over (the chord's cylinder fits either
+  // way up); such a pose may even score best on the coarse copy (measured: 4 of 128 demo-cell
+  // sweep registrations ended turned by 180 deg about a horizontal axis, braces down into the
+  // bench, 74 % inliers against 91 %).
+  dropTilted(cands, o.uprightRotation, o.maxTilt);
 
   // Neighbouring yaw hypotheses often slide into the same basin; refining copies of one
   // (possibly wrong) pose wastes the refinement. Keep the best of each basin only (measured:
@@ -119,6 +143,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
     fine[k].score = score(fineSrc, fineTree, out.T_target_source, fineInlier);
   });
   std::sort(fine.begin(), fine.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
+  dropTilted(fine, o.uprightRotation, o.maxTilt);
   // Refinement often pulls two coarse basins into one pose; and a pose clearly worse than the
   // best would only cost the caller a full ICP (measured on the bench scene: 2 of 4 refined
   // poses were one basin, the other two cost 1.7x the best and took 40 final iterations each).
@@ -132,6 +157,13 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   r.inlierRatio = fine.front().score.inlierRatio;
   r.hypotheses = o.yawHypotheses;
   return r;
+}
+
+geometry::Pose halfTurnStart(const Eigen::Matrix3d& uprightRotation, const geometry::Pose& T_model_scene) {
+  const Eigen::Vector3d up = uprightRotation.transpose() * Eigen::Vector3d::UnitZ();  // world up, part frame
+  geometry::Pose turn = geometry::Pose::Identity();  // about `up` through the part's origin
+  turn.linear() = Eigen::AngleAxisd(M_PI, up).toRotationMatrix();
+  return turn.inverse() * T_model_scene;  // T_model_scene' = (T_scene_model * turn)^-1
 }
 
 std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Eigen::Matrix3d& uprightRotation,

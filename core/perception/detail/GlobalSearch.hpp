@@ -3,6 +3,8 @@
 /// @brief Internal: the global first guess for an upright workpiece — yaw hypotheses around
 /// the scene centroid, each polished by a short coarse ICP, the best kept.
 
+#include <cmath>
+
 #include "common/Progress.hpp"
 #include "common/Result.hpp"
 #include "perception/PointCloud.hpp"
@@ -18,8 +20,15 @@ struct GlobalSearchOptions {
   /// Refined hypotheses whose truncated cost is within this factor of the best's are returned
   /// (for the caller's final ICP to decide); the others are clearly worse and dropped.
   double ambiguity = 1.5;
+  /// Poses tilted further from upright than this [rad] are dropped while an upright one is
+  /// left (tiltFromUpright); π keeps every pose.
+  double maxTilt = M_PI;
   std::uint64_t seed = 1;
 };
+
+/// @brief The angle [rad] between the vertical and the upright axis of the part at
+/// `T_model_scene` (scene → model; the part is upright at rotation Rz(yaw) * uprightRotation).
+[[nodiscard]] double tiltFromUpright(const geometry::Pose& T_model_scene, const Eigen::Matrix3d& uprightRotation);
 
 struct GlobalSearchResult {
   /// The refined hypotheses, one per basin, best first (at most `keep`, only those within
@@ -38,6 +47,13 @@ struct GlobalSearchResult {
 /// 8 of 128 demo-cell sweep registrations); from these starts ICP finds the true one.
 std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Eigen::Matrix3d& uprightRotation,
                                             const geometry::Pose& T_model_scene, double angle);
+
+/// @brief A start for one more ICP: the part at `T_model_scene` turned by 180 deg about the
+/// vertical through its frame's origin (the chord's centre for a tubular joint). A K joint's two
+/// braces swap places under that turn and the chord fits either way: the coarse search can
+/// settle turned round and miss the true basin (measured: 1 of 128 demo-cell sweep
+/// registrations, 73 % inliers against 91 %).
+geometry::Pose halfTurnStart(const Eigen::Matrix3d& uprightRotation, const geometry::Pose& T_model_scene);
 
 /// `scene` drives the yaw hypotheses (e.g. DoN-filtered), `refineScene` the refinement of the
 /// best; the hypotheses run on the model's coarse copy (at its coarse voxel), the refinement on

@@ -102,6 +102,40 @@ TEST(ChordTurnStarts, TurnThePoseAboutThePartsLongAxisThroughItsTop) {
   }
 }
 
+TEST(TiltFromUpright, MeasuresHowFarThePartLeftUpright) {
+  // upright as a part 45 deg about x (the demo K joint's roll): any yaw keeps it upright
+  const Eigen::Matrix3d upright = Eigen::AngleAxisd(-45.0 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const auto atRotation = [](const Eigen::Matrix3d& R) {  // T_model_scene of a part at rotation R
+    geometry::Pose T_scene_model = geometry::Pose::Identity();
+    T_scene_model.linear() = R;
+    T_scene_model.translation() = Eigen::Vector3d(0.9, 0.1, 1.2);
+    return geometry::Pose(T_scene_model.inverse());
+  };
+  for (const double yaw : {0.0, 37.0, 180.0, -90.0})
+    EXPECT_NEAR(detail::tiltFromUpright(atRotation(Eigen::AngleAxisd(yaw * kDeg, Eigen::Vector3d::UnitZ()) * upright), upright),
+                0.0, 1e-9)
+        << yaw;
+  const Eigen::Matrix3d tipped = Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix() * upright;
+  EXPECT_NEAR(detail::tiltFromUpright(atRotation(tipped), upright), 20.0 * kDeg, 1e-9);
+  const Eigen::Matrix3d over = Eigen::AngleAxisd(M_PI, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix() * upright;
+  EXPECT_NEAR(detail::tiltFromUpright(atRotation(over), upright), M_PI, 1e-9);
+}
+
+TEST(HalfTurnStart, TurnsThePartRoundTheVerticalThroughItsOrigin) {
+  const Eigen::Matrix3d upright = Eigen::AngleAxisd(-45.0 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  geometry::Pose T_scene_model = geometry::Pose::Identity();
+  T_scene_model.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix() * upright;
+  T_scene_model.translation() = Eigen::Vector3d(0.9, 0.1, 1.2);
+  const geometry::Pose T = T_scene_model.inverse();
+  const geometry::Pose turned = detail::halfTurnStart(upright, T).inverse();  // T_scene_model'
+  EXPECT_LT((turned.translation() - T_scene_model.translation()).norm(), 1e-12) << "the origin stays";
+  const Eigen::AngleAxisd d(turned.linear() * T_scene_model.linear().transpose());  // in the scene
+  EXPECT_NEAR(d.angle(), M_PI, 1e-9);
+  EXPECT_NEAR(std::abs(d.axis().z()), 1.0, 1e-9) << "about the vertical";
+  EXPECT_NEAR(detail::tiltFromUpright(turned.inverse(), upright), 0.0, 1e-9);
+  EXPECT_TRUE(detail::halfTurnStart(upright, detail::halfTurnStart(upright, T)).isApprox(T, 1e-12));
+}
+
 TEST(DetailIcp, StopsWhenSettledAboveTheDistanceFloor) {
   // A noisy plane (sigma 5 mm) onto a clean one: 3 x rmse stays above the 10 mm floor, and the
   // run must end when its updates vanish, not at the iteration limit.
