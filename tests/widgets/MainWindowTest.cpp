@@ -7,6 +7,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include <QMimeData>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -64,6 +65,31 @@ class MainWindowTest : public QObject {
     QTRY_COMPARE(QGuiApplication::focusWindow(), view);
     QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
     QTRY_COMPARE(undo->index(), edits - 1);
+  }
+
+  void aFileDroppedOnTheViewIsImported() {
+    // drag-and-drop events that reach the view's native window go to the main window
+    MainWindow w;
+    w.resize(1200, 800);
+    QVERIFY(w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy dropped(&w, &MainWindow::cloudDropped);
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(QString(WELDCELL_SOURCE_DIR) + "/tests/data/fuzz/seeds/small.pcd")});
+    QWindow* view = w.viewport()->surface();
+    const QPoint at(w.viewport()->width() / 2, w.viewport()->height() / 2);
+    QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &drop);
+    QCOMPARE(dropped.count(), 1);
+    QMimeData text;
+    text.setText("not a file");
+    QDragEnterEvent refused(at, Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &refused);
+    QVERIFY(!refused.isAccepted());
   }
 
   void windowScreenshotHoldsTheView() {

@@ -1,10 +1,12 @@
 #include "viewport/ViewportWindow.hpp"
 
 #include <QCoreApplication>
+#include <QDropEvent>
 #include <QEvent>
 #include <QExposeEvent>
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
+#include <QWidget>
 
 namespace weldcell::widgets {
 
@@ -65,6 +67,43 @@ void ViewportWindow::exposeEvent(QExposeEvent*) {
   if (isExposed()) renderNow();
 }
 
+namespace {
+
+/// Hands a drag-and-drop event on the view to the nearest widget at or above `target` that
+/// accepts drops (the main window: files dropped on the 3D view are imported).
+bool forwardDrop(QObject* target, QEvent* e) {
+  auto* w = qobject_cast<QWidget*>(target);
+  while (w != nullptr && !w->acceptDrops()) w = w->parentWidget();
+  if (w == nullptr) return false;
+  if (e->type() == QEvent::DragLeave) {
+    QDragLeaveEvent leave;
+    return QCoreApplication::sendEvent(w, &leave);
+  }
+  auto* d = static_cast<QDropEvent*>(e);
+  const QPointF at = qobject_cast<QWidget*>(target)->mapTo(w, d->position());
+  if (e->type() == QEvent::Drop) {
+    QDropEvent drop(at, d->possibleActions(), d->mimeData(), d->buttons(), d->modifiers());
+    QCoreApplication::sendEvent(w, &drop);
+    d->setDropAction(drop.dropAction());
+    d->setAccepted(drop.isAccepted());
+    return true;
+  }
+  if (e->type() == QEvent::DragEnter) {
+    QDragEnterEvent enter(at.toPoint(), d->possibleActions(), d->mimeData(), d->buttons(), d->modifiers());
+    QCoreApplication::sendEvent(w, &enter);
+    d->setDropAction(enter.dropAction());
+    d->setAccepted(enter.isAccepted());
+    return true;
+  }
+  QDragMoveEvent move(at.toPoint(), d->possibleActions(), d->mimeData(), d->buttons(), d->modifiers());
+  QCoreApplication::sendEvent(w, &move);
+  d->setDropAction(move.dropAction());
+  d->setAccepted(move.isAccepted());
+  return true;
+}
+
+}  // namespace
+
 bool ViewportWindow::event(QEvent* e) {
   switch (e->type()) {
     case QEvent::UpdateRequest:
@@ -82,6 +121,11 @@ bool ViewportWindow::event(QEvent* e) {
       // the same coordinates: the window fills the widget at its origin
       if (eventTarget_ != nullptr) return QCoreApplication::sendEvent(eventTarget_, e);
       return false;
+    case QEvent::DragEnter:
+    case QEvent::DragMove:
+    case QEvent::DragLeave:
+    case QEvent::Drop:
+      return forwardDrop(eventTarget_, e);
     default:
       return QWindow::event(e);
   }

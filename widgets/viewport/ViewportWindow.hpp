@@ -8,7 +8,7 @@
 /// view is a native window (QWindow, OpenGL surface, its own context) embedded with
 /// QWidget::createWindowContainer, as VTK's QVTKOpenGLWindow and RViz's render panel do: a frame
 /// swaps only the view. Input events are handed to the owning widget unchanged (positions are
-/// the same: the window fills the widget).
+/// the same: the window fills the widget); drag and drop to the nearest ancestor that accepts drops.
 
 #include <QWindow>
 #include <functional>
