@@ -212,6 +212,7 @@ QImage Viewport::grabFramebuffer() {
 void Viewport::resizeEvent(QResizeEvent* e) {
   const double dpr = devicePixelRatioF();
   impl_->interactor->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  impl_->interactor->ConfigureEvent();
   QWidget::resizeEvent(e);
 }
 
@@ -227,7 +228,7 @@ void Viewport::paintGL(int pw, int ph) {
   vtkOpenGLState* state = d.window->GetState();
   d.window->Render();  // into VTK's own framebuffer
 
-  // Blit VTK's display framebuffer into the widget's framebuffer.
+  // Blit VTK's display framebuffer into the window's.
   QOpenGLContext* context = d.surface->glContext();
   QOpenGLExtraFunctions* f = context->extraFunctions();
   state->PushFramebufferBindings();
