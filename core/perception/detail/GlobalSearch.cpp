@@ -51,10 +51,10 @@ bool sameBasin(const geometry::Pose& a, const geometry::Pose& b, double coarseVo
 /// (then the caller's inlier check decides). The order is kept.
 void dropTilted(std::vector<Candidate>& cands, const Eigen::Matrix3d& upright, double maxTilt) {
   if (maxTilt >= M_PI) return;
-  std::vector<Candidate> upright_;
+  std::vector<Candidate> kept;
   for (const Candidate& c : cands)
-    if (tiltFromUpright(c.T, upright) <= maxTilt) upright_.push_back(c);
-  if (!upright_.empty()) cands = std::move(upright_);
+    if (tiltFromUpright(c.T, upright) <= maxTilt) kept.push_back(c);
+  if (!kept.empty()) cands = std::move(kept);
 }
 
 }  // namespace
@@ -110,7 +110,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   std::sort(cands.begin(), cands.end(),
             [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
   // A coarse ICP from a yaw far off can turn the part over (the chord's cylinder fits either
-  // way up); such a pose may even score best on the coarse copy (measured: 4 of 128 demo-cell
+  // way up); such a pose may even score best on the coarse copy (measured: 3 of 128 demo-cell
   // sweep registrations ended turned by 180 deg about a horizontal axis, braces down into the
   // bench, 74 % inliers against 91 %).
   dropTilted(cands, o.uprightRotation, o.maxTilt);
