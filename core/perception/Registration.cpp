@@ -36,6 +36,8 @@ std::optional<RegistrationMethod> registrationMethodFromString(const std::string
 namespace {
 
 constexpr double kChordTurn = 2.0 * M_PI / 180.0;  ///< [rad] see chordTurnStarts
+/// A found part reaching this far beyond the crop box is reported in the message [m].
+constexpr double kCropReachTolerance = 0.02;
 
 std::string mm(double m) {
   std::ostringstream s;
@@ -279,6 +281,22 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
     r.message = m.str();
   } else {
     r.message = how;
+  }
+  if (s.crop && geometry::isFinite(r.T_scene_model)) {
+    // A part cut by the crop box registers badly (or not at all): say how far it reaches out.
+    const Eigen::AlignedBox3d& box = s.crop->box;
+    const geometry::Pose T_work_model = s.crop->T_world_work.inverse() * r.T_scene_model;
+    double beyond = 0.0;
+    for (const auto& p : pm.coarse.points) {
+      const Eigen::Vector3d q = T_work_model * p.cast<double>();
+      beyond = std::max(beyond, (q - q.cwiseMax(box.min()).cwiseMin(box.max())).norm());
+    }
+    if (beyond > kCropReachTolerance) {
+      std::ostringstream m;
+      m.precision(3);
+      m << "; the part found reaches " << mm(beyond) << " beyond the crop box: if it lies there, widen the crop";
+      r.message += m.str();
+    }
   }
   r.time_s = elapsed();
   progress.report(1.0, "registration done");

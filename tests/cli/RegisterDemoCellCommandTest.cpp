@@ -1,0 +1,40 @@
+// weldcell-cli register on the demo cell, as a user runs it after `capture`: a real part lifted
+// 600 mm sits partly outside the default crop box (the virtual part's box plus 0.3 m); the result
+// is not passed off as found, and the message says the part reaches beyond the crop. With a wider
+// crop it is found.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "RunCli.hpp"
+
+namespace weldcell::test {
+namespace {
+
+TEST(RegisterDemoCell, APartCutByTheCropBoxIsReportedNotFound) {
+  TempDir dir;
+  const std::string project = (sourceDir() / "projects/tky-demo/tky-demo.wcell").string();
+  const auto cap = runCli(
+      {"capture", project, "--part-offset", "0,0,0.6,0", "--seed", "99", "--out", (dir / "caps").string(), "--json"});
+  ASSERT_EQ(cap.exitCode, 0) << cap.err;
+  const auto truth = nlohmann::json::parse(cap.out)["T_world_part"]["translation"];
+  const std::vector<std::string> scenes{"--scene", (dir / "caps/sensor_front.pcd").string(), "--scene",
+                                        (dir / "caps/sensor_side.pcd").string()};
+  std::vector<std::string> cmd{"register", project};
+  cmd.insert(cmd.end(), scenes.begin(), scenes.end());
+  const auto cut = runCli(cmd);
+  EXPECT_EQ(cut.exitCode, 1);
+  EXPECT_NE(cut.err.find("did not converge"), std::string::npos) << cut.err;
+  EXPECT_NE(cut.err.find("beyond the crop box"), std::string::npos) << cut.err;
+
+  cmd.insert(cmd.end(), {"--crop-margin", "0.9", "--json"});
+  const auto wide = runCli(cmd);
+  ASSERT_EQ(wide.exitCode, 0) << wide.err;
+  const auto j = nlohmann::json::parse(wide.out);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(j["translation"][i].get<double>(), truth[i].get<double>(), 0.002) << i;
+  EXPECT_EQ(j["message"].get<std::string>().find("beyond the crop box"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace weldcell::test
