@@ -21,6 +21,18 @@
 
 using weldcell::widgets::MainWindow;
 
+namespace {
+
+/// The main window on the demo cell, on screen.
+bool showDemo(MainWindow& w) {
+  w.resize(1200, 800);
+  if (!w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true)) return false;
+  w.show();
+  return QTest::qWaitForWindowExposed(&w);
+}
+
+}  // namespace
+
 class MainWindowTest : public QObject {
   Q_OBJECT
 
@@ -42,10 +54,7 @@ class MainWindowTest : public QObject {
   void shortcutsWorkWithTheFocusInTheView() {
     // the view is a native window: its keys must still reach the main window's shortcuts
     MainWindow w;
-    w.resize(1200, 800);
-    QVERIFY(w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true));
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showDemo(w));
     QWindow* view = w.viewport()->surface();
     QTRY_VERIFY(view->isExposed());
     view->requestActivate();
@@ -70,10 +79,7 @@ class MainWindowTest : public QObject {
   void aFileDroppedOnTheViewIsImported() {
     // drag-and-drop events that reach the view's native window go to the main window
     MainWindow w;
-    w.resize(1200, 800);
-    QVERIFY(w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true));
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showDemo(w));
     QSignalSpy dropped(&w, &MainWindow::cloudDropped);
     QMimeData mime;
     mime.setUrls({QUrl::fromLocalFile(QString(WELDCELL_SOURCE_DIR) + "/tests/data/fuzz/seeds/small.pcd")});
@@ -95,10 +101,7 @@ class MainWindowTest : public QObject {
   void windowScreenshotHoldsTheView() {
     // QWidget::grab leaves a native window out; grabWindow draws the view into the shot
     MainWindow w;
-    w.resize(1200, 800);
-    QVERIFY(w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true));
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showDemo(w));
     const QImage view = w.viewport()->grabFramebuffer();
     const QImage shot = w.grabWindow().toImage();
     QVERIFY(!view.isNull());
@@ -171,8 +174,7 @@ class MainWindowTest : public QObject {
     QVERIFY(w.windowTitle().contains("moved.wcell"));
     MainWindow again;
     QVERIFY(again.openProject(path, true));
-    QVERIFY(std::abs(again.cellModel()->cell.workbench.T_world_bench.translation().x() -
-                     c.workbench.T_world_bench.translation().x()) < 1e-9);
+    QVERIFY(std::abs(again.cellModel()->cell.workbench.T_world_bench.translation().x() - c.workbench.T_world_bench.translation().x()) < 1e-9);
   }
 
   void importedMeshBecomesAFixtureAndCloudsAreRouted() {

@@ -86,8 +86,7 @@ FlowDocks::FlowDocks(QMainWindow* window, CellDocument* document, Viewport* view
   connect(clouds_, &CloudPanel::changed, viewport_, &Viewport::requestRender);
   // level of detail: big clouds thin out while the camera moves (the view repaints on the stop)
   connect(viewport_, &Viewport::cameraMovingChanged, this, [this](bool moving) { cloudLayer_->setLowDetail(moving); });
-  connect(clouds_, &CloudPanel::problem, this,
-          [this](const QString& m) { window_->statusBar()->showMessage(m, 10000); });
+  connect(clouds_, &CloudPanel::problem, this, [this](const QString& m) { window_->statusBar()->showMessage(m, 10000); });
   connect(document_, &CellDocument::modelReset, this, [this] { showPath(nullptr); });
 }
 
@@ -129,9 +128,8 @@ void FlowDocks::showPath(const std::shared_ptr<const PlannedPath>& path) {
   timeline_->setPath(path);
   viewport_->requestRender();
   if (path) {
-    window_->statusBar()->showMessage(path->passed()
-                                          ? tr("Planned: %1").arg(QString::fromStdString(path->result.message))
-                                          : tr("Planning: %1").arg(QString::fromStdString(path->verdict())),
+    window_->statusBar()->showMessage(path->passed() ? tr("Planned: %1").arg(QString::fromStdString(path->result.message))
+                                                     : tr("Planning: %1").arg(QString::fromStdString(path->verdict())),
                                       10000);
   }
 }

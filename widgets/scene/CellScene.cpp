@@ -58,9 +58,7 @@ vtkSmartPointer<vtkPolyData> lines(const std::vector<std::pair<Eigen::Vector3d, 
 }  // namespace
 
 CellScene::CellScene(vtkRenderer* renderer) : renderer_(renderer) {}
-CellScene::~CellScene() {
-  clear();
-}
+CellScene::~CellScene() { clear(); }
 
 void CellScene::clear() {
   for (auto& [group, props] : props_)
@@ -191,8 +189,7 @@ void CellScene::addFixtures(const project::CellModel& m) {
     const auto& f = m.cell.fixtures[i];
     const auto mesh = i < m.fixtureMeshes.size() ? m.fixtureMeshes[i] : nullptr;
     auto poly = mesh ? cachedPolyData(*mesh) : box(f.boxSize);
-    add("fixtures", polyActor(poly, {0.85, 0.45, 0.12}, f.T_world_fixture),
-        {ObjectRef::Kind::Fixture, static_cast<int>(i)});
+    add("fixtures", polyActor(poly, {0.85, 0.45, 0.12}, f.T_world_fixture), {ObjectRef::Kind::Fixture, static_cast<int>(i)});
   }
 }
 
@@ -247,8 +244,7 @@ void CellScene::addGoals(const project::CellModel& m) {
     cone->SetDirection(0, 0, 1);
     cone->SetCenter(0, 0, -0.025);
     cone->Update();
-    add("goals", polyActor(cone->GetOutput(), {0.15, 0.75, 0.30}, g.T_world_tcp),
-        {ObjectRef::Kind::Goal, static_cast<int>(gi)});
+    add("goals", polyActor(cone->GetOutput(), {0.15, 0.75, 0.30}, g.T_world_tcp), {ObjectRef::Kind::Goal, static_cast<int>(gi)});
   }
 }
 
@@ -260,7 +256,8 @@ void CellScene::addSeams(const project::CellModel& m) {
     if (!seam.ok()) continue;
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> seg;
     const auto& pts = *seam;
-    for (std::size_t i = 0; i < pts.size(); ++i) seg.emplace_back(pts[i].position, pts[(i + 1) % pts.size()].position);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      seg.emplace_back(pts[i].position, pts[(i + 1) % pts.size()].position);
     auto a = polyActor(lines(seg), {0.95, 0.80, 0.10}, m.cell.workpiece.T_world_part);
     a->GetProperty()->SetLineWidth(3.0f);
     a->GetProperty()->LightingOff();
@@ -298,8 +295,7 @@ std::vector<std::string> CellScene::groups() const {
 }
 
 std::size_t CellScene::propCount(const std::string& group) const {
-  if (group == "robot")
-    return (robot_ ? robot_->actorCount() : 0) + (props_.count("robot") ? props_.at("robot").size() : 0);
+  if (group == "robot") return (robot_ ? robot_->actorCount() : 0) + (props_.count("robot") ? props_.at("robot").size() : 0);
   auto it = props_.find(group);
   return it == props_.end() ? 0 : it->second.size();
 }

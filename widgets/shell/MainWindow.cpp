@@ -59,8 +59,9 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(document_, &CellDocument::dirtyChanged, this, &MainWindow::updateTitle);
   connect(document_, &CellDocument::filePathChanged, this, &MainWindow::updateTitle);
-  connect(document_, &CellDocument::editRejected, this,
-          [this](const QString& reason) { showError(tr("Edit refused"), reason, true); });
+  connect(document_, &CellDocument::editRejected, this, [this](const QString& reason) {
+    showError(tr("Edit refused"), reason, true);
+  });
   setCentralWidget(viewport_);
   setAcceptDrops(true);
   createDocks();
@@ -69,8 +70,9 @@ MainWindow::MainWindow(QWidget* parent)
   fpsLabel_ = new QLabel(this);
   fpsLabel_->setMinimumWidth(90);
   statusBar()->addPermanentWidget(fpsLabel_);
-  connect(viewport_, &Viewport::frameRendered, this,
-          [this](double s) { fpsLabel_->setText(tr("%1 ms/frame").arg(s * 1e3, 0, 'f', 1)); });
+  connect(viewport_, &Viewport::frameRendered, this, [this](double s) {
+    fpsLabel_->setText(tr("%1 ms/frame").arg(s * 1e3, 0, 'f', 1));
+  });
   connect(logDock_, &LogDock::problemReported, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   statusBar()->showMessage(tr("Ready"));
 
@@ -82,8 +84,7 @@ MainWindow::MainWindow(QWidget* parent)
                                        return model->cell;
                                      },
                                      this);
-  connect(autosave_, &AutosaveController::autosaveFailed, this,
-          [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  connect(autosave_, &AutosaveController::autosaveFailed, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
 
   QSettings settings;
   resize(1400, 900);
@@ -92,19 +93,11 @@ MainWindow::MainWindow(QWidget* parent)
   updateTitle();
 }
 
-MainWindow::~MainWindow() {
-  scene_.reset();
-}
+MainWindow::~MainWindow() { scene_.reset(); }
 
-QUndoStack* MainWindow::undoStack() const {
-  return document_->undoStack();
-}
-QString MainWindow::projectPath() const {
-  return document_->filePath();
-}
-std::shared_ptr<const project::CellModel> MainWindow::cellModel() const {
-  return document_->model();
-}
+QUndoStack* MainWindow::undoStack() const { return document_->undoStack(); }
+QString MainWindow::projectPath() const { return document_->filePath(); }
+std::shared_ptr<const project::CellModel> MainWindow::cellModel() const { return document_->model(); }
 
 void MainWindow::showModel() {
   scene_->show(document_->model());
@@ -132,8 +125,7 @@ void MainWindow::createDocks() {
     scene_->setHighlighted(ref);
     viewport_->requestRender();
   });
-  connect(viewport_, &Viewport::clicked, this,
-          [this](int x, int y) { document_->selection()->setCurrent(scene_->pick(x, y)); });
+  connect(viewport_, &Viewport::clicked, this, [this](int x, int y) { document_->selection()->setCurrent(scene_->pick(x, y)); });
   // level of detail: big meshes drawn decimated while the camera moves (as clouds: FlowDocks)
   connect(viewport_, &Viewport::cameraMovingChanged, this, [this](bool moving) { scene_->setLowDetail(moving); });
   auto* reg = new QDockWidget(tr("Registration"), this);
@@ -144,14 +136,12 @@ void MainWindow::createDocks() {
   regScroll->setWidgetResizable(true);
   regScroll->setFrameShape(QFrame::NoFrame);
   reg->setWidget(regScroll);
-  connect(regPanel, &RegistrationPanel::statusMessage, this,
-          [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+  connect(regPanel, &RegistrationPanel::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   auto* goals = new QDockWidget(tr("Goals"), this);
   goals->setObjectName("GoalsDock");
   auto* goalsPanel = new GoalsPanel(document_, scene_.get(), viewport_, goals);
   goals->setWidget(goalsPanel);
-  connect(goalsPanel, &GoalsPanel::statusMessage, this,
-          [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+  connect(goalsPanel, &GoalsPanel::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   flow_ = new FlowDocks(this, document_, viewport_);  // planning, comparison, clouds, timeline, plots, export
   logDock_ = new LogDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, scene);
@@ -203,8 +193,7 @@ void MainWindow::createActions() {
   }
   file->addSeparator();
   QAction* shot = file->addAction(tr("Save &Screenshot…"), this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Save screenshot"), "weldcell.png", tr("PNG images (*.png)"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "weldcell.png", tr("PNG images (*.png)"));
     if (!path.isEmpty()) saveScreenshot(path);
   });
   shot->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
@@ -260,11 +249,10 @@ void MainWindow::createActions() {
 bool MainWindow::openProject(const QString& path, bool quiet) {
   if (!quiet && !maybeSave()) return false;
   const auto recovered = quiet ? std::nullopt : AutosaveController::offerRecovery(this, path);
-  const ProjectOpenResult r = recovered
-                                  ? openRecoveredProject(*recovered)
-                                  : runBlocking<ProjectOpenResult>(
-                                        this, tr("Opening %1").arg(QFileInfo(path).fileName()), quiet,
-                                        [path](const Progress& progress) { return openProjectFile(path, progress); });
+  const ProjectOpenResult r =
+      recovered ? openRecoveredProject(*recovered)
+                : runBlocking<ProjectOpenResult>(this, tr("Opening %1").arg(QFileInfo(path).fileName()), quiet,
+                                                 [path](const Progress& progress) { return openProjectFile(path, progress); });
   if (!r.ok()) {
     showError(tr("Cannot open project"), r.message, quiet);
     return false;
@@ -308,9 +296,9 @@ bool MainWindow::saveProjectAs() {
 
 bool MainWindow::maybeSave() {
   if (!document_->isDirty()) return true;
-  const auto answer =
-      QMessageBox::warning(this, tr("Unsaved changes"), tr("The cell has unsaved changes. Save them?"),
-                           QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
+                                           tr("The cell has unsaved changes. Save them?"),
+                                           QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
   if (answer == QMessageBox::Save) return saveProject();
   return answer == QMessageBox::Discard;
 }
@@ -319,8 +307,7 @@ bool MainWindow::importFile(const QString& path, const QString& as) {
   const ImportKind kind = importKindOf(path);
   if (kind == ImportKind::Project) return openProject(path, !as.isEmpty());
   if (kind == ImportKind::Unknown) {
-    showError(tr("Cannot import"), tr("%1: not a project, mesh (STL, OBJ, PLY, DAE) or cloud (PCD, PLY)").arg(path),
-              !as.isEmpty());
+    showError(tr("Cannot import"), tr("%1: not a project, mesh (STL, OBJ, PLY, DAE) or cloud (PCD, PLY)").arg(path), !as.isEmpty());
     return false;
   }
   const QString role = kind == ImportKind::Cloud ? QString("cloud") : askImportRole(this, path, kind, as);
@@ -410,8 +397,7 @@ void MainWindow::updateRecentMenu() {
 
 void MainWindow::updateTitle() {
   const QString path = document_->filePath();
-  const QString name =
-      path.isEmpty() ? (document_->model() ? tr("Untitled") : tr("No project")) : QFileInfo(path).fileName();
+  const QString name = path.isEmpty() ? (document_->model() ? tr("Untitled") : tr("No project")) : QFileInfo(path).fileName();
   setWindowTitle(tr("%1[*] — WeldCell").arg(name));
   setWindowModified(document_->isDirty());
 }

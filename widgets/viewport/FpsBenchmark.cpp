@@ -25,8 +25,7 @@ void sendMouse(Viewport& viewport, QEvent::Type type, const QPointF& at, Qt::Mou
 FpsResult measureOrbitFps(Viewport& viewport, int frames, double degreesPerFrame, OrbitInput input) {
   FpsResult r;
   double paintSeconds = 0.0;
-  const auto conn =
-      QObject::connect(&viewport, &Viewport::frameRendered, [&paintSeconds](double s) { paintSeconds += s; });
+  const auto conn = QObject::connect(&viewport, &Viewport::frameRendered, [&paintSeconds](double s) { paintSeconds += s; });
   vtkCamera* camera = viewport.renderer()->GetActiveCamera();
   auto finish = [&viewport] { viewport.finishRendering(); };
   viewport.renderNow();  // warm-up: uploads the buffers once

@@ -44,8 +44,8 @@ struct Viewport::Impl {
   std::vector<ViewportInteraction*> interactions;
   ViewportInteraction* toolDrag = nullptr;  ///< the interaction that owns the current left drag
   bool cameraMoving = false;
-  QTimer settle;                      ///< calls the camera still after the last wheel step
-  QPoint pressAt{-1, -1};             ///< display position of the left press, for clicks
+  QTimer settle;  ///< calls the camera still after the last wheel step
+  QPoint pressAt{-1, -1};  ///< display position of the left press, for clicks
   ViewportWindow* surface = nullptr;  ///< owned by its container
 };
 
@@ -113,8 +113,9 @@ Viewport::Viewport(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Im
   d.window->AddObserver(vtkCommand::WindowIsCurrentEvent, d.isCurrent);
   // The interactor's render requests become Qt repaints.
   d.renderRequest->SetClientData(this);
-  d.renderRequest->SetCallback(
-      [](vtkObject*, unsigned long, void* client, void*) { static_cast<Viewport*>(client)->requestRender(); });
+  d.renderRequest->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<Viewport*>(client)->requestRender();
+  });
   d.interactor->AddObserver(vtkCommand::RenderEvent, d.renderRequest);
 
   // The trackball style brackets every camera motion with start/end interaction events.
@@ -147,21 +148,11 @@ Viewport::~Viewport() {
   impl_->surface->doneContextCurrent();
 }
 
-vtkRenderer* Viewport::renderer() const {
-  return impl_->renderer;
-}
-vtkRenderer* Viewport::overlayRenderer() const {
-  return impl_->overlay;
-}
-vtkGenericOpenGLRenderWindow* Viewport::renderWindow() const {
-  return impl_->window;
-}
-vtkRenderWindowInteractor* Viewport::interactor() const {
-  return impl_->interactor;
-}
-long long Viewport::framesRendered() const {
-  return impl_->frames;
-}
+vtkRenderer* Viewport::renderer() const { return impl_->renderer; }
+vtkRenderer* Viewport::overlayRenderer() const { return impl_->overlay; }
+vtkGenericOpenGLRenderWindow* Viewport::renderWindow() const { return impl_->window; }
+vtkRenderWindowInteractor* Viewport::interactor() const { return impl_->interactor; }
+long long Viewport::framesRendered() const { return impl_->frames; }
 
 void Viewport::initializeGL() {
   auto& w = *impl_->window;
@@ -172,17 +163,9 @@ void Viewport::initializeGL() {
   impl_->initialized = true;
 }
 
-void Viewport::requestRender() {
-  impl_->surface->requestFrame();
-}
-
-void Viewport::renderNow() {
-  impl_->surface->renderNow();
-}
-
-QWindow* Viewport::surface() const {
-  return impl_->surface;
-}
+void Viewport::requestRender() { impl_->surface->requestFrame(); }
+void Viewport::renderNow() { impl_->surface->renderNow(); }
+QWindow* Viewport::surface() const { return impl_->surface; }
 
 void Viewport::finishRendering() {
   if (!impl_->surface->makeContextCurrent()) return;
@@ -261,13 +244,9 @@ void Viewport::removeInteraction(ViewportInteraction* interaction) {
   if (impl_->toolDrag == interaction) impl_->toolDrag = nullptr;
 }
 
-bool Viewport::isCameraMoving() const {
-  return impl_->cameraMoving;
-}
+bool Viewport::isCameraMoving() const { return impl_->cameraMoving; }
 
-void Viewport::setSettleDelayMs(int ms) {
-  impl_->settle.setInterval(std::max(0, ms));
-}
+void Viewport::setSettleDelayMs(int ms) { impl_->settle.setInterval(std::max(0, ms)); }
 
 void Viewport::setCameraMoving(bool moving) {
   if (moving == impl_->cameraMoving) return;
@@ -297,17 +276,10 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
       }
   }
   switch (e->button()) {
-    case Qt::LeftButton:
-      i->InvokeEvent(vtkCommand::LeftButtonPressEvent);
-      break;
-    case Qt::MiddleButton:
-      i->InvokeEvent(vtkCommand::MiddleButtonPressEvent);
-      break;
-    case Qt::RightButton:
-      i->InvokeEvent(vtkCommand::RightButtonPressEvent);
-      break;
-    default:
-      break;
+    case Qt::LeftButton: i->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
+    case Qt::MiddleButton: i->InvokeEvent(vtkCommand::MiddleButtonPressEvent); break;
+    case Qt::RightButton: i->InvokeEvent(vtkCommand::RightButtonPressEvent); break;
+    default: break;
   }
 }
 
@@ -335,17 +307,10 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
     return;
   }
   switch (e->button()) {
-    case Qt::LeftButton:
-      i->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
-      break;
-    case Qt::MiddleButton:
-      i->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent);
-      break;
-    case Qt::RightButton:
-      i->InvokeEvent(vtkCommand::RightButtonReleaseEvent);
-      break;
-    default:
-      break;
+    case Qt::LeftButton: i->InvokeEvent(vtkCommand::LeftButtonReleaseEvent); break;
+    case Qt::MiddleButton: i->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent); break;
+    case Qt::RightButton: i->InvokeEvent(vtkCommand::RightButtonReleaseEvent); break;
+    default: break;
   }
   stopCameraOnRelease();
 }
@@ -405,39 +370,12 @@ void Viewport::setStandardView(StandardView view) {
   double dir[3] = {1, 1, 1};
   double up[3] = {0, 0, 1};
   switch (view) {
-    case StandardView::Front:
-      dir[0] = 0;
-      dir[1] = -1;
-      dir[2] = 0;
-      break;
-    case StandardView::Back:
-      dir[0] = 0;
-      dir[1] = 1;
-      dir[2] = 0;
-      break;
-    case StandardView::Left:
-      dir[0] = -1;
-      dir[1] = 0;
-      dir[2] = 0;
-      break;
-    case StandardView::Right:
-      dir[0] = 1;
-      dir[1] = 0;
-      dir[2] = 0;
-      break;
-    case StandardView::Top:
-      dir[0] = 0;
-      dir[1] = 0;
-      dir[2] = 1;
-      up[0] = 0;
-      up[1] = 1;
-      up[2] = 0;
-      break;
-    case StandardView::Iso:
-      dir[0] = 1;
-      dir[1] = -1.2;
-      dir[2] = 0.8;
-      break;
+    case StandardView::Front: dir[0] = 0; dir[1] = -1; dir[2] = 0; break;
+    case StandardView::Back: dir[0] = 0; dir[1] = 1; dir[2] = 0; break;
+    case StandardView::Left: dir[0] = -1; dir[1] = 0; dir[2] = 0; break;
+    case StandardView::Right: dir[0] = 1; dir[1] = 0; dir[2] = 0; break;
+    case StandardView::Top: dir[0] = 0; dir[1] = 0; dir[2] = 1; up[0] = 0; up[1] = 1; up[2] = 0; break;
+    case StandardView::Iso: dir[0] = 1; dir[1] = -1.2; dir[2] = 0.8; break;
   }
   cam->SetFocalPoint(0, 0, 0);
   cam->SetPosition(dir);

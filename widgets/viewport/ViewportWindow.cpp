@@ -69,6 +69,16 @@ void ViewportWindow::exposeEvent(QExposeEvent*) {
 
 namespace {
 
+/// Sends `copy` (the event re-made at the receiver's position) to `w` and hands its answer
+/// back to the original `d`.
+template <class Event>
+bool resend(QWidget* w, QDropEvent* d, Event&& copy) {
+  QCoreApplication::sendEvent(w, &copy);
+  d->setDropAction(copy.dropAction());
+  d->setAccepted(copy.isAccepted());
+  return true;
+}
+
 /// Hands a drag-and-drop event on the view to the nearest widget at or above `target` that
 /// accepts drops (the main window: files dropped on the 3D view are imported).
 bool forwardDrop(QObject* target, QEvent* e) {
@@ -81,25 +91,13 @@ bool forwardDrop(QObject* target, QEvent* e) {
   }
   auto* d = static_cast<QDropEvent*>(e);
   const QPointF at = qobject_cast<QWidget*>(target)->mapTo(w, d->position());
-  if (e->type() == QEvent::Drop) {
-    QDropEvent drop(at, d->possibleActions(), d->mimeData(), d->buttons(), d->modifiers());
-    QCoreApplication::sendEvent(w, &drop);
-    d->setDropAction(drop.dropAction());
-    d->setAccepted(drop.isAccepted());
-    return true;
+  const auto actions = d->possibleActions();
+  switch (e->type()) {
+    case QEvent::Drop: return resend(w, d, QDropEvent(at, actions, d->mimeData(), d->buttons(), d->modifiers()));
+    case QEvent::DragEnter:
+      return resend(w, d, QDragEnterEvent(at.toPoint(), actions, d->mimeData(), d->buttons(), d->modifiers()));
+    default: return resend(w, d, QDragMoveEvent(at.toPoint(), actions, d->mimeData(), d->buttons(), d->modifiers()));
   }
-  if (e->type() == QEvent::DragEnter) {
-    QDragEnterEvent enter(at.toPoint(), d->possibleActions(), d->mimeData(), d->buttons(), d->modifiers());
-    QCoreApplication::sendEvent(w, &enter);
-    d->setDropAction(enter.dropAction());
-    d->setAccepted(enter.isAccepted());
-    return true;
-  }
-  QDragMoveEvent move(at.toPoint(), d->possibleActions(), d->mimeData(), d->buttons(), d->modifiers());
-  QCoreApplication::sendEvent(w, &move);
-  d->setDropAction(move.dropAction());
-  d->setAccepted(move.isAccepted());
-  return true;
 }
 
 }  // namespace

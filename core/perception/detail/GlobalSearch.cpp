@@ -37,9 +37,7 @@ constexpr double kSameBasinAngle = 1.5 * M_PI / 180.0;  ///< [rad]
 /// 11 cases against 10 with exact neighbours, nearly all the same ones.
 constexpr float kCoarseApproximation = 2.0f;
 
-bool better(const Score& a, const Score& b) {
-  return a.truncatedCost < b.truncatedCost;
-}
+bool better(const Score& a, const Score& b) { return a.truncatedCost < b.truncatedCost; }
 
 /// Two poses in one basin: closer than `scale` coarse voxels and `scale` x kSameBasinAngle.
 bool sameBasin(const geometry::Pose& a, const geometry::Pose& b, double coarseVoxel, double scale) {
@@ -107,8 +105,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
     cands[k].score = score(rankSrc, coarseTree, out.T_target_source, 1.5 * coarseVoxel);
   });
   if (progress.cancelled()) return Error::cancelled("global search: cancelled by the user");
-  std::sort(cands.begin(), cands.end(),
-            [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
+  std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
   // A coarse ICP from a yaw far off can turn the part over (the chord's cylinder fits either
   // way up); such a pose may even score best on the coarse copy (measured: 3 of 128 demo-cell
   // sweep registrations ended turned by 180 deg about a horizontal axis, braces down into the
