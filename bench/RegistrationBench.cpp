@@ -128,6 +128,17 @@ void BM_Pipeline_CropDonGlobalIcp(benchmark::State& state) {
   state.counters["scene_points"] = static_cast<double>(f.scenes[0].size() + f.scenes[1].size());
 }
 
+void BM_Preprocess_CropVoxelDon(benchmark::State& state) {  // the pipeline's first stage alone
+  const Fixture& f = Fixture::get();
+  std::size_t kept = 0;
+  for (auto _ : state) {
+    auto p = preprocessScene(f.scenes, f.settings);
+    kept = p ? p->size() : 0;
+    benchmark::DoNotOptimize(kept);
+  }
+  state.counters["don_kept"] = static_cast<double>(kept);
+}
+
 void BM_Pipeline_WithModelPreparation(benchmark::State& state) {
   const Fixture& f = Fixture::get();
   geometry::Pose T;
@@ -169,6 +180,7 @@ void BM_SpeedRatio(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Pipeline_CropDonGlobalIcp)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Preprocess_CropVoxelDon)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_Pipeline_WithModelPreparation)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PrepareModel)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_PclDefaultIcp)->Unit(benchmark::kMillisecond)->Iterations(3);

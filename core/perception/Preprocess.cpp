@@ -5,8 +5,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <string>
-#include <unordered_map>
 
 #include "perception/detail/KdTree.hpp"
 
@@ -35,8 +35,15 @@ PointCloud voxelGrid(const PointCloud& cloud, double leaf) {
     Eigen::Vector3f c = Eigen::Vector3f::Zero();
     std::uint32_t count = 0;
   };
-  std::unordered_map<std::uint64_t, std::uint32_t> cellOf;
-  cellOf.reserve(cloud.size() / 4 + 16);
+  // Cells in a flat open-addressing table (linear probing, at most half full): a node-based map
+  // allocated per cell and cost ~3x as much. Cells keep the order of their first point.
+  int bits = 4;
+  while ((std::size_t{1} << bits) < 2 * cloud.size()) ++bits;
+  const std::size_t capacity = std::size_t{1} << bits;
+  const std::uint64_t mask = capacity - 1;
+  constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  std::vector<std::uint64_t> keys(capacity, kEmpty);
+  std::vector<std::uint32_t> cells(capacity);
   std::vector<Acc> acc;
   const bool normals = cloud.hasNormals(), colors = cloud.hasColors();
   for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -45,9 +52,14 @@ PointCloud voxelGrid(const PointCloud& cloud, double leaf) {
       return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(p[a] * inv)) + (1 << 20)) & 0x1FFFFFu;
     };
     const std::uint64_t k = key(0) | (key(1) << 21) | (key(2) << 42);
-    auto [it, inserted] = cellOf.try_emplace(k, static_cast<std::uint32_t>(acc.size()));
-    if (inserted) acc.emplace_back();
-    Acc& a = acc[it->second];
+    std::uint64_t slot = (k * 0x9E3779B97F4A7C15ull) >> (64 - bits);  // Fibonacci hashing
+    while (keys[slot] != k && keys[slot] != kEmpty) slot = (slot + 1) & mask;
+    if (keys[slot] == kEmpty) {
+      keys[slot] = k;
+      cells[slot] = static_cast<std::uint32_t>(acc.size());
+      acc.emplace_back();
+    }
+    Acc& a = acc[cells[slot]];
     a.p += p;
     if (normals) {
       const Eigen::Vector3f& n = cloud.normals[i];
@@ -73,16 +85,28 @@ PointCloud voxelGrid(const PointCloud& cloud, double leaf) {
 
 namespace {
 
-Eigen::Vector3f pcaNormal(const std::vector<Eigen::Vector3f>& pts, const std::vector<std::uint32_t>& idx) {
-  if (idx.size() < 3) return Eigen::Vector3f::Zero();
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (auto i : idx) mean += pts[i].cast<double>();
-  mean /= static_cast<double>(idx.size());
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (auto i : idx) {
-    const Eigen::Vector3d d = pts[i].cast<double>() - mean;
-    C.noalias() += d * d.transpose();
-  }
+/// The normal of the points within `radius` of q: the least eigenvector of their covariance,
+/// summed relative to q in one pass over the neighbourhood; zero for fewer than 3 points or a
+/// collinear support.
+Eigen::Vector3f pcaNormal(const detail::KdTree& tree, const Eigen::Vector3f& q, float radius) {
+  std::size_t n = 0;
+  Eigen::Vector3d s1 = Eigen::Vector3d::Zero();
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  tree.visitRadius(q, radius, [&](const Eigen::Vector3f& p) {
+    const Eigen::Vector3d d = (p - q).cast<double>();
+    ++n;
+    s1 += d;
+    xx += d.x() * d.x();
+    xy += d.x() * d.y();
+    xz += d.x() * d.z();
+    yy += d.y() * d.y();
+    yz += d.y() * d.z();
+    zz += d.z() * d.z();
+  });
+  if (n < 3) return Eigen::Vector3f::Zero();
+  Eigen::Matrix3d C;
+  C << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  C.noalias() -= s1 * s1.transpose() / static_cast<double>(n);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
   es.computeDirect(C);
   if (es.eigenvalues()(1) <= 1e-14) return Eigen::Vector3f::Zero();  // collinear support
@@ -90,14 +114,28 @@ Eigen::Vector3f pcaNormal(const std::vector<Eigen::Vector3f>& pts, const std::ve
 }
 
 std::vector<Eigen::Vector3f> normalsWith(const detail::KdTree& tree, const std::vector<Eigen::Vector3f>& queries,
-                                         const std::vector<Eigen::Vector3f>& support, double radius) {
+                                         double radius) {
   std::vector<Eigen::Vector3f> out(queries.size(), Eigen::Vector3f::Zero());
   const auto r = static_cast<float>(radius);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 256), [&](const auto& range) {
-    std::vector<std::uint32_t> idx;
+    for (std::size_t i = range.begin(); i < range.end(); ++i) out[i] = pcaNormal(tree, queries[i], r);
+  });
+  return out;
+}
+
+/// The normal at scale r2 of the coarse support point nearest to each query: one fit per coarse
+/// point instead of one per query (it varies over r2, not over the leaf). Measured on
+/// bench_registration: 38k queries on 18k coarse points, the large-scale normals 75 -> 45 ms.
+std::vector<Eigen::Vector3f> largeScaleNormals(const std::vector<Eigen::Vector3f>& queries,
+                                               const std::vector<Eigen::Vector3f>& coarse, double r2) {
+  const detail::KdTree tree(coarse);
+  const auto atCoarse = normalsWith(tree, coarse, r2);
+  std::vector<Eigen::Vector3f> out(queries.size(), Eigen::Vector3f::Zero());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 1024), [&](const auto& range) {
     for (std::size_t i = range.begin(); i < range.end(); ++i) {
-      tree.radius(queries[i], r, idx);
-      out[i] = pcaNormal(support, idx);
+      float d2 = 0.0f;
+      const auto j = tree.nearest(queries[i], std::numeric_limits<float>::max(), d2);
+      if (j >= 0) out[i] = atCoarse[static_cast<std::size_t>(j)];
     }
   });
   return out;
@@ -108,7 +146,7 @@ std::vector<Eigen::Vector3f> normalsWith(const detail::KdTree& tree, const std::
 std::vector<Eigen::Vector3f> estimateNormals(const std::vector<Eigen::Vector3f>& queries,
                                              const std::vector<Eigen::Vector3f>& support, double radius) {
   const detail::KdTree tree(support);
-  return normalsWith(tree, queries, support, radius);
+  return normalsWith(tree, queries, radius);
 }
 
 Result<DonResult> differenceOfNormals(const PointCloud& queries, const PointCloud& support, const DonSettings& s,
@@ -124,8 +162,8 @@ Result<DonResult> differenceOfNormals(const PointCloud& queries, const PointClou
   if (progress.cancelled()) return Error::cancelled("DoN: cancelled by the user");
   progress.report(0.5, "DoN: large-scale normals");
   const double leaf = s.largeScaleLeaf < 0.0 ? s.r2 / 5.0 : s.largeScaleLeaf;
-  const PointCloud coarse = leaf > 0.0 ? voxelGrid(support, leaf) : support;
-  const auto n2 = estimateNormals(queries.points, coarse.points, s.r2);
+  const auto n2 = leaf > 0.0 ? largeScaleNormals(queries.points, voxelGrid(support, leaf).points, s.r2)
+                             : estimateNormals(queries.points, support.points, s.r2);
   DonResult r;
   r.magnitude.assign(queries.size(), -1.0f);
   std::vector<std::size_t> keep;

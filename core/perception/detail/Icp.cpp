@@ -7,12 +7,26 @@
 
 namespace weldcell::perception::detail {
 
+std::int64_t nearestFrom(const KdTree& tree, const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& q,
+                         float maxDist2, std::int64_t hint, float& dist2, float approx) {
+  if (hint < 0) return tree.nearest(q, maxDist2, dist2, approx);
+  const float hint2 = (points[static_cast<std::size_t>(hint)] - q).squaredNorm();
+  if (!(hint2 < maxDist2)) return tree.nearest(q, maxDist2, dist2, approx);
+  const auto j = tree.nearest(q, hint2, dist2, approx);  // only points strictly closer than the hint
+  if (j >= 0) return j;
+  dist2 = hint2;
+  return hint;
+}
+
 IcpOutcome icp(const std::vector<Eigen::Vector3f>& source, const PointCloud& target, const KdTree& tree,
                const geometry::Pose& init, const IcpOptions& o, const Progress& progress) {
   IcpOutcome out;
   out.T_target_source = init;
   const bool plane = o.pointToPlane && target.hasNormals();
   double dmax = o.maxDistance;
+  // Each point's previous correspondence bounds its next search: the pose moves little between
+  // iterations, so the kd-tree descent prunes nearly everything beyond the old neighbour.
+  std::vector<std::int64_t> previous(source.size(), -1);
   for (int it = 0; it < o.maxIterations; ++it) {
     if (progress.cancelled()) break;
     out.iterations = it + 1;
@@ -26,10 +40,11 @@ IcpOutcome icp(const std::vector<Eigen::Vector3f>& source, const PointCloud& tar
     if (!plane) pairs.reserve(source.size());
     double sum2 = 0.0;
     std::size_t n = 0;
-    for (const auto& s : source) {
-      const Eigen::Vector3f p = R * s + t;
+    for (std::size_t i = 0; i < source.size(); ++i) {
+      const Eigen::Vector3f p = R * source[i] + t;
       float d2 = 0.0f;
-      const auto j = tree.nearest(p, d2max, d2, o.approximation);
+      const auto j = nearestFrom(tree, target.points, p, d2max, previous[i], d2, o.approximation);
+      previous[i] = j;
       if (j < 0) continue;
       const Eigen::Vector3d pd = p.cast<double>();
       const Eigen::Vector3d q = target.points[static_cast<std::size_t>(j)].cast<double>();
@@ -83,6 +98,7 @@ IcpOutcome icp(const std::vector<Eigen::Vector3f>& source, const PointCloud& tar
     }
   }
   if (!out.converged && out.iterations == o.maxIterations) out.converged = true;  // ran its course
+  out.distance = dmax;
   return out;
 }
 

@@ -3,6 +3,7 @@
 /// @brief Internal: a lean ICP (point-to-plane or point-to-point) on a prebuilt kd-tree, used
 /// by the global search (many short runs) and the final refinement.
 
+#include <cstdint>
 #include <vector>
 
 #include "common/Progress.hpp"
@@ -27,7 +28,14 @@ struct IcpOutcome {
   geometry::Pose T_target_source = geometry::Pose::Identity();
   int iterations = 0;
   bool converged = false;
+  double distance = 0.0;  ///< the correspondence distance reached [m]: a run continued from here starts at it
 };
+
+/// @brief The nearest of `points` (indexed by `tree`) to q within sqrt(maxDist2), as
+/// KdTree::nearest, searching only inside the distance to `hint` (an index into `points`, or -1):
+/// the same answer (up to ties) for far less work when the hint is close.
+std::int64_t nearestFrom(const KdTree& tree, const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& q,
+                         float maxDist2, std::int64_t hint, float& dist2, float approx = 0.0f);
 
 /// @brief Aligns `source` to `target` (whose tree is `tree`) starting at `init`.
 IcpOutcome icp(const std::vector<Eigen::Vector3f>& source, const PointCloud& target, const KdTree& tree,

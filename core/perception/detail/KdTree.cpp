@@ -4,7 +4,7 @@
 
 namespace weldcell::perception::detail {
 namespace {
-constexpr std::uint32_t kLeafSize = 12;
+constexpr std::uint32_t kLeafSize = 32;  // measured on bench_registration: 12 -> 32, the pipeline 8 % faster
 }
 
 KdTree::KdTree(const std::vector<Eigen::Vector3f>& points) : points_(&points) {
@@ -83,23 +83,6 @@ void KdTree::nearestRec(std::int32_t node, NearestQuery& query, float offDist2) 
     nearestRec(diff < 0 ? n.right : n.left, query, farDist2);
     query.off[n.axis] = old;
   }
-}
-
-void KdTree::radius(const Eigen::Vector3f& q, float r, std::vector<std::uint32_t>& out) const {
-  out.clear();
-  if (!nodes_.empty()) radiusRec(0, q, r * r, out);
-}
-
-void KdTree::radiusRec(std::int32_t node, const Eigen::Vector3f& q, float r2, std::vector<std::uint32_t>& out) const {
-  const Node& n = nodes_[node];
-  if (n.left < 0) {
-    for (std::uint32_t i = n.begin; i < n.end; ++i)
-      if ((local_[i] - q).squaredNorm() <= r2) out.push_back(index_[i]);
-    return;
-  }
-  const float diff = q[n.axis] - n.split;
-  if (diff < 0 || diff * diff <= r2) radiusRec(n.left, q, r2, out);
-  if (diff >= 0 || diff * diff <= r2) radiusRec(n.right, q, r2, out);
 }
 
 }  // namespace weldcell::perception::detail

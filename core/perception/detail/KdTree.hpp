@@ -26,8 +26,12 @@ class KdTree {
   /// queries get much cheaper.
   [[nodiscard]] std::int64_t nearest(const Eigen::Vector3f& q, float maxDist2, float& dist2, float approx = 0.0f) const;
 
-  /// @brief Appends the indices of all points within `radius` of q to `out` (cleared first).
-  void radius(const Eigen::Vector3f& q, float radius, std::vector<std::uint32_t>& out) const;
+  /// @brief Calls visit(point) for every point within `radius` of q (no index list: for sums
+  /// over a neighbourhood, such as a normal's covariance).
+  template <class Visit>
+  void visitRadius(const Eigen::Vector3f& q, float radius, Visit&& visit) const {
+    if (!nodes_.empty()) visitRec(0, q, radius * radius, visit);
+  }
 
  private:
   struct Node {
@@ -39,7 +43,19 @@ class KdTree {
   std::int32_t build(std::uint32_t begin, std::uint32_t end, int depth);
   struct NearestQuery;
   void nearestRec(std::int32_t node, NearestQuery& query, float offDist2) const;
-  void radiusRec(std::int32_t node, const Eigen::Vector3f& q, float r2, std::vector<std::uint32_t>& out) const;
+
+  template <class Visit>
+  void visitRec(std::int32_t node, const Eigen::Vector3f& q, float r2, Visit& visit) const {
+    const Node& n = nodes_[static_cast<std::size_t>(node)];
+    if (n.left < 0) {
+      for (std::uint32_t i = n.begin; i < n.end; ++i)
+        if ((local_[i] - q).squaredNorm() <= r2) visit(local_[i]);
+      return;
+    }
+    const float diff = q[n.axis] - n.split;
+    if (diff < 0 || diff * diff <= r2) visitRec(n.left, q, r2, visit);
+    if (diff >= 0 || diff * diff <= r2) visitRec(n.right, q, r2, visit);
+  }
 
   const std::vector<Eigen::Vector3f>* points_ = nullptr;
   std::vector<Eigen::Vector3f> local_;  // points copied in leaf order for cache locality

@@ -1,9 +1,10 @@
 // The registration's kd-tree against brute force: exact nearest neighbours (any maximum
-// distance), approximate ones within their bound, radius searches complete.
+// distance, from any hint), approximate ones within their bound, radius searches complete.
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "perception/detail/Icp.hpp"
 #include "perception/detail/KdTree.hpp"
 
 namespace weldcell::perception::detail {
@@ -59,16 +60,43 @@ TEST(KdTree, ApproximateNearestStaysWithinItsBoundAndIsOftenExact) {
   EXPECT_LT(exact, 500);  // but it is used: the search is approximate
 }
 
+TEST(KdTree, SearchFromAHintFindsTheSameNearestWhateverTheHint) {
+  const auto pts = randomPoints(5000, 7);
+  const KdTree tree(pts);
+  std::mt19937_64 rng(8);
+  std::uniform_int_distribution<std::int64_t> anyIndex(0, static_cast<std::int64_t>(pts.size()) - 1);
+  for (const auto& q0 : randomPoints(300, 9)) {
+    const Eigen::Vector3f q = 1.5f * q0;
+    const float truth = bruteNearest2(pts, q);
+    float d2 = 0.0f;
+    const auto nearest = tree.nearest(q, 100.0f, d2);
+    // no hint, the nearest itself, a random point (near or far), a neighbour of the nearest
+    for (const std::int64_t hint : {std::int64_t{-1}, nearest, anyIndex(rng), (nearest + 1) % 5000}) {
+      const auto j = nearestFrom(tree, pts, q, 100.0f, hint, d2);
+      ASSERT_GE(j, 0);
+      EXPECT_FLOAT_EQ(d2, truth);
+      EXPECT_FLOAT_EQ((pts[static_cast<std::size_t>(j)] - q).squaredNorm(), truth);
+      // the maximum still holds: nothing within 0.99 x the nearest, whatever the hint says
+      EXPECT_EQ(nearestFrom(tree, pts, q, 0.99f * truth, hint, d2), -1);
+    }
+    // approximate: within its bound from any hint
+    const auto j = nearestFrom(tree, pts, q, 100.0f, anyIndex(rng), d2, 1.0f);
+    ASSERT_GE(j, 0);
+    EXPECT_LE(d2, 4.0f * truth * 1.0001f);
+  }
+}
+
 TEST(KdTree, RadiusFindsEveryPointWithin) {
   const auto pts = randomPoints(3000, 5);
   const KdTree tree(pts);
-  std::vector<std::uint32_t> found;
+  std::vector<Eigen::Vector3f> found;
   for (const auto& q : randomPoints(100, 6)) {
-    tree.radius(q, 0.1f, found);
+    found.clear();
+    tree.visitRadius(q, 0.1f, [&](const Eigen::Vector3f& p) { found.push_back(p); });
     std::size_t truth = 0;
     for (const auto& p : pts) truth += (p - q).squaredNorm() <= 0.01f ? 1 : 0;
     EXPECT_EQ(found.size(), truth);
-    for (auto i : found) EXPECT_LE((pts[i] - q).squaredNorm(), 0.01f);
+    for (const auto& p : found) EXPECT_LE((p - q).squaredNorm(), 0.01f);
   }
 }
 
@@ -76,9 +104,9 @@ TEST(KdTree, EmptyTreeFindsNothing) {
   const KdTree tree(std::vector<Eigen::Vector3f>{});
   float d2 = 0.0f;
   EXPECT_EQ(tree.nearest(Eigen::Vector3f::Zero(), 1.0f, d2), -1);
-  std::vector<std::uint32_t> found{7};
-  tree.radius(Eigen::Vector3f::Zero(), 1.0f, found);
-  EXPECT_TRUE(found.empty());
+  int found = 0;
+  tree.visitRadius(Eigen::Vector3f::Zero(), 1.0f, [&](const Eigen::Vector3f&) { ++found; });
+  EXPECT_EQ(found, 0);
 }
 
 }  // namespace
