@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -36,6 +37,10 @@ std::optional<RegistrationMethod> registrationMethodFromString(const std::string
 namespace {
 
 constexpr double kChordTurn = 2.0 * M_PI / 180.0;  ///< [rad] see chordTurnStarts
+/// The final ICP's starts run this many iterations before the clearly worse are dropped, and
+/// go on only within this factor of the best truncated cost.
+constexpr int kFinalFirstIterations = 10;
+constexpr double kFinalAmbiguity = 1.5;
 /// A found part reaching this far beyond the crop box is reported in the message [m].
 constexpr double kCropReachTolerance = 0.02;
 
@@ -141,6 +146,9 @@ Result<RegistrationResult> registerModel(const PointCloud& model, const std::vec
   const auto t0 = std::chrono::steady_clock::now();
   auto prepared = prepareModel(model, s);
   if (!prepared) return prepared.error();
+  diagnostics::debug("registration", "model prepared in " +
+                                         std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) +
+                                         " s (" + std::to_string(model.size()) + " points)");
   auto r = registerModel(*prepared, scenes, s, progress);
   if (r) r->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();  // with preparing
   return r;
@@ -225,32 +233,48 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
     detail::Score score;
   };
   std::vector<Refined> refined(starts.size());
-  const auto refine = [&](std::size_t k) {
-    if (s.method == RegistrationMethod::Icp) {
+  if (s.method == RegistrationMethod::Icp) {  // PCL's ICP: one at a time (its own internals)
+    for (std::size_t k = 0; k < starts.size(); ++k) {
       PclIcpOptions o;
       o.maxIterations = s.maxIterations;
       o.maxCorrespondenceDistance = s.maxCorrespondenceDistance;
       o.transformationEpsilon = s.transformationEpsilon * s.transformationEpsilon;
       refined[k].T = pclIcp(source, model.points, starts[k], o).T_target_source;
       refined[k].iterations = s.maxIterations;
-    } else {
+      refined[k].score = detail::score(source, tree, refined[k].T, s.inlierDistance);
+    }
+  } else {
+    // Every start runs a few iterations; only those still moving and within kFinalAmbiguity of
+    // the best truncated cost go on to the iteration limit (a start left in a near basin would
+    // otherwise iterate to it: on the demo-cell sweep many ran all 40; the sweep 0.455 -> 0.42 s).
+    std::vector<double> distance(starts.size(), s.maxCorrespondenceDistance);
+    const auto run = [&](std::size_t k, const geometry::Pose& from, int iterations) {
       detail::IcpOptions o;
-      o.maxIterations = s.maxIterations;
-      o.maxDistance = s.maxCorrespondenceDistance;
+      o.maxIterations = iterations;
+      o.maxDistance = distance[k];
       o.minDistance = s.inlierDistance;
       o.epsilon = s.transformationEpsilon;
       o.pointToPlane = true;
-      const auto out = detail::icp(source, model, tree, starts[k], o, progress);
+      const auto out = detail::icp(source, model, tree, from, o, progress);
       refined[k].T = out.T_target_source;
-      refined[k].iterations = out.iterations;
+      refined[k].iterations += out.iterations;
+      refined[k].score = detail::score(source, tree, refined[k].T, s.inlierDistance);
+      distance[k] = out.distance;
+      return out.iterations == iterations;  // still moving
+    };
+    const int first = starts.size() > 1 ? std::min(s.maxIterations, kFinalFirstIterations) : s.maxIterations;
+    std::vector<char> moving(starts.size(), 0);
+    tbb::parallel_for(std::size_t{0}, starts.size(), [&](std::size_t k) { moving[k] = run(k, starts[k], first) ? 1 : 0; });
+    if (first < s.maxIterations) {
+      double bestCost = std::numeric_limits<double>::infinity();
+      for (const Refined& x : refined) bestCost = std::min(bestCost, x.score.truncatedCost);
+      tbb::parallel_for(std::size_t{0}, starts.size(), [&](std::size_t k) {
+        if (moving[k] && refined[k].score.truncatedCost <= kFinalAmbiguity * bestCost)
+          run(k, refined[k].T, s.maxIterations - first);
+      });
     }
-    refined[k].score = detail::score(source, tree, refined[k].T, s.inlierDistance);
-  };
-  if (s.method == RegistrationMethod::Icp) {  // PCL's ICP: one at a time (its own internals)
-    for (std::size_t k = 0; k < starts.size(); ++k) refine(k);
-  } else {
-    tbb::parallel_for(std::size_t{0}, starts.size(), refine);
   }
+  diagnostics::debug("registration", "final ICP done at " + std::to_string(elapsed()) + " s");
   // Upright poses first (the final ICP may turn a start over, as the coarse one can), then
   // the lowest truncated cost.
   const auto tilted = [&](const Refined& x) {
@@ -270,9 +294,19 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
   r.fitness = sc.fitness;
   r.rmse = std::sqrt(sc.fitness);
   r.inlierRatio = sc.inlierRatio;
-  r.converged = geometry::isFinite(r.T_scene_model) && sc.inlierRatio >= s.minInlierRatio;
+  // Every start may end tilted (a part cut by the crop leaves a piece that fits turned over):
+  // the part rests upright, so such a pose is not passed off as found.
+  const bool bestTilted = tilted(*best);
+  r.converged = geometry::isFinite(r.T_scene_model) && sc.inlierRatio >= s.minInlierRatio && !bestTilted;
   if (!geometry::isFinite(r.T_scene_model)) {
     r.message = "registration diverged (non-finite transform)";
+  } else if (bestTilted) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "the best pose found is tilted by " << detail::tiltFromUpright(best->T, s.uprightRotation) * 180.0 / M_PI
+      << " deg from upright (at most " << s.maxTilt * 180.0 / M_PI
+      << " deg allowed): the part was not found resting as the virtual one does";
+    r.message = m.str();
   } else if (!r.converged) {
     std::ostringstream m;
     m.precision(3);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Geometry>
 #include <random>
 
 #include "perception/Preprocess.hpp"
@@ -36,6 +37,13 @@ constexpr double kSameBasinAngle = 1.5 * M_PI / 180.0;  ///< [rad]
 /// < 0.01 mm; the demo cell's sweeps over four seeds (x, y, z, yaw; 128 registrations) fail in
 /// 11 cases against 10 with exact neighbours, nearly all the same ones.
 constexpr float kCoarseApproximation = 2.0f;
+
+/// The coarse ICP runs: every hypothesis this many iterations, then the best third (of those not
+/// yet settled) up to kCoarseIterations. Measured on bench_registration: 1004 -> 515 coarse
+/// iterations, the coarse stage 130 -> 69 ms, the pose unchanged; the demo cell's four-seed
+/// sweep (128 registrations) all found as before.
+constexpr int kCoarseFirstIterations = 8;
+constexpr int kCoarseIterations = 25;
 
 bool better(const Score& a, const Score& b) { return a.truncatedCost < b.truncatedCost; }
 
@@ -89,20 +97,36 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   const auto yaws = static_cast<std::size_t>(o.yawHypotheses);
   std::vector<Candidate> cands(2 * yaws);
   IcpOptions icpO;
-  icpO.maxIterations = 25;
+  icpO.maxIterations = kCoarseFirstIterations;
   icpO.maxDistance = std::max(4.0 * coarseVoxel, 0.5 * modelRadius);
   icpO.minDistance = 2.0 * coarseVoxel;
   icpO.epsilon = 1e-5;
   icpO.approximation = kCoarseApproximation;
+  std::vector<IcpOutcome> first(cands.size());
   tbb::parallel_for(std::size_t{0}, cands.size(), [&](std::size_t k) {
     if (progress.cancelled()) return;
     const double yaw = 2.0 * M_PI * static_cast<double>(k % yaws) / static_cast<double>(yaws);
     geometry::Pose T_scene_model = geometry::Pose::Identity();
     T_scene_model.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * o.uprightRotation;
     T_scene_model.translation() = cs - T_scene_model.linear() * cm;
-    const auto out = icp(drivers[k / yaws], coarseModel, coarseTree, T_scene_model.inverse(), icpO, progress);
-    cands[k].T = out.T_target_source;
-    cands[k].score = score(rankSrc, coarseTree, out.T_target_source, 1.5 * coarseVoxel);
+    first[k] = icp(drivers[k / yaws], coarseModel, coarseTree, T_scene_model.inverse(), icpO, progress);
+    cands[k].T = first[k].T_target_source;
+    cands[k].score = score(rankSrc, coarseTree, cands[k].T, 1.5 * coarseVoxel);
+  });
+  // The best third of the hypotheses still moving go on from where they stopped.
+  std::vector<std::size_t> order(cands.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return better(cands[a].score, cands[b].score); });
+  order.resize((order.size() + 2) / 3);
+  tbb::parallel_for(std::size_t{0}, order.size(), [&](std::size_t i) {
+    const std::size_t k = order[i];
+    if (progress.cancelled() || first[k].iterations < kCoarseFirstIterations) return;  // settled
+    IcpOptions more = icpO;
+    more.maxIterations = kCoarseIterations - kCoarseFirstIterations;
+    more.maxDistance = first[k].distance;
+    cands[k].T = icp(drivers[k / yaws], coarseModel, coarseTree, cands[k].T, more, progress).T_target_source;
+    cands[k].score = score(rankSrc, coarseTree, cands[k].T, 1.5 * coarseVoxel);
   });
   if (progress.cancelled()) return Error::cancelled("global search: cancelled by the user");
   std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
@@ -157,10 +181,13 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
 }
 
 geometry::Pose halfTurnStart(const Eigen::Matrix3d& uprightRotation, const geometry::Pose& T_model_scene) {
-  const Eigen::Vector3d up = uprightRotation.transpose() * Eigen::Vector3d::UnitZ();  // world up, part frame
-  geometry::Pose turn = geometry::Pose::Identity();  // about `up` through the part's origin
-  turn.linear() = Eigen::AngleAxisd(M_PI, up).toRotationMatrix();
-  return turn.inverse() * T_model_scene;  // T_model_scene' = (T_scene_model * turn)^-1
+  geometry::Pose T_scene_model = T_model_scene.inverse();
+  // The yaw of the part's rotation from upright: the twist about the vertical of its swing-twist
+  // decomposition (exact for an upright pose, the nearest yaw for a tilted one).
+  const Eigen::Quaterniond q(T_scene_model.linear() * uprightRotation.transpose());
+  const double yaw = 2.0 * std::atan2(q.z(), q.w());
+  T_scene_model.linear() = Eigen::AngleAxisd(yaw + M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix() * uprightRotation;
+  return T_scene_model.inverse();  // the origin stays
 }
 
 std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Eigen::Matrix3d& uprightRotation,

@@ -49,10 +49,12 @@ std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Ei
                                             const geometry::Pose& T_model_scene, double angle);
 
 /// @brief A start for one more ICP: the part at `T_model_scene` turned by 180 deg about the
-/// vertical through its frame's origin (the chord's centre for a tubular joint). A K joint's two
-/// braces swap places under that turn and the chord fits either way: the coarse search can
-/// settle turned round and miss the true basin (measured: 1 of 128 demo-cell sweep
-/// registrations, 73 % inliers against 91 %).
+/// vertical through its frame's origin (the chord's centre for a tubular joint), and set upright
+/// (`uprightRotation`) at that yaw. A K joint's two braces swap places under that turn and the
+/// chord fits either way: the coarse search can settle turned round and miss the true basin
+/// (measured: 1 of 128 demo-cell sweep registrations, 73 % inliers against 91 %). A coarse pose
+/// turned round is often tilted too (the demo part 400 mm up, cut by the crop: 16-26 deg), and
+/// from that tilt the turned start settled tilted; upright, it finds the part.
 geometry::Pose halfTurnStart(const Eigen::Matrix3d& uprightRotation, const geometry::Pose& T_model_scene);
 
 /// `scene` drives the yaw hypotheses (e.g. DoN-filtered), `refineScene` the refinement of the

@@ -136,6 +136,23 @@ TEST(HalfTurnStart, TurnsThePartRoundTheVerticalThroughItsOrigin) {
   EXPECT_TRUE(detail::halfTurnStart(upright, detail::halfTurnStart(upright, T)).isApprox(T, 1e-12));
 }
 
+TEST(HalfTurnStart, SetsATiltedPartUprightAtTheTurnedYaw) {
+  const Eigen::Matrix3d upright = Eigen::AngleAxisd(-45.0 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (const double yaw : {-170.0, -80.0, 0.0, 35.0, 100.0}) {
+    geometry::Pose T_scene_model = geometry::Pose::Identity();  // yaw, then tipped 20 deg about a horizontal axis
+    T_scene_model.linear() = Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix() *
+                             Eigen::AngleAxisd(yaw * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() * upright;
+    T_scene_model.translation() = Eigen::Vector3d(0.9, 0.1, 1.2);
+    ASSERT_NEAR(detail::tiltFromUpright(T_scene_model.inverse(), upright), 20.0 * kDeg, 1e-9);
+    const geometry::Pose turned = detail::halfTurnStart(upright, T_scene_model.inverse()).inverse();
+    EXPECT_NEAR(detail::tiltFromUpright(turned.inverse(), upright), 0.0, 1e-9) << yaw;
+    EXPECT_LT((turned.translation() - T_scene_model.translation()).norm(), 1e-12) << "the origin stays";
+    // turned round: 180 deg from the tipped pose's heading, within the tilt
+    const Eigen::Matrix3d expected = Eigen::AngleAxisd((yaw + 180.0) * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() * upright;
+    EXPECT_LT(Eigen::AngleAxisd(turned.linear() * expected.transpose()).angle(), 20.0 * kDeg) << yaw;
+  }
+}
+
 TEST(DetailIcp, StopsWhenSettledAboveTheDistanceFloor) {
   // A noisy plane (sigma 5 mm) onto a clean one: 3 x rmse stays above the 10 mm floor, and the
   // run must end when its updates vanish, not at the iteration limit.
