@@ -35,15 +35,31 @@ PointCloud voxelGrid(const PointCloud& cloud, double leaf) {
     Eigen::Vector3f c = Eigen::Vector3f::Zero();
     std::uint32_t count = 0;
   };
-  // Cells in a flat open-addressing table (linear probing, at most half full): a node-based map
-  // allocated per cell and cost ~3x as much. Cells keep the order of their first point.
-  int bits = 4;
-  while ((std::size_t{1} << bits) < 2 * cloud.size()) ++bits;
-  const std::size_t capacity = std::size_t{1} << bits;
-  const std::uint64_t mask = capacity - 1;
+  // Cells in a flat open-addressing table (linear probing, at most half full, doubled as it
+  // fills): a node-based map allocated per cell and cost ~3x as much. Cells keep the order of
+  // their first point.
   constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-  std::vector<std::uint64_t> keys(capacity, kEmpty);
-  std::vector<std::uint32_t> cells(capacity);
+  int bits = 4;
+  while ((std::size_t{1} << bits) < cloud.size() / 2) ++bits;  // ~4 points per cell expected
+  std::vector<std::uint64_t> keys;
+  std::vector<std::uint32_t> cells;
+  std::vector<std::uint64_t> cellKeys;  // key of each cell, for rehashing
+  const auto slotOf = [&](std::uint64_t k) {
+    const std::uint64_t mask = keys.size() - 1;
+    std::uint64_t slot = (k * 0x9E3779B97F4A7C15ull) >> (64 - bits);  // Fibonacci hashing
+    while (keys[slot] != k && keys[slot] != kEmpty) slot = (slot + 1) & mask;
+    return slot;
+  };
+  const auto resize = [&] {
+    keys.assign(std::size_t{1} << bits, kEmpty);
+    cells.assign(keys.size(), 0);
+    for (std::uint32_t c = 0; c < cellKeys.size(); ++c) {
+      const auto slot = slotOf(cellKeys[c]);
+      keys[slot] = cellKeys[c];
+      cells[slot] = c;
+    }
+  };
+  resize();
   std::vector<Acc> acc;
   const bool normals = cloud.hasNormals(), colors = cloud.hasColors();
   for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -52,11 +68,16 @@ PointCloud voxelGrid(const PointCloud& cloud, double leaf) {
       return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(p[a] * inv)) + (1 << 20)) & 0x1FFFFFu;
     };
     const std::uint64_t k = key(0) | (key(1) << 21) | (key(2) << 42);
-    std::uint64_t slot = (k * 0x9E3779B97F4A7C15ull) >> (64 - bits);  // Fibonacci hashing
-    while (keys[slot] != k && keys[slot] != kEmpty) slot = (slot + 1) & mask;
+    auto slot = slotOf(k);
     if (keys[slot] == kEmpty) {
+      if (2 * (acc.size() + 1) > keys.size()) {
+        ++bits;
+        resize();
+        slot = slotOf(k);
+      }
       keys[slot] = k;
       cells[slot] = static_cast<std::uint32_t>(acc.size());
+      cellKeys.push_back(k);
       acc.emplace_back();
     }
     Acc& a = acc[cells[slot]];

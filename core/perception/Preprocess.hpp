@@ -34,8 +34,9 @@ struct DonSettings {
   double r2 = 0.05;         ///< large support radius [m] (paper: 50 mm)
   double threshold = 0.1;   ///< keep points with ‖Δn‖ >= threshold (paper: 0.1)
   double maxMagnitude = 1.0;///< and ‖Δn‖ <= this
-  /// The large-scale normal is fitted on a voxel subsample of this leaf (r2 / 5 by default)
-  /// so it costs as much as the small one; 0 uses every point.
+  /// The large-scale normal is fitted once per voxel of this leaf (r2 / 5 by default) on the
+  /// voxel centroids, and each point takes the one of its nearest centroid (it varies over r2,
+  /// not over the leaf); 0 fits it at every point on every point.
   double largeScaleLeaf = -1.0;
 };
 

@@ -2,9 +2,9 @@
 
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Geometry>
 #include <random>
 
 #include "perception/Preprocess.hpp"

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
+#include <tuple>
 
 #include "PerceptionTestScenes.hpp"
 #include "perception/Preprocess.hpp"
@@ -25,6 +27,27 @@ TEST(Preprocess, VoxelGridKeepsOnePointPerCell) {
   for (int i = 0; i < 1000; ++i) c.points.emplace_back(0.001f * static_cast<float>(i % 10), 0.0f, 0.001f * static_cast<float>(i / 100));
   const PointCloud v = voxelGrid(c, 0.005);
   EXPECT_EQ(v.size(), 4u);  // x in 2 cells, z in 2 cells
+}
+
+TEST(Preprocess, VoxelGridAveragesEachCellInTheOrderOfItsFirstPoint) {
+  // Far more cells than the table starts with (it grows), each holding one point but cell 0,
+  // which holds the first and the last: the output follows the first points, cell 0 averaged.
+  std::mt19937_64 rng(4);
+  std::uniform_int_distribution<int> u(-500, 500);
+  PointCloud c;
+  std::set<std::tuple<int, int, int>> used;
+  while (c.size() < 5000) {
+    const int x = u(rng), y = u(rng), z = u(rng);
+    if (!used.insert({x, y, z}).second || (x == 0 && y == 0 && z == 0)) continue;
+    c.points.emplace_back(0.01f * static_cast<float>(x) + 0.002f, 0.01f * static_cast<float>(y) + 0.002f,
+                          0.01f * static_cast<float>(z) + 0.002f);
+  }
+  c.points.front() = Eigen::Vector3f(0.002f, 0.002f, 0.002f);
+  c.points.emplace_back(0.006f, 0.006f, 0.006f);  // cell 0 again
+  const PointCloud v = voxelGrid(c, 0.01);
+  ASSERT_EQ(v.size(), 5000u);
+  EXPECT_TRUE(v.points.front().isApprox(Eigen::Vector3f(0.004f, 0.004f, 0.004f), 1e-5f));
+  for (std::size_t i = 1; i < v.size(); ++i) ASSERT_TRUE(v.points[i].isApprox(c.points[i], 1e-6f)) << i;
 }
 
 TEST(Preprocess, NormalsOfAPlaneAreItsNormal) {
