@@ -43,20 +43,22 @@ PointCloud voxelGrid(const PointCloud& cloud, double leaf) {
   while ((std::size_t{1} << bits) < cloud.size() / 2) ++bits;  // ~4 points per cell expected
   std::vector<std::uint64_t> keys;
   std::vector<std::uint32_t> cells;
-  std::vector<std::uint64_t> cellKeys;  // key of each cell, for rehashing
   const auto slotOf = [&](std::uint64_t k) {
     const std::uint64_t mask = keys.size() - 1;
     std::uint64_t slot = (k * 0x9E3779B97F4A7C15ull) >> (64 - bits);  // Fibonacci hashing
     while (keys[slot] != k && keys[slot] != kEmpty) slot = (slot + 1) & mask;
     return slot;
   };
-  const auto resize = [&] {
-    keys.assign(std::size_t{1} << bits, kEmpty);
-    cells.assign(keys.size(), 0);
-    for (std::uint32_t c = 0; c < cellKeys.size(); ++c) {
-      const auto slot = slotOf(cellKeys[c]);
-      keys[slot] = cellKeys[c];
-      cells[slot] = c;
+  const auto resize = [&] {  // re-inserts the filled slots into a table of 2^bits
+    std::vector<std::uint64_t> oldKeys(std::size_t{1} << bits, kEmpty);
+    std::vector<std::uint32_t> oldCells(oldKeys.size(), 0);
+    keys.swap(oldKeys);
+    cells.swap(oldCells);
+    for (std::size_t i = 0; i < oldKeys.size(); ++i) {
+      if (oldKeys[i] == kEmpty) continue;
+      const auto slot = slotOf(oldKeys[i]);
+      keys[slot] = oldKeys[i];
+      cells[slot] = oldCells[i];
     }
   };
   resize();
@@ -77,7 +79,6 @@ PointCloud voxelGrid(const PointCloud& cloud, double leaf) {
       }
       keys[slot] = k;
       cells[slot] = static_cast<std::uint32_t>(acc.size());
-      cellKeys.push_back(k);
       acc.emplace_back();
     }
     Acc& a = acc[cells[slot]];
