@@ -13,6 +13,12 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const std::vector<Eigen::Vector3f>& pt
   for (std::size_t i = 0; i < pts.size(); ++i) (*c)[i].getVector3fMap() = pts[i];
   return c;
 }
+
+/// PCL's ICP with the iteration count it ran (Registration::nr_iterations_ has no getter).
+class CountingIcp : public pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> {
+ public:
+  [[nodiscard]] int iterations() const { return nr_iterations_; }
+};
 }  // namespace
 
 PclIcpOutcome pclIcp(const std::vector<Eigen::Vector3f>& source, const std::vector<Eigen::Vector3f>& target,
@@ -20,7 +26,7 @@ PclIcpOutcome pclIcp(const std::vector<Eigen::Vector3f>& source, const std::vect
   PclIcpOutcome out;
   out.T_target_source = init;
   if (source.empty() || target.empty()) return out;
-  pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+  CountingIcp icp;
   icp.setInputSource(toPcl(source));
   icp.setInputTarget(toPcl(target));
   if (!o.pclDefaults) {
@@ -40,6 +46,7 @@ PclIcpOutcome pclIcp(const std::vector<Eigen::Vector3f>& source, const std::vect
   T.translation() = M.topRightCorner<3, 1>();
   out.T_target_source = T;
   out.pclFitness = icp.getFitnessScore();
+  out.iterations = icp.iterations();
   return out;
 }
 

@@ -23,6 +23,7 @@ struct PclIcpOutcome {
   geometry::Pose T_target_source = geometry::Pose::Identity();
   bool converged = false;   ///< PCL's hasConverged()
   double pclFitness = 0.0;  ///< PCL's getFitnessScore() (mean squared distance, all pairs)
+  int iterations = 0;       ///< the iterations PCL ran
 };
 
 /// @brief pcl::IterativeClosestPoint<PointXYZ, PointXYZ> with a FLANN kd-tree, from `init`.

@@ -239,8 +239,9 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
       o.maxIterations = s.maxIterations;
       o.maxCorrespondenceDistance = s.maxCorrespondenceDistance;
       o.transformationEpsilon = s.transformationEpsilon * s.transformationEpsilon;
-      refined[k].T = pclIcp(source, model.points, starts[k], o).T_target_source;
-      refined[k].iterations = s.maxIterations;
+      const auto out = pclIcp(source, model.points, starts[k], o);
+      refined[k].T = out.T_target_source;
+      refined[k].iterations = out.iterations;
       refined[k].score = detail::score(source, tree, refined[k].T, s.inlierDistance);
     }
   } else {

@@ -58,7 +58,27 @@ TEST_P(IcpRecovers, KnownTransformFromSeededPerturbationsInBothDirections) {
       EXPECT_LT(e.rotation, 0.5 * kDeg) << "trial " << trial;
       EXPECT_GT(r->inlierRatio, 0.6);
       EXPECT_LT(r->rmse, 0.006);
+      EXPECT_GE(r->iterations, 1);
+      EXPECT_LE(r->iterations, s.maxIterations);
     }
+  }
+}
+
+TEST(IcpIterations, AreTheIterationsRunNotTheLimit) {
+  // Started at the truth with a 0.1-mm update threshold, both ICPs stop well before the 40
+  // allowed (point-to-point ICP creeps along the surfaces at 1e-6: it runs all 40 then).
+  const geometry::Pose truth = offsetTruth();
+  const auto clouds = scenes::capture(truth, 11);
+  for (auto m : {RegistrationMethod::Icp, RegistrationMethod::IcpPlane}) {
+    RegistrationSettings s = settingsFor(m);
+    s.initialGuess = truth;
+    s.maxIterations = 40;
+    s.maxCorrespondenceDistance = 0.015;
+    s.transformationEpsilon = 1e-4;
+    auto r = registerModel(scenes::jointModelCloud(), clouds, s);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_GE(r->iterations, 1) << toString(m);
+    EXPECT_LT(r->iterations, 40) << toString(m);
   }
 }
 
