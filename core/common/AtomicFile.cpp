@@ -60,15 +60,46 @@ void setAtomicWriteHookForTesting(std::function<bool(std::size_t written)> hook)
   writeHook() = std::move(hook);
 }
 
+std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::random_device rd;
+  return dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
+}
+
+Status commitTemporaryFile(const std::filesystem::path& tmp, const std::filesystem::path& path) {
+  const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    Error e = Error::io(osError(path, "cannot flush the written file"));
+    if (fd >= 0) ::close(fd);
+    ::unlink(tmp.c_str());
+    return e;
+  }
+  ::close(fd);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    Error e = Error::io(osError(path, "cannot replace file"));
+    ::unlink(tmp.c_str());
+    return e;
+  }
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+  return Status::success();
+}
+
 Status writeFileAtomically(const std::filesystem::path& path, std::string_view content,
                            bool keepBackup) {
   namespace fs = std::filesystem;
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  std::random_device rd;
-  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
+  const fs::path tmp = temporaryPathFor(path);
 
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return Error::io(osError(tmp, "cannot create temporary file"));
+  if (fd < 0)
+    return Error::io(path.string() + ": cannot create the temporary file " + tmp.string() + ": " +
+                     std::strerror(errno));
   if (!writeAll(fd, content) || ::fsync(fd) != 0) {
     Error e = Error::io(osError(path, "write failed"));
     ::close(fd);

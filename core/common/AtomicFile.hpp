@@ -20,6 +20,14 @@ namespace weldcell {
 Status writeFileAtomically(const std::filesystem::path& path, std::string_view content,
                            bool keepBackup = false);
 
+/// @brief For writers that open the file themselves (PCL's): a fresh temporary path next to
+/// `path` to write to, then commitTemporaryFile to put it in place as writeFileAtomically does.
+[[nodiscard]] std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
+
+/// @brief fsyncs the written temporary `tmp`, renames it over `path` and fsyncs the folder;
+/// on failure removes `tmp` and leaves `path` untouched. The error names `path`.
+Status commitTemporaryFile(const std::filesystem::path& tmp, const std::filesystem::path& path);
+
 /// @brief Test seam: called before each chunk (at most 64 KiB) is written to the temporary
 /// file, with the bytes written so far; returning false fails that write as a full disk would
 /// (ENOSPC). Pass an empty function to remove. Process-wide: for tests only.

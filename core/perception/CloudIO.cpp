@@ -14,6 +14,7 @@
 #include <fstream>
 #include <optional>
 
+#include "common/AtomicFile.hpp"
 #include "common/InputFile.hpp"
 #include "common/PlyHeader.hpp"
 #include "perception/detail/PcdHeader.hpp"
@@ -266,7 +267,7 @@ Status saveCloud(const std::filesystem::path& path, const PointCloud& cloud, Pcd
     for (std::size_t i = 0; i < cloud.size(); ++i) c[i].getVector3fMap() = cloud.points[i];
     pcl::toPCLPointCloud2(c, blob);
   }
-  const std::filesystem::path tmp = path.string() + ".tmp";
+  const std::filesystem::path tmp = temporaryPathFor(path);  // PCL opens the file itself
   int rc = -1;
   try {
     if (ext == ".ply") {
@@ -281,16 +282,16 @@ Status saveCloud(const std::filesystem::path& path, const PointCloud& cloud, Pcd
       }
     }
   } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
     return Error::io(path.string() + ": cannot write: " + e.what());
   }
-  std::error_code ec;
   if (rc < 0) {
+    std::error_code ec;
     std::filesystem::remove(tmp, ec);
     return Error::io(path.string() + ": cannot write the cloud (is the folder writable?)");
   }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return Error::io(path.string() + ": cannot move the written file into place: " + ec.message());
-  return Status::success();
+  return commitTemporaryFile(tmp, path);  // fsync, rename over path, fsync the folder
 }
 
 }  // namespace weldcell::perception

@@ -146,6 +146,28 @@ TEST(CloudIO, WritingAnEmptyCloudIsRefused) {
   EXPECT_FALSE(saveCloud(dir / "e.pcd", PointCloud{}).ok());
 }
 
+TEST(CloudIO, SavingReplacesTheFileWholeAndLeavesNoTemporary) {
+  test::TempDir dir;
+  const auto path = dir / "scan.pcd";
+  ASSERT_TRUE(saveCloud(path, sample()).ok());
+  PointCloud smaller;
+  smaller.points = {Eigen::Vector3f(1, 2, 3), Eigen::Vector3f(4, 5, 6)};
+  ASSERT_TRUE(saveCloud(path, smaller).ok());
+  auto back = loadCloud(path);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->size(), 2u);
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    ++files;
+    EXPECT_EQ(e.path().filename(), "scan.pcd");
+  }
+  EXPECT_EQ(files, 1);
+  const auto failed = saveCloud(dir / "no-such-folder" / "x.pcd", sample());
+  ASSERT_FALSE(failed.ok());
+  EXPECT_NE(failed.error().message.find("no-such-folder/x.pcd"), std::string::npos) << failed.error().message;
+  EXPECT_EQ(loadCloud(path)->size(), 2u);
+}
+
 TEST(CloudIO, PclTestCloudsInEveryEncodingLoad) {
   WELDCELL_REQUIRE_SHARED_DATA();
   const auto dir = test::sharedDataDir() / "clouds/PointCloudLibrary_pcl";
