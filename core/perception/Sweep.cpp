@@ -88,10 +88,14 @@ Status writeSweepCsv(const std::filesystem::path& path, const std::vector<SweepR
     std::string msg = r.result.message;
     for (char& c : msg)
       if (c == '"') c = '\'';
-    o << (yaw ? r.offset * 180.0 / M_PI : r.offset * 1000.0) << ',' << (r.result.converged ? 1 : 0) << ','
-      << r.result.fitness * 1e6 << ',' << r.result.rmse * 1000.0 << ',' << r.result.inlierRatio << ','
-      << r.translationError * 1000.0 << ',' << r.rotationError * 180.0 / M_PI << ',' << r.result.iterations << ','
-      << r.result.time_s << ",\"" << msg << "\"\n";
+    o << (yaw ? r.offset * 180.0 / M_PI : r.offset * 1000.0) << ',' << (r.result.converged ? 1 : 0) << ',';
+    if (r.error.empty()) {
+      o << r.result.fitness * 1e6 << ',' << r.result.rmse * 1000.0 << ',' << r.result.inlierRatio << ','
+        << r.translationError * 1000.0 << ',' << r.rotationError * 180.0 / M_PI << ',' << r.result.iterations << ',';
+    } else {
+      o << ",,,,,,";  // refused: no pose, so no score and no error
+    }
+    o << r.result.time_s << ",\"" << msg << "\"\n";
   }
   return writeFileAtomically(path, o.str());
 }

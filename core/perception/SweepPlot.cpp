@@ -60,7 +60,8 @@ void panel(std::ostringstream& o, double x0, double y0, double w, double h, cons
   for (std::size_t i = 0; i < xs.size(); ++i) {
     const double y = std::isfinite(ys[i]) ? ys[i] : ymax;
     o << "<circle cx='" << px(xs[i]) << "' cy='" << py(y) << "' r='3' fill='" << (ok[i] ? colour : "#d00")
-      << "'><title>" << num(xs[i]) << ": " << num(ys[i]) << (ok[i] ? "" : " (not converged)") << "</title></circle>\n";
+      << "'><title>" << num(xs[i]) << ": " << (std::isfinite(ys[i]) ? num(ys[i]) : "no pose")
+      << (ok[i] ? "" : " (not converged)") << "</title></circle>\n";
   }
 }
 

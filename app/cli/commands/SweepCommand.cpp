@@ -35,6 +35,9 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     if (!axis) return ctx.fail(Error::invalid("--axis: '" + opt->axis + "' is not x, y, z or yaw"));
     auto method = perception::registrationMethodFromString(opt->method);
     if (!method) return ctx.fail(Error::invalid("--method: '" + opt->method + "' is not icp, icp-plane or global-icp"));
+    if (!opt->plot.empty() && std::filesystem::path(opt->plot).extension() != ".svg")
+      return ctx.fail(Error::unsupported("--plot: '" + opt->plot +
+                                         "': the plot is written as SVG, give a file name ending in .svg"));
     auto pc = loadPerceptionCell(opt->project);
     if (!pc) return ctx.fail(pc.error());
     perception::SweepScene scene;
@@ -66,18 +69,31 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     }
     const bool yaw = s.axis == perception::SweepAxis::Yaw;
     nlohmann::json j = nlohmann::json::array();
-    for (const auto& r : *rows)
-      j.push_back({{"offset", yaw ? r.offset / kDeg : r.offset}, {"converged", r.result.converged},
-                   {"translation_error", r.translationError}, {"rotation_error_deg", r.rotationError / kDeg},
-                   {"fitness", r.result.fitness}, {"rmse", r.result.rmse}, {"inlier_ratio", r.result.inlierRatio},
-                   {"time_s", r.result.time_s}, {"message", r.result.message}});
+    for (const auto& r : *rows) {
+      const bool refused = !r.error.empty();  // no pose: no errors to report
+      const auto value = [&](double v) { return refused ? nlohmann::json(nullptr) : nlohmann::json(v); };
+      j.push_back({{"offset", yaw ? r.offset / kDeg : r.offset},
+                   {"converged", r.result.converged},
+                   {"translation_error", value(r.translationError)},
+                   {"rotation_error_deg", value(r.rotationError / kDeg)},
+                   {"fitness", value(r.result.fitness)},
+                   {"rmse", value(r.result.rmse)},
+                   {"inlier_ratio", value(r.result.inlierRatio)},
+                   {"time_s", r.result.time_s},
+                   {"message", r.result.message}});
+    }
     if (opt->json) {
       ctx.out << nlohmann::json{{"axis", opt->axis}, {"method", opt->method}, {"rows", j}, {"csv", opt->csv}}.dump(2) << '\n';
     } else {
       for (const auto& r : *rows)
-        ctx.out << (yaw ? r.offset / kDeg : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": "
-                << (r.result.converged ? "converged" : "NOT converged") << ", error " << r.translationError * 1000.0
-                << " mm / " << r.rotationError / kDeg << " deg, rmse " << r.result.rmse * 1000.0 << " mm\n";
+        if (!r.error.empty()) {
+          ctx.out << (yaw ? r.offset / kDeg : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": refused: " << r.error
+                  << '\n';
+        } else {
+          ctx.out << (yaw ? r.offset / kDeg : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": "
+                  << (r.result.converged ? "converged" : "NOT converged") << ", error " << r.translationError * 1000.0
+                  << " mm / " << r.rotationError / kDeg << " deg, rmse " << r.result.rmse * 1000.0 << " mm\n";
+        }
       ctx.out << "-> " << opt->csv << (opt->plot.empty() ? "" : ", " + opt->plot) << '\n';
     }
     return kExitOk;

@@ -54,6 +54,32 @@ TEST(Sweep, RecordsErrorsAgainstTheTruthAndWritesCsvAndSvg) {
   EXPECT_EQ(svg.str().find("nan"), std::string::npos);
 }
 
+TEST(Sweep, ARefusedRegistrationLeavesItsRowWithoutScoreOrError) {
+  SweepSettings s;
+  s.steps = 1;
+  s.maxOffset = 0.1;
+  s.registration.crop = CropBox{Eigen::AlignedBox3d(Eigen::Vector3d(10, 10, 10), Eigen::Vector3d(11, 11, 11)),
+                                geometry::Pose::Identity()};  // holds no point
+  auto rows = runSweep(scene(), s);
+  ASSERT_TRUE(rows.ok()) << rows.error().message;
+  ASSERT_EQ(rows->size(), 1u);
+  EXPECT_NE((*rows)[0].error.find("leaves no point"), std::string::npos) << (*rows)[0].error;
+  EXPECT_FALSE((*rows)[0].result.converged);
+  weldcell::test::TempDir dir;
+  ASSERT_TRUE(writeSweepCsv(dir / "s.csv", *rows, s.axis).ok());
+  ASSERT_TRUE(writeSweepSvg(dir / "s.svg", *rows, s.axis, "refused").ok());
+  std::ifstream csv(dir / "s.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("100,0,,,,,,", 0), 0u) << line;  // not a 0 mm error
+  EXPECT_NE(line.find("leaves no point"), std::string::npos) << line;
+  std::stringstream svg;
+  svg << std::ifstream(dir / "s.svg").rdbuf();
+  EXPECT_EQ(svg.str().find("nan"), std::string::npos);
+  EXPECT_NE(svg.str().find("not converged"), std::string::npos);
+}
+
 TEST(Sweep, OffsetPoseRotatesAboutWorldZThroughThePartOrigin) {
   const geometry::Pose T = scenes::nominalPose();
   const geometry::Pose Y = offsetPose(T, SweepAxis::Yaw, M_PI / 2);
