@@ -7,6 +7,8 @@
 
 #include "PerceptionCliFixtures.hpp"
 #include "RunCli.hpp"
+#include "perception/CloudIO.hpp"
+#include "project/ProjectFile.hpp"
 
 namespace weldcell::test {
 namespace {
@@ -22,6 +24,38 @@ TEST(CaptureCommand, WritesOneCloudPerSensorAndTheTruePose) {
   for (const auto& f : j["files"]) EXPECT_TRUE(std::filesystem::exists(f["file"].get<std::string>()));
   EXPECT_NEAR(j["T_world_part"]["translation"][0].get<double>(), 1.05, 1e-9);
   EXPECT_NEAR(j["T_world_part"]["rpy_deg"][2].get<double>(), 8.0, 1e-9);
+}
+
+TEST(CaptureCommand, FilesHoldTheCloudsAndOneSensorAloneGetsTheSameNoise) {
+  TempDir dir;
+  writeProject(dir.path());
+  const auto all =
+      runCli({"capture", (dir / "cell.wcell").string(), "--seed", "5", "--out", (dir / "all").string(), "--json"});
+  ASSERT_EQ(all.exitCode, 0) << all.err;
+  const auto j = nlohmann::json::parse(all.out);
+  ASSERT_EQ(j["files"].size(), 2u);
+  for (const auto& f : j["files"]) {
+    const auto cloud = perception::loadCloud(f["file"].get<std::string>(), "world");
+    ASSERT_TRUE(cloud.ok()) << cloud.error().message;
+    EXPECT_EQ(cloud->size(), f["points"].get<std::size_t>());
+    EXPECT_GT(cloud->size(), 1000u);
+  }
+  const std::string second = j["files"][1]["sensor"].get<std::string>();
+  const auto one = runCli({"capture", (dir / "cell.wcell").string(), "--seed", "5", "--sensor", second, "--out",
+                           (dir / "one").string(), "--json"});
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const auto k = nlohmann::json::parse(one.out);
+  ASSERT_EQ(k["files"].size(), 1u);
+  const auto bytes = [](const std::string& f) {
+    std::stringstream s;
+    s << std::ifstream(f, std::ios::binary).rdbuf();
+    return s.str();
+  };
+  EXPECT_EQ(bytes(k["files"][0]["file"].get<std::string>()), bytes(j["files"][1]["file"].get<std::string>()));
+  const auto noiseless = runCli({"capture", (dir / "cell.wcell").string(), "--seed", "5", "--sensor", second, "--noise",
+                                 "none", "--out", (dir / "flat").string()});
+  ASSERT_EQ(noiseless.exitCode, 0) << noiseless.err;
+  EXPECT_NE(bytes((dir / "flat" / (second + ".pcd")).string()), bytes(j["files"][1]["file"].get<std::string>()));
 }
 
 TEST(CaptureCommand, RegisterFindsTheCapturedPoseAndSaves) {
@@ -44,9 +78,11 @@ TEST(CaptureCommand, RegisterFindsTheCapturedPoseAndSaves) {
   for (int i = 0; i < 3; ++i)
     EXPECT_NEAR(j["translation"][i].get<double>(), truth["translation"][i].get<double>(), 0.004) << i;
   EXPECT_NEAR(j["rpy_deg"][2].get<double>(), truth["rpy_deg"][2].get<double>(), 0.5);
-  std::stringstream saved;
-  saved << std::ifstream(dir / "found.wcell").rdbuf();
-  EXPECT_NE(saved.str().find("weldcell-project"), std::string::npos);
+  const auto saved = project::loadProject(dir / "found.wcell");
+  ASSERT_TRUE(saved.ok()) << saved.error().message;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(saved->workpiece.T_world_part.translation()[i], j["translation"][i].get<double>(), 1e-9) << i;
+  EXPECT_EQ(saved->name, "L cell");
 }
 
 TEST(CaptureCommand, UnknownSensorAndLiveWithoutDeviceAreClearErrors) {

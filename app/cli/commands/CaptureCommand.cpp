@@ -42,9 +42,11 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       if (!v) return ctx.fail(v.error());
       T_true = project::offsetPartPose(T_true, Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]), (*v)[3] * kDeg);
     }
-    std::vector<perception::SensorSpec> sensors;
-    for (const auto& s : pc->sensors)
-      if (opt->sensor.empty() || s.name == opt->sensor) sensors.push_back(s);
+    // Each sensor's noise seed is seed + its index in the cell, as captureCell numbers them, so
+    // --sensor NAME gives the same cloud as that sensor's file from a capture of all of them.
+    std::vector<std::pair<perception::SensorSpec, std::uint64_t>> sensors;
+    for (std::size_t i = 0; i < pc->sensors.size(); ++i)
+      if (opt->sensor.empty() || pc->sensors[i].name == opt->sensor) sensors.emplace_back(pc->sensors[i], i);
     if (sensors.empty()) return ctx.fail(Error::notFound(opt->project + ": no sensor named '" + opt->sensor + "'"));
     std::error_code ec;
     std::filesystem::create_directories(opt->out, ec);
@@ -58,22 +60,26 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       if (!created) return ctx.fail(created.error().withContext(opt->project));
       vs.emplace(std::move(*created));
     }
-    nlohmann::json files = nlohmann::json::array();
-    std::uint64_t k = 0;
-    for (auto s : sensors) {
+    // Every cloud first, then the files: a sensor that sees nothing leaves no partial capture.
+    std::vector<perception::PointCloud> clouds;
+    for (auto [s, index] : sensors) {
       if (opt->noise == "none") s.noise.type = perception::NoiseModel::Type::None;
-      perception::PointCloud cloud;
       if (opt->live) {
         auto c = perception::captureLive(s);
         if (!c) return ctx.fail(c.error());
-        cloud = std::move(*c);
+        clouds.push_back(std::move(*c));
       } else {
-        cloud = vs->capture(s, opt->seed + k++);
+        clouds.push_back(vs->capture(s, opt->seed + index));
       }
-      const auto file = (std::filesystem::path(opt->out) / (s.name + ".pcd")).string();
-      if (cloud.empty()) return ctx.fail(Error::failed("capture: sensor '" + s.name + "' sees nothing (check its pose and range)"));
-      if (auto st = perception::saveCloud(file, cloud); !st) return ctx.fail(st.error());
-      files.push_back({{"sensor", s.name}, {"file", file}, {"points", cloud.size()}});
+      if (clouds.back().empty())
+        return ctx.fail(Error::failed("capture: sensor '" + s.name + "' sees nothing (check its pose and range)"));
+    }
+    nlohmann::json files = nlohmann::json::array();
+    for (std::size_t k = 0; k < sensors.size(); ++k) {
+      const std::string& name = sensors[k].first.name;
+      const auto file = (std::filesystem::path(opt->out) / (name + ".pcd")).string();
+      if (auto st = perception::saveCloud(file, clouds[k]); !st) return ctx.fail(st.error());
+      files.push_back({{"sensor", name}, {"file", file}, {"points", clouds[k].size()}});
     }
     if (opt->json) {
       ctx.out << nlohmann::json{{"files", files}, {"T_world_part", poseJson(T_true)}, {"live", opt->live}}.dump(2) << '\n';
