@@ -23,6 +23,23 @@ TEST(ModelCloudCommand, MakesACloudFromAMesh) {
   EXPECT_TRUE(std::filesystem::exists(dir / "L.pcd"));
 }
 
+TEST(ModelCloudCommand, MakesTheProjectsWorkpieceCloudAtTheViewsAndDensityAsked) {
+  TempDir dir;
+  writeProject(dir.path());
+  const auto fine = runCli({"model-cloud", (dir / "cell.wcell").string(), "--out", (dir / "fine.pcd").string(),
+                            "--voxel", "0.003", "--json"});
+  ASSERT_EQ(fine.exitCode, 0) << fine.err;
+  const auto coarse = runCli({"model-cloud", (dir / "cell.wcell").string(), "--out", (dir / "coarse.ply").string(),
+                              "--voxel", "0.006", "--views", "20", "--json"});
+  ASSERT_EQ(coarse.exitCode, 0) << coarse.err;
+  const auto nFine = nlohmann::json::parse(fine.out)["points"].get<int>();
+  const auto nCoarse = nlohmann::json::parse(coarse.out)["points"].get<int>();
+  EXPECT_GT(nFine, 5000);
+  EXPECT_LT(nCoarse, nFine / 2) << "twice the leaf, a quarter of the surface points";
+  EXPECT_GT(nCoarse, nFine / 8);
+  EXPECT_TRUE(std::filesystem::exists(dir / "coarse.ply"));
+}
+
 TEST(ModelCloudCommand, NeedsAMeshOrAProject) {
   TempDir dir;
   auto r = runCli({"model-cloud", "--out", (dir / "x.pcd").string()});
@@ -49,8 +66,68 @@ TEST(RegisterCommand, FindsThePartWithoutAGuess) {
   EXPECT_NEAR(j["translation"][1].get<double>(), -0.1, 0.002);
   EXPECT_NEAR(j["translation"][2].get<double>(), 0.0, 0.002);
   EXPECT_NEAR(j["rpy_deg"][2].get<double>(), 10.0, 0.5);
-  EXPECT_EQ(j["matrix"].size(), 16u);
+  ASSERT_EQ(j["matrix"].size(), 16u);
+  for (int i = 0; i < 3; ++i)  // row-major: the translation is the last column
+    EXPECT_DOUBLE_EQ(j["matrix"][4 * i + 3].get<double>(), j["translation"][i].get<double>()) << i;
+  for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(j["matrix"][12 + i].get<double>(), i == 3 ? 1.0 : 0.0);
+  const double yaw = std::atan2(j["matrix"][4].get<double>(), j["matrix"][0].get<double>()) * 180.0 / M_PI;
+  EXPECT_NEAR(yaw, j["rpy_deg"][2].get<double>(), 1e-6);
   for (const char* key : {"fitness", "rmse", "inlier_ratio", "iterations", "time_s"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_NEAR(j["rmse"].get<double>(), std::sqrt(j["fitness"].get<double>()), 1e-12);
+}
+
+TEST(RegisterCommand, IcpMethodsFromAnInitialGuess) {
+  TempDir dir;
+  writeStl(dir / "L.stl");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(4.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.1, 0.05, 0.0);
+  writeScene(dir / "scene.pcd", T);
+  for (const char* method : {"icp", "icp-plane"}) {
+    const auto r = runCli({"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "scene.pcd").string(),
+                           "--crop", "-0.6,0.6,-0.6,0.6,0.002,0.5", "--init", "0.09,0.06,0,0,0,2", "--method", method,
+                           "--max-iterations", "30", "--max-distance", "0.03", "--don", "off", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << method << ": " << r.err << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["method"].get<std::string>(), method);
+    EXPECT_NEAR(j["translation"][0].get<double>(), 0.1, 0.002) << method;
+    EXPECT_NEAR(j["translation"][1].get<double>(), 0.05, 0.002) << method;
+    EXPECT_NEAR(j["rpy_deg"][2].get<double>(), 4.0, 0.5) << method;
+    EXPECT_GE(j["iterations"].get<int>(), 1) << method;
+    EXPECT_LE(j["iterations"].get<int>(), 30) << method;
+  }
+}
+
+TEST(RegisterCommand, UprightSetsAModelLyingOnItsSide) {
+  // The L lies on its long side in the scene (turned 90 deg about x): the search turns the
+  // model about the vertical only, so --upright 90,0,0 says how it rests.
+  TempDir dir;
+  writeStl(dir / "L.stl");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(25.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = Eigen::Vector3d(-0.1, 0.1, 0.05);
+  writeScene(dir / "scene.pcd", T);
+  const auto r = runCli({"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "scene.pcd").string(),
+                         "--crop", "-0.6,0.6,-0.6,0.6,0.002,0.5", "--upright", "90,0,0", "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  Eigen::Matrix4d m;
+  for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = j["matrix"][i].get<double>();
+  EXPECT_LT((m.topRightCorner<3, 1>() - T.translation()).norm(), 0.003) << m;
+  const double angle = Eigen::AngleAxisd(Eigen::Matrix3d(m.topLeftCorner<3, 3>().transpose() * T.linear())).angle();
+  EXPECT_LT(angle, 0.5 * M_PI / 180.0) << m;
+
+  auto bad = runCli(
+      {"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "scene.pcd").string(), "--upright", "90,0"});
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("--upright"), std::string::npos) << bad.err;
+  bad = runCli(
+      {"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "scene.pcd").string(), "--max-tilt", "0"});
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("--max-tilt"), std::string::npos) << bad.err;
 }
 
 TEST(RegisterCommand, BadInputIsAClearError) {
@@ -71,6 +148,29 @@ TEST(RegisterCommand, BadInputIsAClearError) {
   r = runCli({"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "scene.pcd").string(), "--crop", "1,0,0,1,0,1"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("--crop"), std::string::npos);
+
+  // every point NaN
+  std::ofstream(dir / "nan.pcd")
+      << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\n"
+         "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\nnan nan nan\nnan nan nan\n";
+  r = runCli({"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "nan.pcd").string()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("nan.pcd"), std::string::npos) << r.err;
+  // a mesh with no faces
+  std::ofstream(dir / "none.stl") << "solid none\nendsolid none\n";
+  r = runCli({"register", "--model", (dir / "none.stl").string(), "--scene", (dir / "scene.pcd").string()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("none.stl"), std::string::npos) << r.err;
+  // a scene that shows a 3-cm patch of floor: the model is much larger than it
+  std::ofstream patch(dir / "patch.pcd");
+  patch << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100\nHEIGHT 1\n"
+           "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 100\nDATA ascii\n";
+  for (int i = 0; i < 100; ++i) patch << 0.003 * (i % 10) << ' ' << 0.003 * (i / 10) << " 0.01\n";
+  patch.close();
+  r = runCli({"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "patch.pcd").string(), "--json"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("much larger than the scene"), std::string::npos) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(r.out)["converged"].get<bool>());
 }
 
 }  // namespace

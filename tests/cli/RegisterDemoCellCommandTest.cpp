@@ -1,12 +1,13 @@
 // weldcell-cli register on the demo cell, as a user runs it after `capture`: a real part lifted
 // 600 mm sits partly outside the default crop box (the virtual part's box plus 0.3 m); the result
 // is not passed off as found, and the message says the part reaches beyond the crop. With a wider
-// crop it is found.
+// crop it is found, and the saved project holds the found pose with the seam goals moved along.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include "RunCli.hpp"
+#include "project/ProjectFile.hpp"
 
 namespace weldcell::test {
 namespace {
@@ -27,13 +28,31 @@ TEST(RegisterDemoCell, APartCutByTheCropBoxIsReportedNotFound) {
   EXPECT_NE(cut.err.find("did not converge"), std::string::npos) << cut.err;
   EXPECT_NE(cut.err.find("beyond the crop box"), std::string::npos) << cut.err;
 
-  cmd.insert(cmd.end(), {"--crop-margin", "0.9", "--json"});
+  cmd.insert(cmd.end(), {"--crop-margin", "0.9", "--json", "--save", (dir / "found.wcell").string()});
   const auto wide = runCli(cmd);
   ASSERT_EQ(wide.exitCode, 0) << wide.err;
   const auto j = nlohmann::json::parse(wide.out);
   EXPECT_TRUE(j["converged"].get<bool>());
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(j["translation"][i].get<double>(), truth[i].get<double>(), 0.002) << i;
   EXPECT_EQ(j["message"].get<std::string>().find("beyond the crop box"), std::string::npos);
+
+  const auto before = project::loadProject(project);
+  const auto after = project::loadProject(dir / "found.wcell");
+  ASSERT_TRUE(before && after) << (after ? "" : after.error().message);
+  Eigen::Matrix4d m;
+  for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = j["matrix"][i].get<double>();  // row-major
+  EXPECT_TRUE(after->workpiece.T_world_part.matrix().isApprox(m, 1e-9));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(m(i, 3), j["translation"][i].get<double>(), 1e-12);
+  ASSERT_EQ(after->goals.size(), before->goals.size());
+  int seamGoals = 0;
+  for (std::size_t g = 0; g < before->goals.size(); ++g) {
+    if (!before->goals[g].source) continue;
+    ++seamGoals;  // each keeps its pose relative to the part
+    const geometry::Pose rel0 = before->workpiece.T_world_part.inverse() * before->goals[g].T_world_tcp;
+    const geometry::Pose rel1 = after->workpiece.T_world_part.inverse() * after->goals[g].T_world_tcp;
+    EXPECT_TRUE(rel1.matrix().isApprox(rel0.matrix(), 1e-9)) << before->goals[g].name;
+  }
+  EXPECT_GT(seamGoals, 0);
 }
 
 }  // namespace

@@ -1,17 +1,22 @@
 // weldcell-cli register: find the workpiece in scene clouds (crop, DoN, global guess, ICP).
 #include <nlohmann/json.hpp>
 
+#include "CliOptions.hpp"
 #include "Command.hpp"
 #include "PerceptionCell.hpp"
 #include "perception/CloudIO.hpp"
 #include "project/ProjectFile.hpp"
+#include "project/WorkpiecePose.hpp"
 
 namespace weldcell::cli {
 namespace {
 
+constexpr double kDeg = M_PI / 180.0;
+
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
-    std::string project, model, crop, init, method = "global-icp", don, save;
+    std::string project, model, crop, init, method = "global-icp", don, save, upright;
+    double maxTiltDeg = perception::kRestingMaxTilt * 180.0 / M_PI;
     std::vector<std::string> scenes;
     int maxIterations = 40;
     double maxDistance = 0.05;
@@ -26,8 +31,18 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
   sub.add_option("--scene", opt->scenes, "Scene cloud in the world frame (repeat for several sensors)")->required();
   sub.add_option("--crop", opt->crop, "Crop box in the work frame: xmin,xmax,ymin,ymax,zmin,zmax [m]");
   sub.add_option("--init", opt->init, "Initial T_world_part x,y,z,roll,pitch,yaw [m, deg]; without it the global stage runs");
+  sub.add_option("--upright", opt->upright,
+                 "With --model: roll,pitch,yaw [deg] that set the model as it rests in the scene (the global search "
+                 "turns it about the scene's vertical only); default 0,0,0, the model's z up. Not with PROJECT: its "
+                 "part rests as the virtual one does");
+  CLI::Option* maxTilt =
+      sub.add_option("--max-tilt", opt->maxTiltDeg,
+                     "Poses tilted further from upright are not accepted [deg] (default 30; with --model and no "
+                     "--upright: any)");
   sub.add_option("--method", opt->method, "icp (PCL point-to-point) | icp-plane | global-icp");
-  sub.add_option("--don", opt->don, "Difference of Normals r1,r2,threshold [m, m, -] (paper 0.005,0.05,0.1) or off");
+  sub.add_option("--don", opt->don,
+                 "Difference of Normals r1,r2,threshold [m, m, -], or off. Default 0.012,0.05,0.1: the paper's "
+                 "0.005 small scale is noise-dominated at Kinect noise and pixel spacing");
   sub.add_option("--max-iterations", opt->maxIterations, "ICP iterations");
   sub.add_option("--max-distance", opt->maxDistance, "ICP max correspondence distance [m]");
   sub.add_option("--voxel", opt->voxel, "Scene voxel leaf [m]");
@@ -35,7 +50,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
   sub.add_option("--crop-margin", opt->margin, "With PROJECT and no --crop: margin around the workpiece [m]");
   sub.add_option("--save", opt->save, "With PROJECT: write the project with the found T_world_part here");
   sub.add_flag("--json", opt->json, "Print the result as JSON");
-  return [opt](const Context& ctx) {
+  return [opt, maxTilt](const Context& ctx) {
     if (opt->project.empty() == opt->model.empty())
       return ctx.fail(Error::invalid("register: give either PROJECT or --model MESH_OR_CLOUD"));
     if (!opt->save.empty() && opt->project.empty()) return ctx.fail(Error::invalid("register: --save needs a PROJECT"));
@@ -68,12 +83,25 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       if (!m) return ctx.fail(m.error().withContext(opt->project));
       model = std::move(*m);
       s.uprightRotation = pc->cell.workpiece.T_world_part.linear();
-      s.maxTilt = perception::kRestingMaxTilt;
       s.crop = defaultCrop(*pc, opt->margin);
     } else {
       auto m = loadModel(opt->model, ms);
       if (!m) return ctx.fail(m.error());
       model = std::move(*m);
+    }
+    if (!opt->upright.empty()) {
+      if (pc)
+        return ctx.fail(
+            Error::invalid("register: --upright is for --model; a PROJECT's part rests as the virtual one"));
+      auto v = parseNumberList(opt->upright, "--upright", 3);
+      if (!v) return ctx.fail(v.error());
+      s.uprightRotation =
+          geometry::poseFromXyzRpy(Eigen::Vector3d::Zero(), {(*v)[0] * kDeg, (*v)[1] * kDeg, (*v)[2] * kDeg}).linear();
+    }
+    if (pc || !opt->upright.empty() || maxTilt->count() > 0) {
+      if (!(opt->maxTiltDeg > 0.0 && opt->maxTiltDeg <= 180.0))
+        return ctx.fail(Error::invalid("--max-tilt: " + std::to_string(opt->maxTiltDeg) + " is not in (0, 180] deg"));
+      s.maxTilt = opt->maxTiltDeg * kDeg;
     }
     if (!opt->crop.empty()) {
       auto box = parseCrop(opt->crop);
@@ -91,7 +119,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     if (pc && !opt->save.empty()) {
       if (!r->converged) return ctx.fail(Error::failed("register: not converged, project not saved: " + r->message));
       project::Cell cell = pc->cell;
-      cell.workpiece.T_world_part = r->T_scene_model;
+      project::setWorkpiecePose(cell, r->T_scene_model);  // the seam goals move with the part
       if (auto st = project::saveProject(cell, opt->save); !st) return ctx.fail(st.error());
     }
     nlohmann::json j = poseJson(r->T_scene_model);
