@@ -1,7 +1,7 @@
 // Registration speed and accuracy: WeldCell's pipeline (crop, DoN, global + ICP, no initial
 // guess) against PCL's default IterativeClosestPoint (from the virtual pose) on the same two
 // 512x424 virtual captures of a Y joint with a bench and clamps. Counters: pose errors [mm,
-// deg], and in BM_SpeedRatio the time of each and their ratio in one run. The pipeline runs
+// deg], and in BM_SpeedRatio the time and pose error of each and their ratio in one run. The pipeline runs
 // against the model prepared once (its kd-trees and coarse copy: BM_PrepareModel), as the
 // sweep and the GUI do; BM_Pipeline_WithModelPreparation prepares it on every call.
 // Diagnosis knobs (environment): WC_VERBOSE=1 prints stage timings; WC_NOISE_NONE, WC_NO_CLAMPS,
@@ -164,11 +164,12 @@ void BM_SpeedRatio(benchmark::State& state) {
   const Fixture& f = Fixture::get();
   double tp = 0, tq = 0;
   int n = 0;
+  geometry::Pose Tp, Tq;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(runPipeline(f));
+    benchmark::DoNotOptimize(Tp = runPipeline(f));
     const auto t1 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(runPclDefault(f));
+    benchmark::DoNotOptimize(Tq = runPclDefault(f));
     const auto t2 = std::chrono::steady_clock::now();
     tp += std::chrono::duration<double>(t1 - t0).count();
     tq += std::chrono::duration<double>(t2 - t1).count();
@@ -177,6 +178,11 @@ void BM_SpeedRatio(benchmark::State& state) {
   state.counters["pipeline_s"] = tp / n;
   state.counters["pcl_default_icp_s"] = tq / n;
   state.counters["speedup"] = tq / tp;
+  const auto ep = geometry::poseError(Tp, f.T_true), eq = geometry::poseError(Tq, f.T_true);
+  state.counters["pipeline_err_mm"] = ep.translation * 1000.0;
+  state.counters["pipeline_err_deg"] = ep.rotation * 180.0 / M_PI;
+  state.counters["pcl_err_mm"] = eq.translation * 1000.0;
+  state.counters["pcl_err_deg"] = eq.rotation * 180.0 / M_PI;
 }
 
 BENCHMARK(BM_Pipeline_CropDonGlobalIcp)->Unit(benchmark::kMillisecond)->MinTime(2.0);
