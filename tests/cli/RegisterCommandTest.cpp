@@ -9,6 +9,7 @@
 
 #include "PerceptionCliFixtures.hpp"
 #include "RunCli.hpp"
+#include "TestData.hpp"
 
 namespace weldcell::test {
 namespace {
@@ -128,6 +129,27 @@ TEST(RegisterCommand, UprightSetsAModelLyingOnItsSide) {
       {"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "scene.pcd").string(), "--max-tilt", "0"});
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.err.find("--max-tilt"), std::string::npos) << bad.err;
+}
+
+TEST(RegisterCommand, FindsTheRealTeeInItsScanWithoutAGuessAtTheDefaults) {
+  // The real lidar scan of a steel tee on a table (../shared/data/scans, thillRobot/seam_detection)
+  // and the tee's CAD mesh, as a user would run it: only the scene config's crop box is given.
+  WELDCELL_REQUIRE_SHARED_DATA();
+  const auto dir = sharedDataDir() / "scans/thillRobot_seam_detection";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  const auto r = runCli({"register", "--model", (dir / "ply_images/table_tee/8in10in_tee_01.ply").string(), "--scene",
+                         (dir / "pcd_images/table_tee/table_8in10in_tee_x0y24.pcd").string(), "--crop",
+                         "-0.1,0.5,-0.9,-0.4,0.0,0.3", "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  // The data's README: by its name the tee lies at x = 0, y = -24 in, 1 in up from the table.
+  EXPECT_NEAR(j["translation"][0].get<double>(), 0.0, 0.02) << j.dump();
+  EXPECT_NEAR(j["translation"][1].get<double>(), -0.6096, 0.02) << j.dump();
+  EXPECT_NEAR(j["translation"][2].get<double>(), 0.0254, 0.01) << j.dump();
+  EXPECT_LT(std::abs(j["rpy_deg"][0].get<double>()), 3.0) << "the tee stands upright";
+  EXPECT_LT(std::abs(j["rpy_deg"][1].get<double>()), 3.0) << "the tee stands upright";
+  EXPECT_GT(j["inlier_ratio"].get<double>(), 0.9);
 }
 
 TEST(RegisterCommand, BadInputIsAClearError) {
