@@ -94,6 +94,12 @@ TEST(CaptureCommand, UnknownSensorAndLiveWithoutDeviceAreClearErrors) {
   r = runCli({"capture", (dir / "cell.wcell").string(), "--live", "--out", (dir / "c").string()});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_TRUE(r.err.find("OpenNI2") != std::string::npos) << r.err;
+  r = runCli({"capture", (dir / "cell.wcell").string(), "--device", "#2", "--out", (dir / "c").string()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--device: only with --live"), std::string::npos) << r.err;
+  r = runCli({"capture", (dir / "cell.wcell").string(), "--live", "--device", "#2", "--out", (dir / "c").string()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("give --sensor NAME"), std::string::npos) << r.err;
 }
 
 TEST(SweepCommand, WritesCsvAndSvg) {

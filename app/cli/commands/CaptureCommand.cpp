@@ -16,7 +16,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
-    std::string project, sensor, offset, noise = "kinect", out;
+    std::string project, sensor, offset, noise = "kinect", out, device;
     std::uint64_t seed = 1;
     bool live = false;
     bool json = false;
@@ -30,6 +30,9 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
   sub.add_option("--seed", opt->seed, "Noise seed");
   sub.add_option("--out", opt->out, "Folder for one <sensor>.pcd per sensor")->required();
   sub.add_flag("--live", opt->live, "Grab from a connected OpenNI2 device instead of the virtual sensor");
+  sub.add_option("--device", opt->device,
+                 "With --live and one sensor: its OpenNI2 device (URI, or #N for the N-th connected); default: the "
+                 "cell's k-th sensor grabs from device #k");
   sub.add_flag("--json", opt->json, "Print the files and the true T_world_part as JSON");
   return [opt](const Context& ctx) {
     auto pc = loadPerceptionCell(opt->project);
@@ -48,6 +51,10 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     for (std::size_t i = 0; i < pc->sensors.size(); ++i)
       if (opt->sensor.empty() || pc->sensors[i].name == opt->sensor) sensors.emplace_back(pc->sensors[i], i);
     if (sensors.empty()) return ctx.fail(Error::notFound(opt->project + ": no sensor named '" + opt->sensor + "'"));
+    if (!opt->device.empty() && !opt->live) return ctx.fail(Error::invalid("--device: only with --live"));
+    if (!opt->device.empty() && sensors.size() != 1)
+      return ctx.fail(Error::invalid("--device names one device: give --sensor NAME (the cell has " +
+                                     std::to_string(sensors.size()) + " sensors)"));
     std::error_code ec;
     std::filesystem::create_directories(opt->out, ec);
     if (ec) return ctx.fail(Error::io(opt->out + ": cannot create the folder: " + ec.message()));
@@ -65,7 +72,9 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     for (auto [s, index] : sensors) {
       if (opt->noise == "none") s.noise.type = perception::NoiseModel::Type::None;
       if (opt->live) {
-        auto c = perception::captureLive(s);
+        perception::LiveCaptureOptions live;
+        live.deviceUri = opt->device.empty() ? "#" + std::to_string(index + 1) : opt->device;
+        auto c = perception::captureLive(s, live);
         if (!c) return ctx.fail(c.error());
         clouds.push_back(std::move(*c));
       } else {
