@@ -52,7 +52,7 @@
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/goals/GoalHandle.cpp" line="+193"/>
+        <location filename="../widgets/goals/GoalHandle.cpp" line="+194"/>
         <source>Turn goal %1</source>
         <translation>Ziel %1 drehen</translation>
     </message>
@@ -62,7 +62,7 @@
         <translation>Ziel %1 verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+60"/>
+        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+49"/>
         <source>x %1, y %2, z %3 mm; roll %4°, pitch %5°, yaw %6°</source>
         <translation>x %1, y %2, z %3 mm; Rollen %4°, Nicken %5°, Gieren %6°</translation>
     </message>
@@ -415,7 +415,7 @@
         <translation>Zuschnittquader</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Show crop box</source>
         <translation>Zuschnittquader zeigen</translation>
     </message>
@@ -639,7 +639,7 @@
 <context>
     <name>weldcell::widgets::FlowDocks</name>
     <message>
-        <location filename="../widgets/flow/FlowDocks.cpp" line="+50"/>
+        <location filename="../widgets/flow/FlowDocks.cpp" line="+60"/>
         <source>Planning</source>
         <translation>Planung</translation>
     </message>
@@ -992,7 +992,7 @@
 <context>
     <name>weldcell::widgets::LogDock</name>
     <message>
-        <location filename="../widgets/shell/LogDock.cpp" line="+12"/>
+        <location filename="../widgets/shell/LogDock.cpp" line="+13"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
@@ -1005,7 +1005,7 @@
 <context>
     <name>weldcell::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/shell/MainWindow.cpp" line="+73"/>
+        <location filename="../widgets/shell/MainWindow.cpp" line="+74"/>
         <source>%1 ms/frame</source>
         <translation>%1 ms/Bild</translation>
     </message>
@@ -1020,7 +1020,7 @@
         <translation>Eigenschaften</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Registration</source>
         <translation>Registrierung</translation>
     </message>
@@ -1257,7 +1257,7 @@
         <translation>%1: das Bild konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+48"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -1267,19 +1267,19 @@
         <translation>%1[*] — WeldCell</translation>
     </message>
     <message>
-        <location line="-114"/>
+        <location line="-124"/>
         <location line="+16"/>
         <location line="+62"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location line="-290"/>
+        <location line="-292"/>
         <source>Edit refused</source>
         <translation>Änderung abgelehnt</translation>
     </message>
     <message>
-        <location line="+253"/>
+        <location line="+255"/>
         <source>Cannot load cloud</source>
         <translation>Punktwolke kann nicht geladen werden</translation>
     </message>
@@ -1294,7 +1294,7 @@
         <translation>&lt;geöffnet&gt;</translation>
     </message>
     <message>
-        <location line="+233"/>
+        <location line="+243"/>
         <source>No project</source>
         <translation>Kein Projekt</translation>
     </message>
@@ -1859,17 +1859,17 @@
     <name>weldcell::widgets::RegistrationPanel</name>
     <message>
         <location filename="../widgets/registration/RegistrationPanel.cpp" line="+44"/>
-        <location line="+35"/>
+        <location filename="../widgets/registration/RegistrationPanelForms.cpp" line="+69"/>
         <source>No scene clouds yet.</source>
         <translation>Noch keine Szenen-Punktwolken.</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location filename="../widgets/registration/RegistrationPanelForms.cpp" line="-31"/>
         <source>Scene clouds</source>
         <translation>Szenen-Punktwolken</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Real workpiece offset along world x</source>
         <translation>Versatz des realen Werkstücks entlang Welt-x</translation>
     </message>
@@ -1890,7 +1890,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+36"/>
+        <location line="+44"/>
         <location line="+1"/>
         <location line="+11"/>
         <location line="+11"/>
@@ -1898,7 +1898,7 @@
         <translation> mm</translation>
     </message>
     <message>
-        <location line="-59"/>
+        <location line="-67"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -1924,6 +1924,21 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Capture Live</source>
+        <translation>Live aufnehmen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Grab one frame per sensor from the connected OpenNI2 devices (the cell&apos;s k-th sensor from device #k), placed in the world by each sensor&apos;s pose</source>
+        <translation>Je Sensor ein Bild von den angeschlossenen OpenNI2-Geräten aufnehmen (der k-te Sensor der Zelle vom Gerät #k), mit der Pose jedes Sensors in die Welt gesetzt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>This build has no OpenNI2 support (PCL&apos;s OpenNI2 grabber)</source>
+        <translation>Dieser Build hat keine OpenNI2-Unterstützung (OpenNI2-Grabber von PCL)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Load Clouds…</source>
         <translation>Punktwolken laden…</translation>
     </message>
@@ -1933,7 +1948,7 @@
         <translation>Szenen-Punktwolken laden (PCD oder PLY, Weltkoordinaten)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
         <source>Load scene clouds</source>
         <translation>Szenen-Punktwolken laden</translation>
     </message>
@@ -1948,7 +1963,7 @@
         <translation>Filter und Verfahren</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Difference of Normals</source>
         <translation>Normalendifferenz (DoN)</translation>
     </message>
@@ -2083,25 +2098,40 @@
         <translation>Das reale Werkstück schrittweise versetzen, aufnehmen, registrieren und die Fehler auftragen (Abb. 4 der Veröffentlichung)</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+55"/>
         <source>Capturing</source>
         <translation>Aufnahme läuft</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
+        <source>Grabbing</source>
+        <translation>Aufnahme</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Capture failed: %1</source>
         <translation>Aufnahme fehlgeschlagen: %1</translation>
     </message>
     <message numerus="yes">
-        <location line="+7"/>
-        <source>%n cloud(s) captured, %1 points; true pose %2</source>
+        <location line="+8"/>
+        <source>%n cloud(s) captured, %1 points</source>
         <translation>
-            <numerusform>%n Punktwolke aufgenommen, %1 Punkte; wahre Pose %2</numerusform>
-            <numerusform>%n Punktwolken aufgenommen, %1 Punkte; wahre Pose %2</numerusform>
+            <numerusform>%n Punktwolke aufgenommen, %1 Punkte</numerusform>
+            <numerusform>%n Punktwolken aufgenommen, %1 Punkte</numerusform>
         </translation>
     </message>
+    <message>
+        <location line="+1"/>
+        <source>%1; true pose %2</source>
+        <translation>%1; wahre Pose %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (live)</source>
+        <translation>%1 (live)</translation>
+    </message>
     <message numerus="yes">
-        <location line="+28"/>
+        <location line="+26"/>
         <source>%n cloud(s) loaded, %1 points</source>
         <translation>
             <numerusform>%n Punktwolke geladen, %1 Punkte</numerusform>
@@ -2349,7 +2379,7 @@
 <context>
     <name>weldcell::widgets::TrajectoryPlotsPanel</name>
     <message>
-        <location filename="../widgets/plots/TrajectoryPlotsPanel.cpp" line="+19"/>
+        <location filename="../widgets/plots/TrajectoryPlotsPanel.cpp" line="+20"/>
         <source>Joint positions</source>
         <translation>Gelenkstellungen</translation>
     </message>

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "geometry/MeshIO.hpp"
+#include "perception/LiveCapture.hpp"
 
 namespace weldcell::project {
 
@@ -79,6 +80,24 @@ Result<std::vector<perception::PointCloud>> captureCell(const CellModel& model, 
     auto cloud = sensor->capture(spec, options.seed + i);
     if (cloud.empty()) return Error::failed(name + ": sensor '" + spec.name + "' sees nothing (check its pose and range)");
     clouds.push_back(std::move(cloud));
+  }
+  progress.report(1.0, "captured");
+  return clouds;
+}
+
+Result<std::vector<perception::PointCloud>> captureCellLive(const CellModel& model, const Progress& progress) {
+  std::vector<perception::PointCloud> clouds;
+  const std::size_t n = model.cell.sensors.size();
+  if (n == 0) return Error::invalid("live capture: the cell has no sensor");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (progress.cancelled()) return Error::cancelled();
+    const perception::SensorSpec& spec = model.cell.sensors[i];
+    progress.report(static_cast<double>(i) / static_cast<double>(n), "grabbing " + spec.name);
+    perception::LiveCaptureOptions o;
+    o.deviceUri = "#" + std::to_string(i + 1);
+    auto cloud = perception::captureLive(spec, o);
+    if (!cloud) return cloud.error();
+    clouds.push_back(std::move(*cloud));
   }
   progress.report(1.0, "captured");
   return clouds;

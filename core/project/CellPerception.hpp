@@ -49,6 +49,13 @@ struct CellCaptureOptions {
 Result<std::vector<perception::PointCloud>> captureCell(const CellModel& model, const CellCaptureOptions& options,
                                                         const Progress& progress = Progress::none());
 
+/// @brief Grabs one frame per sensor of the cell from the connected OpenNI2 devices (the k-th
+/// sensor from device #k, PCL's grabber) into the world frame by each sensor's pose. Errors say
+/// "this build has no OpenNI2 support", "no OpenNI2 device connected", or the device's failure,
+/// naming the sensor.
+Result<std::vector<perception::PointCloud>> captureCellLive(const CellModel& model,
+                                                            const Progress& progress = Progress::none());
+
 /// @brief Registration settings for the cell: the virtual part's rotation as the known upright
 /// rotation and defaultCropBox(margin) as the crop; everything else at its default.
 [[nodiscard]] perception::RegistrationSettings cellRegistrationSettings(const CellModel& model, double margin = 0.35);

@@ -54,7 +54,8 @@ class RegistrationPanelTest : public QObject {
         if (b->text() == text) return b;
       return static_cast<QPushButton*>(nullptr);
     };
-    for (const char* name : {"Capture", "Load Clouds…", "Register"}) QVERIFY2(button(name) != nullptr, name);
+    for (const char* name : {"Capture", "Capture Live", "Load Clouds…", "Register"})
+      QVERIFY2(button(name) != nullptr, name);
     QVERIFY(!button("Capture")->isEnabled());
     doc.reset(demoCell(), {});
     QVERIFY(button("Capture")->isEnabled());
@@ -63,6 +64,25 @@ class RegistrationPanelTest : public QObject {
     panel.capture();
     panel.waitForJob();
     QVERIFY(button("Register")->isEnabled());
+  }
+
+  void liveCaptureWithoutADeviceSaysSoAndKeepsTheClouds() {
+    // No OpenNI2 device on a test machine: the error names OpenNI2 and the sensor, and the
+    // clouds captured before stay the scene.
+    CellDocument doc;
+    RegistrationPanel panel(&doc, nullptr);
+    doc.reset(demoCell(), {});
+    panel.capture();
+    panel.waitForJob();
+    const auto before = panel.sceneClouds().size();
+    QVERIFY(before > 0);
+    panel.captureLive();
+    panel.waitForJob();
+    QVERIFY2(panel.errorText().contains("OpenNI2"), qPrintable(panel.errorText()));
+    QVERIFY2(panel.errorText().contains(QString::fromStdString(demoCell()->cell.sensors.front().name)),
+             qPrintable(panel.errorText()));
+    QCOMPARE(panel.sceneClouds().size(), before);
+    QVERIFY(panel.truePose().has_value());
   }
 
   void cancelLeavesTheCellAsItWas() {

@@ -120,8 +120,9 @@ perception::RegistrationSettings RegistrationPanel::settings() const {
 }
 
 void RegistrationPanel::setBusy(bool busy, const QString& what) {
-  for (QWidget* w : {static_cast<QWidget*>(captureButton_), static_cast<QWidget*>(loadButton_),
-                     static_cast<QWidget*>(registerButton_), static_cast<QWidget*>(sweepButton_)})
+  for (QWidget* w :
+       {static_cast<QWidget*>(captureButton_), static_cast<QWidget*>(liveButton_), static_cast<QWidget*>(loadButton_),
+        static_cast<QWidget*>(registerButton_), static_cast<QWidget*>(sweepButton_)})
     w->setEnabled(!busy && doc_->model() != nullptr);
   registerButton_->setEnabled(!busy && !scenes_.empty());
   cancelButton_->setEnabled(busy);
@@ -143,23 +144,37 @@ void RegistrationPanel::capture() {
       model->cell.workpiece.T_world_part, Eigen::Vector3d(offset_[0]->value(), offset_[1]->value(), offset_[2]->value()) * 1e-3,
       units::degToRad(offset_[3]->value()));
   o.noise = noise_->isChecked();
+  startCapture([model, o](const Progress& p) { return project::captureCell(*model, o, p); }, o.T_world_part_real,
+               tr("Capturing"));
+}
+
+void RegistrationPanel::captureLive() {
+  const auto model = doc_->model();
+  if (!model || job_->running()) return;
+  startCapture([model](const Progress& p) { return project::captureCellLive(*model, p); }, std::nullopt,
+               tr("Grabbing"));
+}
+
+void RegistrationPanel::startCapture(std::function<Result<std::vector<perception::PointCloud>>(const Progress&)> grab,
+                                     std::optional<geometry::Pose> truth, const QString& what) {
   auto out = std::make_shared<Result<std::vector<perception::PointCloud>>>(Error::failed("not run"));
   error_->clear();
-  setBusy(true, tr("Capturing"));
-  job_->start([model, o, out](const Progress& p) { *out = project::captureCell(*model, o, p); },
-              [this, out, T = o.T_world_part_real] {
+  setBusy(true, what);
+  job_->start([grab = std::move(grab), out](const Progress& p) { *out = grab(p); },
+              [this, out, truth] {
                 setBusy(false, {});
                 if (!*out) {
                   fail(tr("Capture failed: %1").arg(QString::fromStdString(out->error().message)));
                 } else {
                   scenes_ = std::move(**out);
-                  truePose_ = T;
+                  truePose_ = truth;
                   result_.reset();
                   std::size_t n = 0;
                   for (const auto& c : scenes_) n += c.size();
-                  cloudsLabel_->setText(tr("%n cloud(s) captured, %1 points; true pose %2", "", static_cast<int>(scenes_.size()))
-                                            .arg(n)
-                                            .arg(poseText(T)));
+                  const QString captured =
+                      tr("%n cloud(s) captured, %1 points", "", static_cast<int>(scenes_.size())).arg(n);
+                  cloudsLabel_->setText(truth ? tr("%1; true pose %2").arg(captured, poseText(*truth))
+                                              : tr("%1 (live)").arg(captured));
                   showResult();
                   cropEditor_->setShown(true);
                   setShowAfter(false);

@@ -9,11 +9,14 @@
 /// step); the robustness sweep and its plot.
 
 #include <QWidget>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/Progress.hpp"
+#include "common/Result.hpp"
 #include "perception/PointCloud.hpp"
 #include "perception/Registration.hpp"
 #include "perception/Sweep.hpp"
@@ -45,6 +48,8 @@ class RegistrationPanel : public QWidget {
 
   // Driven by the buttons; public for tests and the demo.
   void capture();
+  /// @brief One frame per sensor from the connected OpenNI2 devices (project::captureCellLive).
+  void captureLive();
   bool loadClouds(const QStringList& files);
   void runRegistration();
   void cancel();
@@ -82,6 +87,9 @@ class RegistrationPanel : public QWidget {
   void hideEvent(QHideEvent* e) override;
 
  private:
+  /// Runs `grab` off the GUI thread; its clouds become the scene (`truth`: the simulated pose).
+  void startCapture(std::function<Result<std::vector<perception::PointCloud>>(const Progress&)> grab,
+                    std::optional<geometry::Pose> truth, const QString& what);
   QWidget* buildCapture();
   QWidget* buildSettings();
   QWidget* buildResult();
@@ -101,6 +109,7 @@ class RegistrationPanel : public QWidget {
   QDoubleSpinBox* offset_[4] = {};
   QCheckBox* noise_ = nullptr;
   QPushButton* captureButton_ = nullptr;
+  QPushButton* liveButton_ = nullptr;
   QPushButton* loadButton_ = nullptr;
   QLabel* cloudsLabel_ = nullptr;
   // settings

@@ -14,6 +14,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "perception/LiveCapture.hpp"
 #include "registration/CropBoxEditor.hpp"
 #include "registration/RegistrationPanel.hpp"
 
@@ -54,15 +55,22 @@ QWidget* RegistrationPanel::buildCapture() {
   auto* buttons = new QHBoxLayout;
   captureButton_ = new QPushButton(tr("Capture"), box);
   captureButton_->setToolTip(tr("Capture the simulated real cell (workpiece at the offset) with the cell's virtual sensors"));
+  liveButton_ = new QPushButton(tr("Capture Live"), box);
+  liveButton_->setToolTip(perception::liveCaptureAvailable()
+                              ? tr("Grab one frame per sensor from the connected OpenNI2 devices (the cell's k-th "
+                                   "sensor from device #k), placed in the world by each sensor's pose")
+                              : tr("This build has no OpenNI2 support (PCL's OpenNI2 grabber)"));
   loadButton_ = new QPushButton(tr("Load Clouds…"), box);
   loadButton_->setToolTip(tr("Load scene clouds (PCD or PLY, world frame)"));
   buttons->addWidget(captureButton_);
+  buttons->addWidget(liveButton_);
   buttons->addWidget(loadButton_);
   form->addRow(buttons);
   cloudsLabel_ = new QLabel(tr("No scene clouds yet."), box);
   cloudsLabel_->setWordWrap(true);
   form->addRow(cloudsLabel_);
   connect(captureButton_, &QPushButton::clicked, this, &RegistrationPanel::capture);
+  connect(liveButton_, &QPushButton::clicked, this, &RegistrationPanel::captureLive);
   connect(loadButton_, &QPushButton::clicked, this, [this] {
     const QStringList files = QFileDialog::getOpenFileNames(this, tr("Load scene clouds"), QString(), tr("Point clouds (*.pcd *.ply)"));
     if (!files.isEmpty()) loadClouds(files);
