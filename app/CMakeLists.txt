@@ -5,7 +5,10 @@ weldcell_configure_target(weldcell-cli)
 target_include_directories(weldcell-cli PRIVATE cli)
 target_link_libraries(weldcell-cli PRIVATE weldcell_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(weldcell-cli PRIVATE WELDCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(weldcell-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set_target_properties(weldcell-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
+  # Every command includes CLI11 (header-only, ~5 s of code per file at -O2, ~50 s under ASan):
+  # batches of commands share one copy. Each command's file-local names sit in its own namespace.
+  UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 
 if(WELDCELL_BUILD_GUI)
   add_executable(weldcell gui/main.cpp)

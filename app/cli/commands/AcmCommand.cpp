@@ -8,7 +8,7 @@
 #include "project/CellCollision.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace acm_command {  // file-local (named: the CLI is a unity build)
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
@@ -51,5 +51,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"acm", "Compute a robot's allowed-collision matrix and store it beside its URDF", setup}};
 
-}  // namespace
+}  // namespace acm_command
 }  // namespace weldcell::cli

@@ -11,7 +11,7 @@
 #include "planning/TransitionBenchmark.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace bench_command {  // file-local (named: the CLI is a unity build)
 
 using Clock = std::chrono::steady_clock;
 
@@ -195,5 +195,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"bench", "Benchmarks on a cell: planning time over seeds, validity checks per second", setup}};
 
-}  // namespace
+}  // namespace bench_command
 }  // namespace weldcell::cli

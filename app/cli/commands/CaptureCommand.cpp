@@ -10,7 +10,7 @@
 #include "project/CellPerception.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace capture_command {  // file-local (named: the CLI is a unity build)
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -103,5 +103,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"capture", "Capture the cell's real scene with its RGB-D sensors (virtual, or --live OpenNI2)", setup}};
 
-}  // namespace
+}  // namespace capture_command
 }  // namespace weldcell::cli

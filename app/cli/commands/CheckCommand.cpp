@@ -5,7 +5,7 @@
 #include "planning/TrajectoryCheck.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace check_command {  // file-local (named: the CLI is a unity build)
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
@@ -48,5 +48,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"check", "Densely re-check a trajectory against a cell", setup}};
 
-}  // namespace
+}  // namespace check_command
 }  // namespace weldcell::cli

@@ -8,7 +8,7 @@
 #include "project/CellComparison.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace compare_command {  // file-local (named: the CLI is a unity build)
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -96,5 +96,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"compare", "Compare the planners on a cell's transitions (CSV, SVG)", setup}};
 
-}  // namespace
+}  // namespace compare_command
 }  // namespace weldcell::cli

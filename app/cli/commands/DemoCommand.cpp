@@ -27,7 +27,7 @@
 #include "project/WorkpiecePose.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace demo_command {  // file-local (named: the CLI is a unity build)
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
@@ -197,5 +197,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 const Registrar registrar{{"demo", "Run the paper end to end on the demo cell: capture, register, plan, check, export",
                            setup}};
 
-}  // namespace
+}  // namespace demo_command
 }  // namespace weldcell::cli

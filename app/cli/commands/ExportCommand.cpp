@@ -9,7 +9,7 @@
 #include "export/RapidWriter.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace export_command {  // file-local (named: the CLI is a unity build)
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
@@ -67,5 +67,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"export", "Export a JSON trajectory to RAPID, CSV or JSON", setup}};
 
-}  // namespace
+}  // namespace export_command
 }  // namespace weldcell::cli

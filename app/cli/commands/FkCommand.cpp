@@ -7,7 +7,7 @@
 #include "kinematics/ForwardKinematics.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace fk_command {  // file-local (named: the CLI is a unity build)
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
@@ -43,5 +43,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"fk", "Forward kinematics: the pose of a link for joint values in degrees", setup}};
 
-}  // namespace
+}  // namespace fk_command
 }  // namespace weldcell::cli

@@ -11,7 +11,7 @@
 #include "project/SectionGoals.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace goals_command {  // file-local (named: the CLI is a unity build)
 
 using nlohmann::ordered_json;
 constexpr double kToDeg = 180.0 / std::numbers::pi;
@@ -108,5 +108,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"goals", "List every goal of a cell with all its IK solutions (degrees), within limits and collision-free or not", setup}};
 
-}  // namespace
+}  // namespace goals_command
 }  // namespace weldcell::cli

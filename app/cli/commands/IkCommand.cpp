@@ -9,7 +9,7 @@
 #include "kinematics/InverseKinematics.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace ik_command {  // file-local (named: the CLI is a unity build)
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
@@ -75,5 +75,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"ik", "Inverse kinematics: every joint solution (deg) of a link pose, nearest first", setup}};
 
-}  // namespace
+}  // namespace ik_command
 }  // namespace weldcell::cli

@@ -9,7 +9,7 @@
 #include "project/CellModel.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace info_command {  // file-local (named: the CLI is a unity build)
 
 using nlohmann::ordered_json;
 constexpr double kToDeg = 180.0 / std::numbers::pi;
@@ -189,5 +189,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"info", "Show a cell: robot and joint limits, tool, workpiece, fixtures, sensors, goals", setup}};
 
-}  // namespace
+}  // namespace info_command
 }  // namespace weldcell::cli

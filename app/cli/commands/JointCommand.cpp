@@ -16,7 +16,7 @@
 #include "geometry/WeldSection.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace joint_command {  // file-local (named: the CLI is a unity build)
 
 using namespace weldcell::geometry;
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -276,5 +276,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"joint", "Make a tubular T, Y or K joint: mesh, seam and weld sections", setup}};
 
-}  // namespace
+}  // namespace joint_command
 }  // namespace weldcell::cli

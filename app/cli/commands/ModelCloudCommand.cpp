@@ -7,7 +7,7 @@
 #include "perception/CloudIO.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace model_cloud_command {  // file-local (named: the CLI is a unity build)
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
@@ -58,5 +58,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"model-cloud", "Sample the workpiece's CAD mesh into a model cloud (virtual cameras on a truncated icosahedron)", setup}};
 
-}  // namespace
+}  // namespace model_cloud_command
 }  // namespace weldcell::cli

@@ -8,7 +8,7 @@
 #include "planning/MotionPlanner.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace plan_command {  // file-local (named: the CLI is a unity build)
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
@@ -103,5 +103,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"plan", "Plan one transition (home or goal -> goal) of a cell", setup}};
 
-}  // namespace
+}  // namespace plan_command
 }  // namespace weldcell::cli

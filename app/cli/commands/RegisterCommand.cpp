@@ -9,7 +9,7 @@
 #include "project/WorkpiecePose.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace register_command {  // file-local (named: the CLI is a unity build)
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -154,5 +154,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"register", "Locate the workpiece in scene clouds: crop, DoN, global guess, ICP", setup}};
 
-}  // namespace
+}  // namespace register_command
 }  // namespace weldcell::cli

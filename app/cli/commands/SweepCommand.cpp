@@ -6,7 +6,7 @@
 #include "perception/Sweep.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace sweep_command {  // file-local (named: the CLI is a unity build)
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -102,5 +102,5 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
 
 const Registrar registrar{{"sweep", "Registration robustness vs workpiece offset (paper Fig. 4): CSV and SVG", setup}};
 
-}  // namespace
+}  // namespace sweep_command
 }  // namespace weldcell::cli
