@@ -4,6 +4,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "PerceptionCliFixtures.hpp"
 #include "RunCli.hpp"
@@ -116,8 +118,23 @@ TEST(SweepCommand, WritesCsvAndSvg) {
     EXPECT_LT(row["translation_error"].get<double>(), 0.004);
     EXPECT_LT(row["rotation_error_deg"].get<double>(), 0.5);
   }
-  EXPECT_TRUE(std::filesystem::exists(dir / "s.csv"));
-  EXPECT_TRUE(std::filesystem::exists(dir / "s.svg"));
+  std::ifstream csv(dir / "s.csv");
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(csv, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("offset_deg,converged,fitness_mm2,rmse_mm,inlier_ratio,translation_error_mm", 0), 0u);
+  EXPECT_EQ(lines[2].rfind("18,1,", 0), 0u) << lines[2];
+  std::stringstream svg;
+  svg << std::ifstream(dir / "s.svg").rdbuf();
+  EXPECT_NE(svg.str().find("<svg"), std::string::npos);
+  EXPECT_NE(svg.str().find("rotation error [deg]"), std::string::npos);
+  const auto png = runCli({"sweep", (dir / "cell.wcell").string(), "--axis", "yaw", "--max", "18", "--steps", "2",
+                           "--csv", (dir / "p.csv").string(), "--plot", (dir / "s.png").string()});
+  EXPECT_EQ(png.exitCode, 1);
+  EXPECT_NE(png.err.find("ending in .svg"), std::string::npos) << png.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "s.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.csv")) << "refused before the sweep ran";
   const auto bad = runCli({"sweep", (dir / "cell.wcell").string(), "--axis", "roll", "--csv", (dir / "x.csv").string()});
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.err.find("--axis"), std::string::npos);
