@@ -86,9 +86,10 @@ Result<std::vector<perception::PointCloud>> captureCell(const CellModel& model, 
 }
 
 Result<std::vector<perception::PointCloud>> captureCellLive(const CellModel& model, const Progress& progress) {
+  const std::string name = model.cell.sourcePath.empty() ? std::string("cell") : model.cell.sourcePath.string();
   std::vector<perception::PointCloud> clouds;
   const std::size_t n = model.cell.sensors.size();
-  if (n == 0) return Error::invalid("live capture: the cell has no sensor");
+  if (n == 0) return Error::invalid(name + ": the cell has no sensor");
   for (std::size_t i = 0; i < n; ++i) {
     if (progress.cancelled()) return Error::cancelled();
     const perception::SensorSpec& spec = model.cell.sensors[i];

@@ -63,5 +63,21 @@ TEST(CellPerceptionTest, CellWithoutSensorsIsRefused) {
   EXPECT_NE(clouds.error().message.find("no sensor"), std::string::npos);
 }
 
+TEST(CellPerceptionTest, LiveCaptureWithoutADeviceNamesOpenNI2AndTheSensor) {
+  // No OpenNI2 device on a test machine (and a build may have no OpenNI2 at all): an error, never
+  // a cloud from nowhere.
+  auto model = project::loadCellModel(kDemo);
+  ASSERT_TRUE(model.ok());
+  auto clouds = project::captureCellLive(*model);
+  ASSERT_FALSE(clouds.ok());
+  EXPECT_NE(clouds.error().message.find("OpenNI2"), std::string::npos) << clouds.error().message;
+  EXPECT_NE(clouds.error().message.find(model->cell.sensors.front().name), std::string::npos) << clouds.error().message;
+  model->cell.sensors.clear();
+  clouds = project::captureCellLive(*model);
+  ASSERT_FALSE(clouds.ok());
+  EXPECT_NE(clouds.error().message.find("tky-demo.wcell: the cell has no sensor"), std::string::npos)
+      << clouds.error().message;
+}
+
 }  // namespace
 }  // namespace weldcell::test
