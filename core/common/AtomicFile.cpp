@@ -53,6 +53,22 @@ bool writeAll(int fd, std::string_view content) {
   return true;
 }
 
+/// Renames the flushed temporary over `path` and fsyncs the folder; on failure removes `tmp`.
+Status renameIntoPlace(const std::filesystem::path& tmp, const std::filesystem::path& path) {
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    Error e = Error::io(osError(path, "cannot replace file"));
+    ::unlink(tmp.c_str());
+    return e;
+  }
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+  return Status::success();
+}
+
 }  // namespace
 
 void setAtomicWriteHookForTesting(std::function<bool(std::size_t written)> hook) {
@@ -76,24 +92,12 @@ Status commitTemporaryFile(const std::filesystem::path& tmp, const std::filesyst
     return e;
   }
   ::close(fd);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    Error e = Error::io(osError(path, "cannot replace file"));
-    ::unlink(tmp.c_str());
-    return e;
-  }
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
-  return Status::success();
+  return renameIntoPlace(tmp, path);
 }
 
 Status writeFileAtomically(const std::filesystem::path& path, std::string_view content,
                            bool keepBackup) {
   namespace fs = std::filesystem;
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   const fs::path tmp = temporaryPathFor(path);
 
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
@@ -119,17 +123,7 @@ Status writeFileAtomically(const std::filesystem::path& path, std::string_view c
       return Error::io(path.string() + ": cannot keep the previous version as .bak: " + ec.message());
     }
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    Error e = Error::io(osError(path, "cannot replace file"));
-    ::unlink(tmp.c_str());
-    return e;
-  }
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
-  return Status::success();
+  return renameIntoPlace(tmp, path);
 }
 
 Result<std::string> readFile(const std::filesystem::path& path, std::size_t maxBytes) {

@@ -4,6 +4,7 @@
 #include "CliOptions.hpp"
 #include "Command.hpp"
 #include "PerceptionCell.hpp"
+#include "common/Units.hpp"
 #include "perception/CloudIO.hpp"
 #include "project/ProjectFile.hpp"
 #include "project/WorkpiecePose.hpp"
@@ -11,12 +12,10 @@
 namespace weldcell::cli {
 namespace register_command {  // file-local (named: the CLI is a unity build)
 
-constexpr double kDeg = M_PI / 180.0;
-
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
     std::string project, model, crop, init, method = "global-icp", don, save, upright;
-    double maxTiltDeg = perception::kRestingMaxTilt * 180.0 / M_PI;
+    double maxTiltDeg = units::radToDeg(perception::kRestingMaxTilt);
     std::vector<std::string> scenes;
     int maxIterations = 40;
     double maxDistance = 0.05;
@@ -96,12 +95,14 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       auto v = parseNumberList(opt->upright, "--upright", 3);
       if (!v) return ctx.fail(v.error());
       s.uprightRotation =
-          geometry::poseFromXyzRpy(Eigen::Vector3d::Zero(), {(*v)[0] * kDeg, (*v)[1] * kDeg, (*v)[2] * kDeg}).linear();
+          geometry::poseFromXyzRpy(Eigen::Vector3d::Zero(),
+                                   {units::degToRad((*v)[0]), units::degToRad((*v)[1]), units::degToRad((*v)[2])})
+              .linear();
     }
     if (pc || !opt->upright.empty() || maxTilt->count() > 0) {
       if (!(opt->maxTiltDeg > 0.0 && opt->maxTiltDeg <= 180.0))
         return ctx.fail(Error::invalid("--max-tilt: " + std::to_string(opt->maxTiltDeg) + " is not in (0, 180] deg"));
-      s.maxTilt = opt->maxTiltDeg * kDeg;
+      s.maxTilt = units::degToRad(opt->maxTiltDeg);
     }
     if (!opt->crop.empty()) {
       auto box = parseCrop(opt->crop);
