@@ -1,9 +1,15 @@
 # weldcell_add_gtest(NAME SOURCES ... LABELS ... [LIBS ...])
 # One executable per module, tests discovered by gtest_discover_tests.
+# Compiled as unity builds (as the CLI is): each batch of test files shares one parse and one
+# instantiation of GoogleTest and Eigen, most of a test file's compile time. So a test file's
+# file-local names must not clash with another's of the same binary: shared helpers live in
+# tests/support/ or the module's fixture header.
 function(weldcell_add_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LABELS;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   weldcell_configure_target(${name})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  weldcell_precompile_headers(${name} <gtest/gtest.h>)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     WELDCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

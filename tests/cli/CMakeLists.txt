@@ -2,10 +2,24 @@ weldcell_add_gtest(weldcell_cli_tests
   SOURCES CliShellTest.cpp
   LABELS core
   LIBS weldcell_core nlohmann_json::nlohmann_json)
+# The demo-cell registration sweeps run the whole pipeline dozens of times: labelled slow, they
+# run once, in the main test run, not again under the sanitizers (whose run covers the same code
+# through the register, capture and demo commands).
+set(_cli_slow_tests SweepDemoCellCommandTest.cpp RegisterDemoCellCommandTest.cpp)
+weldcell_add_gtest(weldcell_cli_slow_tests
+  SOURCES ${_cli_slow_tests}
+  LABELS core slow
+  TIMEOUT 600
+  LIBS weldcell_core nlohmann_json::nlohmann_json)
 file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*CommandTest.cpp)
+foreach(_slow IN LISTS _cli_slow_tests)
+  list(FILTER _cli_tests EXCLUDE REGEX "/${_slow}$")
+endforeach()
 target_sources(weldcell_cli_tests PRIVATE ${_cli_tests})
-target_compile_definitions(weldcell_cli_tests PRIVATE WELDCELL_CLI="$<TARGET_FILE:weldcell-cli>")
-add_dependencies(weldcell_cli_tests weldcell-cli)
+foreach(t weldcell_cli_tests weldcell_cli_slow_tests)
+  target_compile_definitions(${t} PRIVATE WELDCELL_CLI="$<TARGET_FILE:weldcell-cli>")
+  add_dependencies(${t} weldcell-cli)
+endforeach()
 
 # The GUI's shell without a display: --help, --version and the no-display message.
 if(WELDCELL_BUILD_GUI)

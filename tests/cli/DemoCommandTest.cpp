@@ -11,11 +11,6 @@
 namespace weldcell::test {
 namespace {
 
-std::string readText(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 TEST(DemoCommandTest, RegistersAndWeldsTheWholeDemoCell) {
   TempDir dir;
   const auto r = runCli({"demo", "--json", "--out", dir.path().string()});

@@ -10,10 +10,8 @@
 namespace weldcell::test {
 namespace {
 
-std::string robot() { return (sourceDir() / "resources/robots/abb_irb2600/abb_irb2600.urdf").string(); }
-
 TEST(FkCommandTest, PrintsTheTipPoseAsJson) {
-  const auto r = runCli({"fk", "--robot", robot(), "--joints", "0,90,0,0,0,0", "--json"});
+  const auto r = runCli({"fk", "--robot", irb2600Urdf(), "--joints", "0,90,0,0,0,0", "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["link"], "tool0");
@@ -25,13 +23,13 @@ TEST(FkCommandTest, PrintsTheTipPoseAsJson) {
 }
 
 TEST(FkCommandTest, OtherLinkAndTextOutput) {
-  const auto r = runCli({"fk", "--robot", robot(), "--link", "link_3", "--joints", "0,0,0,0,0,0", "--json"});
+  const auto r = runCli({"fk", "--robot", irb2600Urdf(), "--link", "link_3", "--joints", "0,0,0,0,0,0", "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["link"], "link_3");
   EXPECT_NEAR(j["position"][0].get<double>(), 0.15, 1e-12);
   EXPECT_NEAR(j["position"][2].get<double>(), 1.145, 1e-12);
-  const auto t = runCli({"fk", "--robot", robot(), "--joints", "0,0,0,0,0,0"});
+  const auto t = runCli({"fk", "--robot", irb2600Urdf(), "--joints", "0,0,0,0,0,0"});
   ASSERT_EQ(t.exitCode, 0) << t.err;
   EXPECT_NE(t.out.find("1.03"), std::string::npos) << t.out;
 }
@@ -43,7 +41,7 @@ TEST(FkCommandTest, BadJointsNameTheJoint) {
   for (const Case& c : {Case{"0,0,0,0,0", "has 6 joints"}, Case{"0,0,nan,0,0,0", "joint 'joint_3'"},
                         Case{"0,0,0,0,130,0", "joint 'joint_5' = 130 deg is outside its limits"},
                         Case{"0,x,0,0,0,0", "joint 'joint_2'"}}) {
-    const auto r = runCli({"fk", "--robot", robot(), "--joints", c.joints});
+    const auto r = runCli({"fk", "--robot", irb2600Urdf(), "--joints", c.joints});
     EXPECT_EQ(r.exitCode, 1) << c.joints;
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.joints << ": " << r.err;
   }
@@ -53,7 +51,7 @@ TEST(FkCommandTest, BadRobotFileAndLink) {
   const auto missing = runCli({"fk", "--robot", "/no/such/robot.urdf", "--joints", "0"});
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.err.find("/no/such/robot.urdf"), std::string::npos) << missing.err;
-  const auto link = runCli({"fk", "--robot", robot(), "--link", "nope", "--joints", "0,0,0,0,0,0"});
+  const auto link = runCli({"fk", "--robot", irb2600Urdf(), "--link", "nope", "--joints", "0,0,0,0,0,0"});
   EXPECT_EQ(link.exitCode, 1);
   EXPECT_NE(link.err.find("'nope' not found"), std::string::npos) << link.err;
 }

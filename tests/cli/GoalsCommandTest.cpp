@@ -9,10 +9,8 @@
 namespace weldcell::test {
 namespace {
 
-const std::string kDemo = (sourceDir() / "projects/tky-demo/tky-demo.wcell").string();
-
 TEST(GoalsCommandTest, EveryDemoGoalIsReachableWithinLimits) {
-  const auto r = runCli({"goals", kDemo, "--json"});
+  const auto r = runCli({"goals", demoCell().string(), "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["robot"], "abb_irb2600");
@@ -35,7 +33,7 @@ TEST(GoalsCommandTest, EveryDemoGoalIsReachableWithinLimits) {
 }
 
 TEST(GoalsCommandTest, NoCollisionsLeavesTheFlagOpen) {
-  const auto r = runCli({"goals", kDemo, "--json", "--no-collisions"});
+  const auto r = runCli({"goals", demoCell().string(), "--json", "--no-collisions"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["collisions_checked"], false);
@@ -46,7 +44,7 @@ TEST(GoalsCommandTest, NoCollisionsLeavesTheFlagOpen) {
 }
 
 TEST(GoalsCommandTest, TextListsSolutionsAndASummary) {
-  const auto r = runCli({"goals", kDemo});
+  const auto r = runCli({"goals", demoCell().string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("b0_crown_heel: reachable"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("within limits, collision-free"), std::string::npos) << r.out;
@@ -54,8 +52,8 @@ TEST(GoalsCommandTest, TextListsSolutionsAndASummary) {
 }
 
 TEST(GoalsCommandTest, FromSectionsGivesTheSameGoalsAsTheDemoCell) {
-  const auto a = runCli({"goals", kDemo, "--json"});
-  const auto b = runCli({"goals", kDemo, "--json", "--from-sections"});
+  const auto a = runCli({"goals", demoCell().string(), "--json"});
+  const auto b = runCli({"goals", demoCell().string(), "--json", "--from-sections"});
   ASSERT_EQ(a.exitCode, 0);
   ASSERT_EQ(b.exitCode, 0) << b.err;
   const auto ja = nlohmann::json::parse(a.out);

@@ -8,10 +8,8 @@
 namespace weldcell::test {
 namespace {
 
-std::string robot() { return (sourceDir() / "resources/robots/abb_irb2600/abb_irb2600.urdf").string(); }
-
 std::string poseOf(const std::string& joints) {
-  const auto r = runCli({"fk", "--robot", robot(), "--joints", joints, "--json"});
+  const auto r = runCli({"fk", "--robot", irb2600Urdf(), "--joints", joints, "--json"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   std::ostringstream s;
@@ -23,7 +21,7 @@ std::string poseOf(const std::string& joints) {
 
 TEST(IkCommandTest, ReturnsEverySolutionNearestFirst) {
   const std::string joints = "10,20,-30,40,50,60";
-  const auto r = runCli({"ik", "--robot", robot(), "--pose", poseOf(joints), "--near", joints, "--json"});
+  const auto r = runCli({"ik", "--robot", irb2600Urdf(), "--pose", poseOf(joints), "--near", joints, "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_GE(j["solutions"].size(), 8u);
@@ -34,14 +32,14 @@ TEST(IkCommandTest, ReturnsEverySolutionNearestFirst) {
   for (const auto& s : j["solutions"]) {
     std::string q;
     for (const auto& v : s) q += (q.empty() ? "" : ",") + std::to_string(v.get<double>());
-    const auto back = runCli({"fk", "--robot", robot(), "--joints", q, "--json"});
+    const auto back = runCli({"fk", "--robot", irb2600Urdf(), "--joints", q, "--json"});
     ASSERT_EQ(back.exitCode, 0) << back.err;
   }
 }
 
 TEST(IkCommandTest, NearPicksAnotherBranch) {
   const std::string pose = poseOf("10,20,-30,40,50,60");
-  const auto a = runCli({"ik", "--robot", robot(), "--pose", pose, "--near", "10,20,-30,-140,-50,-120", "--json"});
+  const auto a = runCli({"ik", "--robot", irb2600Urdf(), "--pose", pose, "--near", "10,20,-30,-140,-50,-120", "--json"});
   ASSERT_EQ(a.exitCode, 0) << a.err;
   const auto j = nlohmann::json::parse(a.out);
   EXPECT_NEAR(j["solutions"][0][3].get<double>(), -140, 1e-6);
@@ -49,14 +47,14 @@ TEST(IkCommandTest, NearPicksAnotherBranch) {
 }
 
 TEST(IkCommandTest, UnreachableAndBadInput) {
-  const auto far = runCli({"ik", "--robot", robot(), "--pose", "5,0,0,1,0,0,0", "--json"});
+  const auto far = runCli({"ik", "--robot", irb2600Urdf(), "--pose", "5,0,0,1,0,0,0", "--json"});
   EXPECT_EQ(far.exitCode, 1);
   EXPECT_NE(far.err.find("unreachable"), std::string::npos) << far.err;
   EXPECT_EQ(nlohmann::json::parse(far.out)["solutions"].size(), 0u);
-  const auto bad = runCli({"ik", "--robot", robot(), "--pose", "1,0,0,1,0,0"});
+  const auto bad = runCli({"ik", "--robot", irb2600Urdf(), "--pose", "1,0,0,1,0,0"});
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.err.find("--pose"), std::string::npos) << bad.err;
-  const auto nearBad = runCli({"ik", "--robot", robot(), "--pose", "1,0,1,0,0,1,0", "--near", "0,0,0"});
+  const auto nearBad = runCli({"ik", "--robot", irb2600Urdf(), "--pose", "1,0,1,0,0,1,0", "--near", "0,0,0"});
   EXPECT_EQ(nearBad.exitCode, 1);
   EXPECT_NE(nearBad.err.find("--near"), std::string::npos) << nearBad.err;
 }

@@ -14,13 +14,6 @@
 namespace weldcell::test {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(JointCommandTest, WritesAWatertightKJointWithSeamAndSections) {
   TempDir dir;
   const auto mesh = dir / "k.stl";
@@ -41,7 +34,7 @@ TEST(JointCommandTest, WritesAWatertightKJointWithSeamAndSections) {
   EXPECT_EQ(j["sections"][0]["approach"]["quaternion"].size(), 4u);
 
   // The binary STL itself: 84 + 50 n bytes, every edge used once in each direction.
-  const std::string stl = slurp(mesh);
+  const std::string stl = readText(mesh);
   const auto n = j["mesh"]["triangles"].get<std::size_t>();
   ASSERT_EQ(stl.size(), 84 + 50 * n);
   std::uint32_t count = 0;
@@ -59,7 +52,7 @@ TEST(JointCommandTest, WritesAWatertightKJointWithSeamAndSections) {
     if (uses != 1 || edges.count({e.second, e.first}) == 0) ++unpaired;
   EXPECT_EQ(unpaired, 0u);
 
-  const std::string csv = slurp(seam);
+  const std::string csv = readText(seam);
   std::istringstream lines(csv);
   std::string header, line;
   std::getline(lines, header);

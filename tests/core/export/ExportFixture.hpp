@@ -35,13 +35,6 @@ inline exporting::TrajectoryDocument sampleDocument() {
   return doc;
 }
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// Compares with tests/data/golden/<name>; WELDCELL_UPDATE_GOLDEN=1 rewrites the golden file.
 /// On a mismatch the actual text is saved next to the build for inspection.
 inline ::testing::AssertionResult matchesGolden(const std::string& actual, const std::string& name) {
@@ -51,7 +44,7 @@ inline ::testing::AssertionResult matchesGolden(const std::string& actual, const
     return ::testing::AssertionSuccess() << "updated";
   }
   if (!std::filesystem::exists(golden)) return ::testing::AssertionFailure() << golden << " is missing";
-  const std::string expected = slurp(golden);
+  const std::string expected = readText(golden);
   if (expected == actual) return ::testing::AssertionSuccess();
   const auto saved = std::filesystem::temp_directory_path() / ("actual-" + name);
   std::ofstream(saved, std::ios::binary) << actual;

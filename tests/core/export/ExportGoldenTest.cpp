@@ -10,12 +10,6 @@
 namespace weldcell::exporting {
 namespace {
 
-int count(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
-
 TEST(ExportGolden, RapidModule) {
   const auto mod = writeRapid(test::sampleDocument());
   ASSERT_TRUE(mod.ok()) << mod.error().message;
@@ -42,9 +36,9 @@ TEST(Rapid, HasTheStructureOfDesignMd) {
   EXPECT_NE(mod.find("PROC main()"), std::string::npos);
   EXPECT_NE(mod.find("PERS tooldata tWeldTorch := [TRUE,[[0.000,0.000,320.000],[1.000000,0.000000,0.000000,0.000000]],[1.500,"),
             std::string::npos);
-  EXPECT_EQ(count(mod, "CONST jointtarget"), static_cast<int>(doc.trajectory.waypoints.size()));
-  EXPECT_EQ(count(mod, "MoveAbsJ"), static_cast<int>(doc.trajectory.waypoints.size()));
-  EXPECT_EQ(count(mod, "[9E9,9E9,9E9,9E9,9E9,9E9]"), static_cast<int>(doc.trajectory.waypoints.size()));
+  EXPECT_EQ(test::countOf(mod, "CONST jointtarget"), static_cast<int>(doc.trajectory.waypoints.size()));
+  EXPECT_EQ(test::countOf(mod, "MoveAbsJ"), static_cast<int>(doc.trajectory.waypoints.size()));
+  EXPECT_EQ(test::countOf(mod, "[9E9,9E9,9E9,9E9,9E9,9E9]"), static_cast<int>(doc.trajectory.waypoints.size()));
   EXPECT_NE(mod.find("MoveAbsJ jt1, v500, fine, tWeldTorch \\WObj:=wobj0;"), std::string::npos);  // approach point
   // joint values in degrees: home is [0,-30,10,0,60,0]
   EXPECT_NE(mod.find("jt0 := [[0.0000,-30.0000,10.0000,0.0000,60.0000,0.0000],"), std::string::npos) << mod;

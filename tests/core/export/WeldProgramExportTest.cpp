@@ -33,12 +33,6 @@ WeldRapidOptions forced() {
   return o;
 }
 
-int count(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
-
 TEST(WeldProgram, SegmentsTimeAndLength) {
   const auto p = test::sampleWeldProgram();
   ASSERT_EQ(p.segments.size(), 5u);
@@ -88,7 +82,7 @@ TEST(WeldRapid, PassesTheRapidChecker) {
   EXPECT_NE(m.find("pS0_6"), nullptr);
   EXPECT_EQ(m.find("pS0_7"), nullptr);
   EXPECT_NE(m.find("jT4_2"), nullptr);
-  EXPECT_EQ(count(mod, "[9E9,9E9,9E9,9E9,9E9,9E9]"), 7 + 5);
+  EXPECT_EQ(test::countOf(mod, "[9E9,9E9,9E9,9E9,9E9,9E9]"), 7 + 5);
   EXPECT_NE(mod.find("placeholders"), std::string::npos);
 }
 

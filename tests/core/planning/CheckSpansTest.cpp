@@ -3,26 +3,22 @@
 #include <gtest/gtest.h>
 
 #include "TestCell.hpp"
+#include "TimedPath.hpp"
 #include "planning/TimeParameterization.hpp"
 
 namespace weldcell::planning {
 namespace {
 
-Trajectory timed(const collision::CollisionWorld& w, const std::vector<JointVector>& path) {
-  const auto& r = w.robot();
-  return timeParameterize(path, r.velocityLimits(), r.accelerationLimits(), 0.01, r.activeJointNames()).value();
-}
-
 TEST(CheckSpans, NoneOnAFreeMotion) {
   const auto world = test::makeCell();
   JointVector up = test::home();
   up[0] += 0.5;
-  EXPECT_TRUE(failingSpans(world, test::torchTcp(), timed(world, {test::home(), up})).empty());
+  EXPECT_TRUE(failingSpans(world, test::torchTcp(), test::timed(world, {test::home(), up})).empty());
 }
 
 TEST(CheckSpans, ACollisionSpanHoldsTheDenseCheckTimeAndEndsBeforeTheFreeGoal) {
   const auto world = test::makeCell();
-  const auto traj = timed(world, {test::goal2(), test::goal3()});
+  const auto traj = test::timed(world, {test::goal2(), test::goal3()});
   const auto report = checkTrajectory(world, test::torchTcp(), traj);
   ASSERT_FALSE(report.passed);
   const auto spans = failingSpans(world, test::torchTcp(), traj);
@@ -41,7 +37,7 @@ TEST(CheckSpans, ACollisionSpanHoldsTheDenseCheckTimeAndEndsBeforeTheFreeGoal) {
 
 TEST(CheckSpans, ACollisionBetweenTwoFreeSamplesIsFoundByTheDenseSweep) {
   const auto world = test::makeCell();
-  const auto dense = timed(world, {test::goal2(), test::goal3()});
+  const auto dense = test::timed(world, {test::goal2(), test::goal3()});
   Trajectory coarse;  // only the two free ends: the contact lies between them
   coarse.jointNames = dense.jointNames;
   coarse.points = {dense.points.front(), dense.points.back()};
@@ -60,7 +56,7 @@ TEST(CheckSpans, TooFastIsOneVelocitySpanOverTheCruise) {
   const auto world = test::makeCell();
   JointVector up = test::home();
   up[0] += 2.0;  // long enough for a cruise at the velocity limit
-  auto t = timed(world, {test::home(), up});
+  auto t = test::timed(world, {test::home(), up});
   for (auto& p : t.points) {
     p.t *= 0.5;
     p.qd *= 2.0;
@@ -80,7 +76,7 @@ TEST(CheckSpans, AMalformedTrajectoryIsOneFormatSpan) {
   const auto world = test::makeCell();
   JointVector up = test::home();
   up[0] += 0.5;
-  auto t = timed(world, {test::home(), up});
+  auto t = test::timed(world, {test::home(), up});
   t.points[3].t = t.points[2].t;
   const auto spans = failingSpans(world, test::torchTcp(), t);
   ASSERT_EQ(spans.size(), 1u);

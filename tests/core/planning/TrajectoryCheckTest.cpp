@@ -5,21 +5,17 @@
 #include <cmath>
 
 #include "TestCell.hpp"
+#include "TimedPath.hpp"
 #include "planning/TimeParameterization.hpp"
 
 namespace weldcell::planning {
 namespace {
 
-Trajectory timed(const collision::CollisionWorld& w, const std::vector<JointVector>& path) {
-  const auto& r = w.robot();
-  return timeParameterize(path, r.velocityLimits(), r.accelerationLimits(), 0.01, r.activeJointNames()).value();
-}
-
 TEST(TrajectoryCheck, PassesAFreeMotionAtFineSteps) {
   const auto world = test::makeCell();
   JointVector up = test::home();
   up[0] += 0.5;
-  const auto report = checkTrajectory(world, test::torchTcp(), timed(world, {test::home(), up}));
+  const auto report = checkTrajectory(world, test::torchTcp(), test::timed(world, {test::home(), up}));
   EXPECT_TRUE(report.passed) << report.summary();
   EXPECT_LE(report.maxJointStep, 0.5 * 3.14159265358979323846 / 180 + 1e-12);
   EXPECT_LE(report.maxTcpStep, 1e-3 + 1e-12);
@@ -32,7 +28,7 @@ TEST(TrajectoryCheck, FindsACollisionBetweenSamplesAndNamesIt) {
   const JointVector a = test::goal2(), b = test::goal3();
   ASSERT_TRUE(world.isValid(a));
   ASSERT_TRUE(world.isValid(b));
-  const auto report = checkTrajectory(world, test::torchTcp(), timed(world, {a, b}));
+  const auto report = checkTrajectory(world, test::torchTcp(), test::timed(world, {a, b}));
   ASSERT_FALSE(report.passed);
   EXPECT_EQ(report.issues.front().kind, CheckIssue::Kind::Collision);
   EXPECT_GT(report.issues.front().t, 0.0);
@@ -43,7 +39,7 @@ TEST(TrajectoryCheck, FlagsVelocityAccelerationAndLimitViolations) {
   const auto world = test::makeCell();
   JointVector up = test::home();
   up[0] += 0.5;
-  auto t = timed(world, {test::home(), up});
+  auto t = test::timed(world, {test::home(), up});
   for (auto& p : t.points) p.t *= 0.5;  // twice as fast as allowed
   const auto fast = checkTrajectory(world, test::torchTcp(), t);
   ASSERT_FALSE(fast.passed);
@@ -54,7 +50,7 @@ TEST(TrajectoryCheck, FlagsVelocityAccelerationAndLimitViolations) {
   }
   EXPECT_TRUE(vel);
   EXPECT_TRUE(acc);
-  auto out = timed(world, {test::home(), up});
+  auto out = test::timed(world, {test::home(), up});
   out.points[3].q[1] = 3.0;  // joint 2 beyond +155 deg
   const auto lim = checkTrajectory(world, test::torchTcp(), out);
   ASSERT_FALSE(lim.passed);

@@ -13,8 +13,6 @@
 namespace weldcell::test {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) { return readFile(p).value(); }
-
 std::size_t filesIn(const std::filesystem::path& dir) {
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++n;
@@ -39,7 +37,7 @@ TEST(AtomicSaveTest, WriteFailingHalfWayLeavesTheOldFile) {
   small.goals.clear();
   small.fixtures.clear();
   ASSERT_TRUE(project::saveProject(small, file).ok());
-  const std::string before = slurp(file);
+  const std::string before = readText(file);
 
   project::Cell big = makeFullCell(dir.path());
   for (int i = 0; i < 200; ++i) {
@@ -60,7 +58,7 @@ TEST(AtomicSaveTest, WriteFailingHalfWayLeavesTheOldFile) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code, Error::Code::IoError);
   EXPECT_NE(s.error().message.find("cell.wcell"), std::string::npos) << s.error().message;
-  EXPECT_EQ(slurp(file), before);
+  EXPECT_EQ(readText(file), before);
   // No temporary file is left behind.
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
@@ -79,7 +77,7 @@ TEST(AtomicSaveTest, ASaveKilledMidwayLeavesTheProjectAndItsBackupIntact) {
   ASSERT_TRUE(project::saveProject(cell, file).ok());
   cell.name = "second";
   ASSERT_TRUE(project::saveProject(cell, file).ok());
-  const std::string before = slurp(file), backup = slurp(dir / "cell.wcell.bak");
+  const std::string before = readText(file), backup = readText(dir / "cell.wcell.bak");
 
   for (int i = 0; i < 1000; ++i) {  // more than one 64 KiB chunk
     project::Goal g = cell.goals[1];
@@ -98,8 +96,8 @@ TEST(AtomicSaveTest, ASaveKilledMidwayLeavesTheProjectAndItsBackupIntact) {
   EXPECT_GE(calls, 2u) << "the failure must come after part of the file was written";
   EXPECT_EQ(s.error().code, Error::Code::IoError);
   EXPECT_NE(s.error().message.find("cell.wcell: write failed"), std::string::npos) << s.error().message;
-  EXPECT_EQ(slurp(file), before);
-  EXPECT_EQ(slurp(dir / "cell.wcell.bak"), backup);
+  EXPECT_EQ(readText(file), before);
+  EXPECT_EQ(readText(dir / "cell.wcell.bak"), backup);
   EXPECT_EQ(filesIn(dir.path()), 2u) << "no temporary file is left";
   auto still = project::loadProject(file);
   ASSERT_TRUE(still.ok()) << still.error().message;
@@ -115,7 +113,7 @@ TEST(AtomicSaveTest, AProjectThatFailsToLoadIsLeftUntouched) {
   auto r = project::loadProject(file);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("robot.urdf"), std::string::npos) << r.error().message;
-  EXPECT_EQ(slurp(file), broken);
+  EXPECT_EQ(readText(file), broken);
   EXPECT_EQ(std::filesystem::last_write_time(file), t);
   EXPECT_EQ(filesIn(dir.path()), 1u);
 }
@@ -125,10 +123,10 @@ TEST(AtomicSaveTest, SavingOverAFileKeepsTheOldOneAsBackup) {
   const auto file = dir / "cell.wcell";
   project::Cell cell = makeFullCell(dir.path());
   ASSERT_TRUE(project::saveProject(cell, file).ok());
-  const std::string first = slurp(file);
+  const std::string first = readText(file);
   cell.name = "renamed";
   ASSERT_TRUE(project::saveProject(cell, file).ok());
-  EXPECT_EQ(slurp(dir / "cell.wcell.bak"), first);
+  EXPECT_EQ(readText(dir / "cell.wcell.bak"), first);
   auto loaded = project::loadProject(file);
   ASSERT_TRUE(loaded.ok());
   EXPECT_EQ(loaded->name, "renamed");

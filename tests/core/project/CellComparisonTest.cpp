@@ -8,17 +8,15 @@
 namespace weldcell::test {
 namespace {
 
-const std::filesystem::path kDemo = sourceDir() / "projects/tky-demo/tky-demo.wcell";
-
 struct Demo {
   project::CellModel model;
   collision::CollisionWorld world;
 };
 
-Demo demo() {
+Demo demoWithWorld() {
   project::CellModelOptions o;
   o.loadMeshes = false;
-  auto m = project::loadCellModel(kDemo, o);
+  auto m = project::loadCellModel(demoCell(), o);
   EXPECT_TRUE(m.ok()) << m.error().message;
   auto w = project::makeCollisionWorld(*m);
   EXPECT_TRUE(w.ok()) << w.error().message;
@@ -26,7 +24,7 @@ Demo demo() {
 }
 
 TEST(CellComparison, EveryGoalInOrderChainedFromHome) {
-  const auto d = demo();
+  const auto d = demoWithWorld();
   const auto t = project::comparisonTransitions(d.model, d.world);
   ASSERT_TRUE(t.ok()) << t.error().message;
   const auto& goals = d.model.cell.goals;
@@ -41,7 +39,7 @@ TEST(CellComparison, EveryGoalInOrderChainedFromHome) {
 }
 
 TEST(CellComparison, NamedGoalsAndAnUnknownOne) {
-  const auto d = demo();
+  const auto d = demoWithWorld();
   const auto& goals = d.model.cell.goals;
   ASSERT_GE(goals.size(), 2u);
   const auto t = project::comparisonTransitions(d.model, d.world, {goals[1].name});

@@ -7,8 +7,6 @@
 namespace weldcell::test {
 namespace {
 
-const std::filesystem::path kDemo = sourceDir() / "projects/tky-demo/tky-demo.wcell";
-
 TEST(CellPerceptionTest, OffsetPartPoseTurnsAboutWorldZThenMoves) {
   geometry::Pose T = geometry::poseFromXyzRpy({1.0, 0.2, 0.9}, {0.1, 0.0, 0.3});
   const geometry::Pose R = project::offsetPartPose(T, {0.2, -0.1, 0.0}, 0.05);
@@ -27,7 +25,7 @@ TEST(CellPerceptionTest, BoxMeshIsClosedAndSized) {
 }
 
 TEST(CellPerceptionTest, CaptureSeesTheDisplacedWorkpieceInsideTheCrop) {
-  auto model = project::loadCellModel(kDemo);
+  auto model = project::loadCellModel(demoCell());
   ASSERT_TRUE(model.ok()) << model.error().message;
   const geometry::Pose T_real = project::offsetPartPose(model->cell.workpiece.T_world_part, {0.1, 0, 0}, 0.0);
   project::CellCaptureOptions o;
@@ -55,7 +53,7 @@ TEST(CellPerceptionTest, CaptureSeesTheDisplacedWorkpieceInsideTheCrop) {
 }
 
 TEST(CellPerceptionTest, CellWithoutSensorsIsRefused) {
-  auto model = project::loadCellModel(kDemo);
+  auto model = project::loadCellModel(demoCell());
   ASSERT_TRUE(model.ok());
   model->cell.sensors.clear();
   auto clouds = project::captureCell(*model, {});
@@ -66,7 +64,7 @@ TEST(CellPerceptionTest, CellWithoutSensorsIsRefused) {
 TEST(CellPerceptionTest, LiveCaptureWithoutADeviceNamesOpenNI2AndTheSensor) {
   // No OpenNI2 device on a test machine (and a build may have no OpenNI2 at all): an error, never
   // a cloud from nowhere.
-  auto model = project::loadCellModel(kDemo);
+  auto model = project::loadCellModel(demoCell());
   ASSERT_TRUE(model.ok());
   auto clouds = project::captureCellLive(*model);
   ASSERT_FALSE(clouds.ok());

@@ -15,13 +15,6 @@ namespace {
 using nlohmann::json;
 using project::Cell;
 
-void writeText(const std::filesystem::path& p, const std::string& text) {
-  std::filesystem::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string slurp(const std::filesystem::path& p) { return readFile(p).value(); }
-
 TEST(ProjectFileTest, RoundTripIsLossless) {
   TempDir dir;
   const Cell original = makeFullCell(dir.path());
@@ -37,14 +30,14 @@ TEST(ProjectFileTest, RoundTripIsLossless) {
   auto reloaded = project::loadProject(file2);
   ASSERT_TRUE(reloaded.ok()) << reloaded.error().message;
   expectCellsEqual(*loaded, *reloaded);
-  EXPECT_EQ(slurp(file), slurp(file2));
+  EXPECT_EQ(readText(file), readText(file2));
 }
 
 TEST(ProjectFileTest, FileHasFormatVersionAndReadableUnits) {
   TempDir dir;
   const auto file = dir / "cell.wcell";
   ASSERT_TRUE(project::saveProject(makeFullCell(dir.path()), file).ok());
-  const json j = json::parse(slurp(file));
+  const json j = json::parse(readText(file));
   EXPECT_EQ(j["format"], "weldcell-project");
   EXPECT_EQ(j["version"], project::currentProjectVersion());
   EXPECT_EQ(j["robot"]["pose"]["xyz"], json::array({0.1, -0.2, 0.3}));
@@ -59,7 +52,7 @@ TEST(ProjectFileTest, PathsAreRelativeOnDiskAndAbsoluteInMemory) {
   const auto file = dir / "projects/demo/cell.wcell";
   std::filesystem::create_directories(file.parent_path());
   ASSERT_TRUE(project::saveProject(cell, file).ok());
-  const json j = json::parse(slurp(file));
+  const json j = json::parse(readText(file));
   EXPECT_EQ(j["robot"]["urdf"], "../../robots/arm/arm.urdf");
   EXPECT_EQ(j["robot"]["package_paths"][0], "../../robots");
   EXPECT_EQ(j["tool"]["mesh"], "../../tools/torch.stl");
@@ -96,7 +89,7 @@ TEST(ProjectFileTest, UnknownFieldsSurviveARoundTrip) {
   TempDir dir;
   const auto file = dir / "cell.wcell";
   ASSERT_TRUE(project::saveProject(makeFullCell(dir.path()), file).ok());
-  json j = json::parse(slurp(file));
+  json j = json::parse(readText(file));
   j["x_future_top"] = {{"a", 1}, {"b", json::array({1, 2})}};
   j["robot"]["x_comment"] = "calibrated 2026-11";
   j["robot"]["pose"]["x_uncertainty_mm"] = 0.2;
@@ -116,7 +109,7 @@ TEST(ProjectFileTest, UnknownFieldsSurviveARoundTrip) {
   EXPECT_TRUE(loaded->sensors[0].extra.empty());
   const auto file2 = dir / "saved.wcell";
   ASSERT_TRUE(project::saveProject(*loaded, file2).ok());
-  const json k = json::parse(slurp(file2));
+  const json k = json::parse(readText(file2));
   EXPECT_EQ(k["x_future_top"], j["x_future_top"]);
   EXPECT_EQ(k["robot"]["x_comment"], "calibrated 2026-11");
   EXPECT_EQ(k["robot"]["pose"]["x_uncertainty_mm"], 0.2);
@@ -134,7 +127,7 @@ TEST(ProjectFileTest, UnknownFieldsSurviveARoundTrip) {
   Cell edited = *loaded;
   std::swap(edited.goals[0], edited.goals[1]);
   ASSERT_TRUE(project::saveProject(edited, file2).ok());
-  const json e = json::parse(slurp(file2));
+  const json e = json::parse(readText(file2));
   EXPECT_EQ(e["goals"][1]["name"], "crown_heel");
   EXPECT_EQ(e["goals"][1]["x_weld_speed"], 0.006);
   EXPECT_FALSE(e["goals"][0].contains("x_weld_speed"));
@@ -219,7 +212,7 @@ TEST_P(BadProjectField, ErrorNamesTheField) {
   TempDir dir;
   const auto file = dir / "cell.wcell";
   ASSERT_TRUE(project::saveProject(makeFullCell(dir.path()), file).ok());
-  json j = json::parse(slurp(file));
+  json j = json::parse(readText(file));
   j[json::json_pointer(GetParam().pointer)] = json::parse(GetParam().value);
   writeText(file, j.dump());
   auto r = project::loadProject(file);
@@ -273,7 +266,7 @@ TEST(ProjectFileTest, InvalidTubularJointNamesTheParameter) {
   TempDir dir;
   const auto file = dir / "cell.wcell";
   ASSERT_TRUE(project::saveProject(makeFullCell(dir.path()), file).ok());
-  json j = json::parse(slurp(file));
+  json j = json::parse(readText(file));
   j["workpiece"]["tubular_joint"]["braces"][0]["outer_diameter"] = 0.8;  // wider than the chord
   writeText(file, j.dump());
   auto r = project::loadProject(file);
@@ -287,13 +280,13 @@ TEST(ProjectFileTest, InvalidCellIsNotSavedAndTheOldFileStays) {
   const auto file = dir / "cell.wcell";
   const Cell good = makeFullCell(dir.path());
   ASSERT_TRUE(project::saveProject(good, file).ok());
-  const std::string before = slurp(file);
+  const std::string before = readText(file);
   Cell bad = good;
   bad.sensors[1].intrinsics.fx = 0.0;
   const Status s = project::saveProject(bad, file);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().message, file.string() + ": not saved: sensors[1].intrinsics.fx: must be positive");
-  EXPECT_EQ(slurp(file), before);
+  EXPECT_EQ(readText(file), before);
 }
 
 }  // namespace
