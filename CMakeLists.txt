@@ -7,6 +7,7 @@ option(WELDCELL_BUILD_GUI "Build the Qt6/VTK application and widgets" ON)
 option(WELDCELL_BUILD_TESTS "Build the test suite" ON)
 option(WELDCELL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(WELDCELL_WERROR "Treat warnings as errors" OFF)
+option(WELDCELL_PCH "Precompiled headers (the ci and asan presets; see cmake/WeldcellConfigureTarget.cmake)" OFF)
 option(WELDCELL_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 set(WELDCELL_SANITIZER "" CACHE STRING "Sanitizers for every target: '', 'address;undefined' or 'thread'")
 

@@ -3,6 +3,7 @@
 #   make test   install, build, run the whole test suite through ctest
 #   make bench  build and run the benchmarks
 #   make asan   build the asan preset (ASan + UBSan, GUI off) and run the core and CLI tests
+#               (those labelled slow run once, in make test)
 #   make fuzz   build the libFuzzer targets and run each FUZZ_SECONDS (default 600), see scripts/fuzz
 PRESET ?= $(if $(CI),ci,dev)
 JOBS   ?= $(shell nproc)
@@ -28,7 +29,7 @@ asan: deps
 	ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --preset asan -j $(JOBS) -L core
+	  ctest --preset asan -j $(JOBS) -L core -LE slow
 
 fuzz:
 	./scripts/fuzz

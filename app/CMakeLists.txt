@@ -2,6 +2,7 @@
 file(GLOB WELDCELL_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands/*.cpp)
 add_executable(weldcell-cli cli/main.cpp cli/CliOptions.cpp cli/ProgramSummary.cpp ${WELDCELL_CLI_COMMANDS})
 weldcell_configure_target(weldcell-cli)
+weldcell_precompile_headers(weldcell-cli <CLI/CLI.hpp> <nlohmann/json.hpp>)
 target_include_directories(weldcell-cli PRIVATE cli)
 target_link_libraries(weldcell-cli PRIVATE weldcell_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(weldcell-cli PRIVATE WELDCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

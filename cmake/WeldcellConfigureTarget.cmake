@@ -20,3 +20,16 @@ function(weldcell_configure_target target)
     target_compile_definitions(${target} PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
 endfunction()
+
+# Precompiled headers (WELDCELL_PCH; on in the ci and asan presets, which build from scratch):
+# the std and Eigen headers nearly every file includes, whose parsing is about a third of a core
+# file's compile time, plus a target's own heavy ones (GoogleTest, CLI11, nlohmann/json).
+# Off by default: ccache caches a compile that uses a PCH only with
+# sloppiness=pch_defines,time_macros, and a developer's rebuilds live on ccache.
+set(WELDCELL_PCH_COMMON <algorithm> <cmath> <filesystem> <functional> <map> <memory> <optional>
+    <string> <utility> <variant> <vector> <Eigen/Core> <Eigen/Geometry>)
+function(weldcell_precompile_headers target)
+  if(WELDCELL_PCH)
+    target_precompile_headers(${target} PRIVATE ${WELDCELL_PCH_COMMON} ${ARGN})
+  endif()
+endfunction()

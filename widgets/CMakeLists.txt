@@ -6,6 +6,7 @@ file(GLOB_RECURSE WELDCELL_WIDGETS_SOURCES CONFIGURE_DEPENDS
 add_library(weldcell_widgets STATIC ${WELDCELL_WIDGETS_SOURCES})
 add_library(weldcell::widgets ALIAS weldcell_widgets)
 weldcell_configure_target(weldcell_widgets)
+weldcell_precompile_headers(weldcell_widgets <QObject> <QString> <QWidget>)
 target_include_directories(weldcell_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(weldcell_widgets
   PUBLIC weldcell_core Qt6::Widgets Qt6::OpenGL
