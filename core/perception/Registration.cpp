@@ -167,7 +167,7 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
     if (!m) return m.error();
     again = std::move(*m);
   }
-  const detail::PreparedModel& pm = (again ? *again : preparedModel).prepared();
+  const detail::PreparedModel& pm = detail::prepared(again ? *again : preparedModel);
   const PointCloud& model = pm.cloud;
   const detail::KdTree& tree = pm.tree;
 

@@ -14,7 +14,8 @@
 namespace weldcell::perception {
 namespace detail {
 struct PreparedModel;
-}
+struct RegistrationModelAccess;
+}  // namespace detail
 
 class RegistrationModel {
  public:
@@ -25,9 +26,9 @@ class RegistrationModel {
 
   [[nodiscard]] const PointCloud& cloud() const;  ///< the finite points, with normals
   [[nodiscard]] double coarseVoxel() const;
-  [[nodiscard]] const detail::PreparedModel& prepared() const { return *data_; }
 
  private:
+  friend struct detail::RegistrationModelAccess;  // detail::prepared(), for the registration
   explicit RegistrationModel(std::shared_ptr<const detail::PreparedModel> data) : data_(std::move(data)) {}
   std::shared_ptr<const detail::PreparedModel> data_;
 };

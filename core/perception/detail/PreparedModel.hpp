@@ -4,6 +4,7 @@
 /// each with normals and a kd-tree.
 
 #include "perception/PointCloud.hpp"
+#include "perception/RegistrationModel.hpp"
 #include "perception/detail/KdTree.hpp"
 
 namespace weldcell::perception::detail {
@@ -17,5 +18,15 @@ struct PreparedModel {
   Eigen::Vector3d coarseCentroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d longAxis = Eigen::Vector3d::UnitX();  ///< principal axis of `coarse` (unit)
 };
+
+/// The one way into a RegistrationModel's data, for the registration's internals.
+struct RegistrationModelAccess {
+  [[nodiscard]] static const PreparedModel& of(const RegistrationModel& m) { return *m.data_; }
+};
+
+/// @brief What `model` holds: the prepared clouds and their kd-trees.
+[[nodiscard]] inline const PreparedModel& prepared(const RegistrationModel& model) {
+  return RegistrationModelAccess::of(model);
+}
 
 }  // namespace weldcell::perception::detail

@@ -32,9 +32,9 @@ TEST(RegistrationModel, APreparedModelRegistersAsTheCloudDoes) {
   auto model = prepareModel(scenes::jointModelCloud(), s);
   ASSERT_TRUE(model.ok()) << model.error().message;
   EXPECT_TRUE(model->cloud().hasNormals());
-  EXPECT_EQ(model->prepared().tree.size(), model->cloud().size());
-  EXPECT_LT(model->prepared().coarse.size(), model->cloud().size());
-  EXPECT_EQ(model->prepared().coarseTree.size(), model->prepared().coarse.size());
+  EXPECT_EQ(detail::prepared(*model).tree.size(), model->cloud().size());
+  EXPECT_LT(detail::prepared(*model).coarse.size(), model->cloud().size());
+  EXPECT_EQ(detail::prepared(*model).coarseTree.size(), detail::prepared(*model).coarse.size());
 
   auto viaPrepared = registerModel(*model, clouds, s);
   auto viaCloud = registerModel(scenes::jointModelCloud(), clouds, s);
@@ -90,10 +90,10 @@ TEST(ChordTurnStarts, TurnThePoseAboutThePartsLongAxisThroughItsTop) {
   geometry::Pose T = geometry::Pose::Identity();  // T_model_scene
   T.translation() = Eigen::Vector3d(0.3, -0.2, 0.1);
   T.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const auto starts = detail::chordTurnStarts(model->prepared(), Eigen::Matrix3d::Identity(), T, 2.0 * kDeg);
+  const auto starts = detail::chordTurnStarts(detail::prepared(*model), Eigen::Matrix3d::Identity(), T, 2.0 * kDeg);
   ASSERT_EQ(starts.size(), 2u);
-  const Eigen::Vector3d top = model->prepared().coarse.centroid() +
-                              Eigen::Vector3d(0, 0, 0.2 - model->prepared().coarse.centroid().z());
+  const Eigen::Vector3d top = detail::prepared(*model).coarse.centroid() +
+                              Eigen::Vector3d(0, 0, 0.2 - detail::prepared(*model).coarse.centroid().z());
   for (const auto& S : starts) {
     const geometry::Pose turn = T * S.inverse();  // part-frame motion between the two T_scene_model
     EXPECT_NEAR(Eigen::AngleAxisd(turn.linear()).angle(), 2.0 * kDeg, 1e-9);
