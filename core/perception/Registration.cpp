@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/Diagnostics.hpp"
+#include "common/Units.hpp"
 #include "perception/PclIcp.hpp"
 #include "perception/detail/GlobalSearch.hpp"
 #include "perception/detail/Icp.hpp"
@@ -36,7 +37,7 @@ std::optional<RegistrationMethod> registrationMethodFromString(const std::string
 
 namespace {
 
-constexpr double kChordTurn = 2.0 * M_PI / 180.0;  ///< [rad] see chordTurnStarts
+constexpr double kChordTurn = units::degToRad(2.0);  ///< [rad] see chordTurnStarts
 /// The final ICP's starts run this many iterations before the clearly worse are dropped, and
 /// go on only within this factor of the best truncated cost.
 constexpr int kFinalFirstIterations = 10;
@@ -154,158 +155,200 @@ Result<RegistrationResult> registerModel(const PointCloud& model, const std::vec
   return r;
 }
 
-Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel, const std::vector<PointCloud>& scenes,
-                                         const RegistrationSettings& s, const Progress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+namespace {
+
+/// Wall time since the registration started.
+class Stopwatch {
+ public:
+  [[nodiscard]] double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+
+ private:
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+Error cancelled() { return Error::cancelled("registration: cancelled by the user"); }
+
+/// What the stages run on: the model at this call's coarse voxel and the preprocessed scene.
+struct Inputs {
+  RegistrationModel model;  ///< the caller's, or prepared again at the settings' coarse voxel
+  Prepared scene;
+};
+
+/// The settings checked, the model at the settings' coarse voxel, the scene preprocessed and
+/// large enough.
+Result<Inputs> checkInputs(const RegistrationModel& given, const std::vector<PointCloud>& scenes,
+                           const RegistrationSettings& s, const Progress& progress, const Stopwatch& clock) {
   if (s.maxIterations < 1) return Error::invalid("registration: max iterations must be at least 1");
   if (!(s.maxCorrespondenceDistance > 0.0) || !(s.inlierDistance > 0.0))
     return Error::invalid("registration: correspondence and inlier distances must be positive");
   std::optional<RegistrationModel> again;  // prepared at another coarse voxel: prepare for this call
-  if (std::abs(preparedModel.coarseVoxel() - s.coarseVoxel) > 1e-9) {
-    auto m = prepareModel(preparedModel.cloud(), s);
+  if (std::abs(given.coarseVoxel() - s.coarseVoxel) > 1e-9) {
+    auto m = prepareModel(given.cloud(), s);
     if (!m) return m.error();
     again = std::move(*m);
   }
-  const detail::PreparedModel& pm = detail::prepared(again ? *again : preparedModel);
-  const PointCloud& model = pm.cloud;
-  const detail::KdTree& tree = pm.tree;
-
-  const bool global = s.method == RegistrationMethod::GlobalIcp || !s.initialGuess;
-  auto prepared = prepare(scenes, s, progress);
-  if (!prepared) return prepared.error();
-  const PointCloud& scene = prepared->filtered;
-  if (scene.size() < 30)
-    return Error::invalid("registration: only " + std::to_string(scene.size()) +
+  auto scene = prepare(scenes, s, progress);
+  if (!scene) return scene.error();
+  if (scene->filtered.size() < 30)
+    return Error::invalid("registration: only " + std::to_string(scene->filtered.size()) +
                           " scene points remain after preprocessing; at least 30 are needed");
+  diagnostics::debug("registration", "preprocessing done at " + std::to_string(clock.seconds()) + " s: " +
+                                         std::to_string(scene->voxels.size()) + " voxels, " +
+                                         std::to_string(scene->filtered.size()) + " after DoN");
+  return Inputs{again ? std::move(*again) : given, std::move(*scene)};
+}
 
-  diagnostics::debug("registration", "preprocessing done at " + std::to_string(elapsed()) + " s: " +
-                                         std::to_string(prepared->voxels.size()) + " voxels, " +
-                                         std::to_string(scene.size()) + " after DoN");
-  RegistrationResult r;
-  r.T_scene_model = s.initialGuess.value_or(geometry::Pose::Identity());
+/// Why the scene cannot locate the model, when it shows too little of it.
+std::optional<std::string> tooLittleOfTheModel(const PointCloud& model, const PointCloud& scene,
+                                               const RegistrationSettings& s) {
   const double modelDiag = model.bounds().diagonal().norm();
   const double sceneDiag = scene.bounds().diagonal().norm();
-  if (modelDiag > s.maxModelToSceneExtent * sceneDiag) {
-    r.converged = false;
-    r.message = "the model (extent " + mm(modelDiag) + ") is much larger than the scene (extent " + mm(sceneDiag) +
-                "): the scene shows too little of the workpiece to locate it";
-    r.time_s = elapsed();
-    return r;
-  }
+  if (modelDiag <= s.maxModelToSceneExtent * sceneDiag) return std::nullopt;
+  return "the model (extent " + mm(modelDiag) + ") is much larger than the scene (extent " + mm(sceneDiag) +
+         "): the scene shows too little of the workpiece to locate it";
+}
 
-  // The DoN-filtered points drive the global search; the final ICP runs on the filtered or,
-  // by default, on the whole cropped cloud (DoN favours edges, where flying pixels live).
-  const PointCloud& refineCloud = s.refineOnFiltered ? scene : prepared->voxels;
-  const std::vector<Eigen::Vector3f> source = subsample(refineCloud.points, s.maxScenePoints, s.seed);
-  r.scenePoints = source.size();
+detail::GlobalSearchOptions globalSearchOptions(const RegistrationSettings& s) {
+  detail::GlobalSearchOptions g;
+  g.yawHypotheses = s.yawHypotheses;
+  g.uprightRotation = s.uprightRotation;
+  g.maxTilt = s.maxTilt;
+  g.seed = s.seed;
+  return g;
+}
 
-  // T_model_scene is what ICP estimates (scene points onto the complete model surface).
-  std::vector<geometry::Pose> starts{r.T_scene_model.inverse()};
-  std::string how;
-  if (global) {
-    progress.report(0.3, "global search");
-    detail::GlobalSearchOptions g;
-    g.yawHypotheses = s.yawHypotheses;
-    g.uprightRotation = s.uprightRotation;
-    g.maxTilt = s.maxTilt;
-    g.seed = s.seed;
-    auto found = detail::globalSearch(scene, refineCloud, pm, g, progress);
-    diagnostics::debug("registration", "global search done at " + std::to_string(elapsed()) + " s");
-    if (!found) return found.error();
-    starts = found->T_model_scene;
-    how = "global search (" + std::to_string(found->hypotheses) + " hypotheses, " + std::to_string(starts.size()) +
-          " refined) + ";
-    if (s.method != RegistrationMethod::Icp) {
-      // Two more starts: the best turned about the part's long axis, out of a near basin (see
-      // chordTurnStarts). Measured: 11 -> 4 misses in 128 demo-cell sweep registrations.
-      const auto more = detail::chordTurnStarts(pm, s.uprightRotation, starts.front(), kChordTurn);
-      starts.insert(starts.end(), more.begin(), more.end());
-      if (s.maxTilt < M_PI) starts.push_back(detail::halfTurnStart(s.uprightRotation, starts.front()));
-    }
+PclIcpOptions pclIcpOptions(const RegistrationSettings& s) {
+  PclIcpOptions o;
+  o.maxIterations = s.maxIterations;
+  o.maxCorrespondenceDistance = s.maxCorrespondenceDistance;
+  o.transformationEpsilon = s.transformationEpsilon * s.transformationEpsilon;
+  return o;
+}
+
+/// Point-to-plane ICP for `iterations` from the correspondence distance `distance`.
+detail::IcpOptions icpOptions(const RegistrationSettings& s, int iterations, double distance) {
+  detail::IcpOptions o;
+  o.maxIterations = iterations;
+  o.maxDistance = distance;
+  o.minDistance = s.inlierDistance;
+  o.epsilon = s.transformationEpsilon;
+  o.pointToPlane = true;
+  return o;
+}
+
+/// The final ICP's starts (T_model_scene: ICP moves the scene points onto the complete model
+/// surface) and how they were found.
+struct Starts {
+  std::vector<geometry::Pose> T_model_scene;
+  std::string how;  ///< "global search (...) + ", or empty
+};
+
+/// The initial guess alone, or the global search's hypotheses and the turned variants of the best.
+Result<Starts> findStarts(const detail::PreparedModel& pm, const Prepared& scene, const PointCloud& refineCloud,
+                          const RegistrationSettings& s, bool global, const geometry::Pose& T_scene_guess,
+                          const Progress& progress, const Stopwatch& clock) {
+  Starts out{{T_scene_guess.inverse()}, {}};
+  if (!global) return out;
+  progress.report(0.3, "global search");
+  auto found = detail::globalSearch(scene.filtered, refineCloud, pm, globalSearchOptions(s), progress);
+  diagnostics::debug("registration", "global search done at " + std::to_string(clock.seconds()) + " s");
+  if (!found) return found.error();
+  std::vector<geometry::Pose>& starts = out.T_model_scene;
+  starts = found->T_model_scene;
+  out.how = "global search (" + std::to_string(found->hypotheses) + " hypotheses, " + std::to_string(starts.size()) +
+            " refined) + ";
+  if (s.method != RegistrationMethod::Icp) {
+    // Two more starts: the best turned about the part's long axis, out of a near basin (see
+    // chordTurnStarts).
+    const auto more = detail::chordTurnStarts(pm, s.uprightRotation, starts.front(), kChordTurn);
+    starts.insert(starts.end(), more.begin(), more.end());
+    if (s.maxTilt < units::kPi) starts.push_back(detail::halfTurnStart(s.uprightRotation, starts.front()));
   }
-  if (progress.cancelled()) return Error::cancelled("registration: cancelled by the user");
-  progress.report(0.7, "ICP");
-  // The final ICP from each start; the lowest truncated cost at the inlier distance wins.
-  struct Refined {
-    geometry::Pose T = geometry::Pose::Identity();
-    int iterations = 0;
-    detail::Score score;
-  };
+  return out;
+}
+
+/// One start after the final ICP.
+struct Refined {
+  geometry::Pose T = geometry::Pose::Identity();  ///< T_model_scene
+  int iterations = 0;
+  detail::Score score;
+};
+
+/// The final ICP from each start, scored by the truncated cost at the inlier distance.
+std::vector<Refined> refine(const std::vector<Eigen::Vector3f>& source, const detail::PreparedModel& pm,
+                            const std::vector<geometry::Pose>& starts, const RegistrationSettings& s,
+                            const Progress& progress) {
   std::vector<Refined> refined(starts.size());
   if (s.method == RegistrationMethod::Icp) {  // PCL's ICP: one at a time (its own internals)
     for (std::size_t k = 0; k < starts.size(); ++k) {
-      PclIcpOptions o;
-      o.maxIterations = s.maxIterations;
-      o.maxCorrespondenceDistance = s.maxCorrespondenceDistance;
-      o.transformationEpsilon = s.transformationEpsilon * s.transformationEpsilon;
-      const auto out = pclIcp(source, model.points, starts[k], o);
+      const auto out = pclIcp(source, pm.cloud.points, starts[k], pclIcpOptions(s));
       refined[k].T = out.T_target_source;
       refined[k].iterations = out.iterations;
-      refined[k].score = detail::score(source, tree, refined[k].T, s.inlierDistance);
+      refined[k].score = detail::score(source, pm.tree, refined[k].T, s.inlierDistance);
     }
-  } else {
-    // Every start runs a few iterations; only those still moving and within kFinalAmbiguity of
-    // the best truncated cost go on to the iteration limit (a start left in a near basin would
-    // otherwise iterate to it: on the demo-cell sweep many ran all 40; the sweep 0.455 -> 0.42 s).
-    std::vector<double> distance(starts.size(), s.maxCorrespondenceDistance);
-    const auto run = [&](std::size_t k, const geometry::Pose& from, int iterations) {
-      detail::IcpOptions o;
-      o.maxIterations = iterations;
-      o.maxDistance = distance[k];
-      o.minDistance = s.inlierDistance;
-      o.epsilon = s.transformationEpsilon;
-      o.pointToPlane = true;
-      const auto out = detail::icp(source, model, tree, from, o, progress);
-      refined[k].T = out.T_target_source;
-      refined[k].iterations += out.iterations;
-      refined[k].score = detail::score(source, tree, refined[k].T, s.inlierDistance);
-      distance[k] = out.distance;
-      return out.iterations == iterations;  // still moving
-    };
-    const int first = starts.size() > 1 ? std::min(s.maxIterations, kFinalFirstIterations) : s.maxIterations;
-    std::vector<char> moving(starts.size(), 0);
-    tbb::parallel_for(std::size_t{0}, starts.size(), [&](std::size_t k) { moving[k] = run(k, starts[k], first) ? 1 : 0; });
-    if (first < s.maxIterations) {
-      double bestCost = std::numeric_limits<double>::infinity();
-      for (const Refined& x : refined) bestCost = std::min(bestCost, x.score.truncatedCost);
-      tbb::parallel_for(std::size_t{0}, starts.size(), [&](std::size_t k) {
-        if (moving[k] && refined[k].score.truncatedCost <= kFinalAmbiguity * bestCost)
-          run(k, refined[k].T, s.maxIterations - first);
-      });
-    }
+    return refined;
   }
-  diagnostics::debug("registration", "final ICP done at " + std::to_string(elapsed()) + " s");
-  // Upright poses first (the final ICP may turn a start over, as the coarse one can), then
-  // the lowest truncated cost.
-  const auto tilted = [&](const Refined& x) {
-    return global && s.maxTilt < M_PI && detail::tiltFromUpright(x.T, s.uprightRotation) > s.maxTilt;
+  // Every start runs a few iterations; only those still moving and within kFinalAmbiguity of
+  // the best truncated cost go on to the iteration limit (a start left in a near basin would
+  // otherwise iterate to it).
+  std::vector<double> distance(starts.size(), s.maxCorrespondenceDistance);
+  const auto run = [&](std::size_t k, const geometry::Pose& from, int iterations) {
+    const auto out = detail::icp(source, pm.cloud, pm.tree, from, icpOptions(s, iterations, distance[k]), progress);
+    refined[k].T = out.T_target_source;
+    refined[k].iterations += out.iterations;
+    refined[k].score = detail::score(source, pm.tree, refined[k].T, s.inlierDistance);
+    distance[k] = out.distance;
+    return out.iterations == iterations;  // still moving
   };
-  const auto best = std::min_element(refined.begin(), refined.end(), [&](const Refined& a, const Refined& b) {
-    const bool ta = tilted(a), tb = tilted(b);
+  const int first = starts.size() > 1 ? std::min(s.maxIterations, kFinalFirstIterations) : s.maxIterations;
+  std::vector<char> moving(starts.size(), 0);
+  tbb::parallel_for(std::size_t{0}, starts.size(), [&](std::size_t k) { moving[k] = run(k, starts[k], first) ? 1 : 0; });
+  if (first < s.maxIterations) {
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (const Refined& x : refined) bestCost = std::min(bestCost, x.score.truncatedCost);
+    tbb::parallel_for(std::size_t{0}, starts.size(), [&](std::size_t k) {
+      if (moving[k] && refined[k].score.truncatedCost <= kFinalAmbiguity * bestCost)
+        run(k, refined[k].T, s.maxIterations - first);
+    });
+  }
+  return refined;
+}
+
+/// A pose the part cannot rest in: tilted from upright beyond maxTilt (global search only).
+bool tilted(const Refined& x, const RegistrationSettings& s, bool global) {
+  return global && s.maxTilt < units::kPi && detail::tiltFromUpright(x.T, s.uprightRotation) > s.maxTilt;
+}
+
+/// Upright poses first (the final ICP may turn a start over, as the coarse one can), then the
+/// lowest truncated cost.
+const Refined& pick(const std::vector<Refined>& refined, const RegistrationSettings& s, bool global) {
+  return *std::min_element(refined.begin(), refined.end(), [&](const Refined& a, const Refined& b) {
+    const bool ta = tilted(a, s, global), tb = tilted(b, s, global);
     if (ta != tb) return tb;
     return a.score.truncatedCost < b.score.truncatedCost;
   });
-  const geometry::Pose T_model_scene = best->T;
-  r.iterations = best->iterations;
-  how += s.method == RegistrationMethod::Icp ? "PCL point-to-point ICP" : "point-to-plane ICP";
-  if (progress.cancelled()) return Error::cancelled("registration: cancelled by the user");
-  const detail::Score& sc = best->score;
-  r.T_scene_model = T_model_scene.inverse();
+}
+
+/// The result of the best start: its pose and scores, whether it is trusted, and why not.
+RegistrationResult describe(const Refined& best, const RegistrationSettings& s, bool global, const std::string& how) {
+  RegistrationResult r;
+  const detail::Score& sc = best.score;
+  r.T_scene_model = best.T.inverse();
+  r.iterations = best.iterations;
   r.fitness = sc.fitness;
   r.rmse = std::sqrt(sc.fitness);
   r.inlierRatio = sc.inlierRatio;
   // Every start may end tilted (a part cut by the crop leaves a piece that fits turned over):
   // the part rests upright, so such a pose is not passed off as found.
-  const bool bestTilted = tilted(*best);
+  const bool bestTilted = tilted(best, s, global);
   r.converged = geometry::isFinite(r.T_scene_model) && sc.inlierRatio >= s.minInlierRatio && !bestTilted;
   if (!geometry::isFinite(r.T_scene_model)) {
     r.message = "registration diverged (non-finite transform)";
   } else if (bestTilted) {
     std::ostringstream m;
     m.precision(3);
-    m << "the best pose found is tilted by " << detail::tiltFromUpright(best->T, s.uprightRotation) * 180.0 / M_PI
-      << " deg from upright (at most " << s.maxTilt * 180.0 / M_PI
+    m << "the best pose found is tilted by " << units::radToDeg(detail::tiltFromUpright(best.T, s.uprightRotation))
+      << " deg from upright (at most " << units::radToDeg(s.maxTilt)
       << " deg allowed): the part was not found resting as the virtual one does";
     r.message = m.str();
   } else if (!r.converged) {
@@ -317,23 +360,64 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
   } else {
     r.message = how;
   }
-  if (s.crop && geometry::isFinite(r.T_scene_model)) {
-    // A part cut by the crop box registers badly (or not at all): say how far it reaches out.
-    const Eigen::AlignedBox3d& box = s.crop->box;
-    const geometry::Pose T_work_model = s.crop->T_world_work.inverse() * r.T_scene_model;
-    double beyond = 0.0;
-    for (const auto& p : pm.coarse.points) {
-      const Eigen::Vector3d q = T_work_model * p.cast<double>();
-      beyond = std::max(beyond, (q - q.cwiseMax(box.min()).cwiseMin(box.max())).norm());
-    }
-    if (beyond > kCropReachTolerance) {
-      std::ostringstream m;
-      m.precision(3);
-      m << "; the part found reaches " << mm(beyond) << " beyond the crop box: if it lies there, widen the crop";
-      r.message += m.str();
-    }
+  return r;
+}
+
+/// A part cut by the crop box registers badly (or not at all): the message says how far the
+/// found part reaches out of it.
+void noteCropReach(RegistrationResult& r, const detail::PreparedModel& pm, const RegistrationSettings& s) {
+  if (!s.crop || !geometry::isFinite(r.T_scene_model)) return;
+  const Eigen::AlignedBox3d& box = s.crop->box;
+  const geometry::Pose T_work_model = s.crop->T_world_work.inverse() * r.T_scene_model;
+  double beyond = 0.0;
+  for (const auto& p : pm.coarse.points) {
+    const Eigen::Vector3d q = T_work_model * p.cast<double>();
+    beyond = std::max(beyond, (q - q.cwiseMax(box.min()).cwiseMin(box.max())).norm());
   }
-  r.time_s = elapsed();
+  if (beyond > kCropReachTolerance) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "; the part found reaches " << mm(beyond) << " beyond the crop box: if it lies there, widen the crop";
+    r.message += m.str();
+  }
+}
+
+}  // namespace
+
+Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel, const std::vector<PointCloud>& scenes,
+                                         const RegistrationSettings& s, const Progress& progress) {
+  const Stopwatch clock;
+  auto in = checkInputs(preparedModel, scenes, s, progress, clock);
+  if (!in) return in.error();
+  const detail::PreparedModel& pm = detail::prepared(in->model);
+  const geometry::Pose T_scene_guess = s.initialGuess.value_or(geometry::Pose::Identity());
+  if (auto why = tooLittleOfTheModel(pm.cloud, in->scene.filtered, s)) {
+    RegistrationResult r;
+    r.T_scene_model = T_scene_guess;
+    r.message = std::move(*why);
+    r.time_s = clock.seconds();
+    return r;
+  }
+  // The DoN-filtered points drive the global search; the final ICP runs on the filtered or,
+  // by default, on the whole cropped cloud (DoN favours edges, where flying pixels live).
+  const PointCloud& refineCloud = s.refineOnFiltered ? in->scene.filtered : in->scene.voxels;
+  const std::vector<Eigen::Vector3f> source = subsample(refineCloud.points, s.maxScenePoints, s.seed);
+  const bool global = s.method == RegistrationMethod::GlobalIcp || !s.initialGuess;
+
+  auto starts = findStarts(pm, in->scene, refineCloud, s, global, T_scene_guess, progress, clock);
+  if (!starts) return starts.error();
+  if (progress.cancelled()) return cancelled();
+  progress.report(0.7, "ICP");
+  const std::vector<Refined> refined = refine(source, pm, starts->T_model_scene, s, progress);
+  diagnostics::debug("registration", "final ICP done at " + std::to_string(clock.seconds()) + " s");
+  const Refined& best = pick(refined, s, global);
+  if (progress.cancelled()) return cancelled();
+  const std::string how =
+      starts->how + (s.method == RegistrationMethod::Icp ? "PCL point-to-point ICP" : "point-to-plane ICP");
+  RegistrationResult r = describe(best, s, global, how);
+  r.scenePoints = source.size();
+  noteCropReach(r, pm, s);
+  r.time_s = clock.seconds();
   progress.report(1.0, "registration done");
   return r;
 }
