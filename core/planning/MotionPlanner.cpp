@@ -13,6 +13,7 @@
 #include <limits>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "common/Units.hpp"
@@ -96,11 +97,12 @@ PlanResult finishPath(const collision::CollisionWorld& world, const geometry::Po
 }
 
 namespace {
-PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Pose& T_flange_tcp, const PlanRequest& req,
-                    const Progress& progress) {
-  const auto& robot = worldIn.robot();
+
+/// Why the request cannot be planned at the door, if it cannot: joint vectors of the robot's
+/// size and finite, at least one goal, a positive time limit, the start within limits and free.
+std::optional<PlanResult> checkRequest(const collision::CollisionWorld& world, const PlanRequest& req) {
+  const auto& robot = world.robot();
   const auto dof = static_cast<unsigned>(robot.dof());
-  // --- input at the door
   if (req.start.size() != robot.dof() || !finite(req.start))
     return failure(PlanStatus::InvalidInput, "start: expected " + std::to_string(dof) + " finite joint values, got " +
                                                  std::to_string(req.start.size()));
@@ -110,10 +112,21 @@ PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Po
       return failure(PlanStatus::InvalidInput, "goal: expected " + std::to_string(dof) + " finite joint values");
   if (!(req.timeLimit_s > 0)) return failure(PlanStatus::InvalidInput, "time limit must be positive");
   if (!robot.withinLimits(req.start)) return failure(PlanStatus::StartOutOfLimits, describeLimits(robot, req.start, "start"));
-  collision::CollisionWorld world = worldIn;
   if (const auto hit = world.firstCollision(req.start))
     return failure(PlanStatus::StartInCollision, "start: " + hit->first + " collides with " + hit->second);
-  std::vector<int> validGoals;
+  return std::nullopt;
+}
+
+/// The goals the planner may reach, or why there is none.
+struct GoalSelection {
+  std::vector<int> indices;  ///< into req.goals: within limits and free (the nearest only for GoalMode::Nearest)
+  std::optional<PlanResult> failure;
+};
+
+GoalSelection selectGoals(const collision::CollisionWorld& world, const PlanRequest& req) {
+  const auto& robot = world.robot();
+  GoalSelection out;
+  std::vector<int>& validGoals = out.indices;
   std::string firstGoalProblem;
   bool anyWithinLimits = false;
   for (std::size_t i = 0; i < req.goals.size(); ++i) {
@@ -129,9 +142,11 @@ PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Po
     }
     validGoals.push_back(static_cast<int>(i));
   }
-  if (validGoals.empty())
-    return failure(anyWithinLimits ? PlanStatus::GoalInCollision : PlanStatus::GoalOutOfLimits,
-                   firstGoalProblem + (req.goals.size() > 1 ? " (and every other goal configuration)" : ""));
+  if (validGoals.empty()) {
+    out.failure = failure(anyWithinLimits ? PlanStatus::GoalInCollision : PlanStatus::GoalOutOfLimits,
+                          firstGoalProblem + (req.goals.size() > 1 ? " (and every other goal configuration)" : ""));
+    return out;
+  }
   if (req.goalMode == GoalMode::Nearest) {
     int best = validGoals.front();
     for (int g : validGoals)
@@ -140,100 +155,159 @@ PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Po
         best = g;
     validGoals = {best};
   }
-  const JointVector& target = req.goals[static_cast<std::size_t>(validGoals.front())];
+  return out;
+}
+
+/// The OMPL problem of one request, set up for solve().
+struct Problem {
+  ob::SpaceInformationPtr si;
+  ob::ProblemDefinitionPtr pdef;
+  ob::OptimizationObjectivePtr objective;
+  ob::PlannerPtr planner;
+};
+
+/// BiTRRT: the Metropolis transition test on the state cost; the others optimise IC / length.
+ob::OptimizationObjectivePtr makeObjective(const ob::SpaceInformationPtr& si, const TcpCostModel& cost,
+                                          const PlanRequest& req) {
+  ob::OptimizationObjectivePtr objective;
+  if (req.objective == ObjectiveType::Length) objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  else if (req.planner == PlannerType::BiTRRT)
+    objective = std::make_shared<detail::TcpTransitionObjective>(si, cost, req.objective, req.weights);
+  else
+    objective = std::make_shared<detail::TcpCostObjective>(si, cost, req.objective, req.weights,
+                                                           4.0 * req.settings.motionResolution);
+  const bool anytime = req.planner == PlannerType::RRTstar || req.planner == PlannerType::PRMstar ||
+                       req.planner == PlannerType::LBTRRT;
+  // anytime planners stop as soon as the objective is "satisfied": any path satisfies an infinite threshold
+  if (anytime && req.stopAtFirstSolution) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  return objective;
+}
+
+/// The joint space within the limits, the world's validity checker, the start, the goals
+/// `goals` (indices into req.goals), the objective and the planner.
+Problem buildProblem(const collision::CollisionWorld& world, const PlanRequest& req, const std::vector<int>& goals,
+                     const TcpCostModel& cost) {
+  const auto& robot = world.robot();
+  const auto dof = static_cast<unsigned>(robot.dof());
+  auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+  ob::RealVectorBounds bounds(dof);
+  for (unsigned i = 0; i < dof; ++i) {
+    bounds.setLow(i, robot.limits(static_cast<int>(i)).lower);
+    bounds.setHigh(i, robot.limits(static_cast<int>(i)).upper);
+  }
+  space->setBounds(bounds);
+  Problem p;
+  p.si = std::make_shared<ob::SpaceInformation>(space);
+  p.si->setStateValidityChecker(std::make_shared<detail::ValidityChecker>(p.si, world));
+  p.si->setMotionValidator(std::make_shared<detail::JointMotionValidator>(p.si, req.settings.motionResolution));
+  p.si->setup();
+  p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
+  ob::ScopedState<> s(space);
+  detail::fromJoints(req.start, s.get());
+  p.pdef->addStartState(s);
+  auto goal = std::make_shared<ob::GoalStates>(p.si);
+  for (int g : goals) {
+    ob::ScopedState<> gs(space);
+    detail::fromJoints(req.goals[static_cast<std::size_t>(g)], gs.get());
+    goal->addState(gs);
+  }
+  p.pdef->setGoal(goal);
+  p.objective = makeObjective(p.si, cost, req);
+  p.pdef->setOptimizationObjective(p.objective);
+  p.planner = detail::makePlanner(req.planner, p.si, req.settings.range);
+  p.planner->setProblemDefinition(p.pdef);
+  p.planner->setup();
+  return p;
+}
+
+/// What solve() returned and how long it took.
+struct Solved {
+  ob::PlannerStatus status;
+  double wallTime = 0.0;  ///< [s]
+  double cpuTime = 0.0;   ///< of the planning thread [s]
+};
+
+/// Runs the planner until it solves, the time or iteration limit is reached or the user
+/// cancels, reporting progress every 50 ms.
+Solved solve(const Problem& p, const PlanRequest& req, const Progress& progress) {
+  const auto t0 = Clock::now();
+  const double cpu0 = threadCpuSeconds();
+  auto lastReport = std::make_shared<std::atomic<double>>(-1.0);
+  auto iterations = std::make_shared<std::atomic<std::uint64_t>>(0);
+  const double limit = req.timeLimit_s;
+  const std::uint64_t maxIt = req.maxIterations;
+  ob::PlannerTerminationCondition ptc([&progress, t0, limit, maxIt, lastReport, iterations] {
+    const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (el - lastReport->load() > 0.05) {
+      lastReport->store(el);
+      progress.report(std::min(1.0, el / limit), "planning");
+    }
+    return el >= limit || progress.cancelled() || (maxIt > 0 && ++*iterations > maxIt);
+  });
+  Solved out;
+  out.status = p.planner->solve(ptc);
+  out.wallTime = std::chrono::duration<double>(Clock::now() - t0).count();
+  out.cpuTime = threadCpuSeconds() - cpu0;
+  return out;
+}
+
+PlanResult noSolution(const PlanRequest& req, const Solved& solved) {
+  const std::uint64_t maxIt = req.maxIterations;
+  auto f = failure(PlanStatus::NoSolution, std::string(toString(req.planner)) + " found no path within " +
+                                               std::to_string(req.timeLimit_s) + " s" +
+                                               (maxIt ? " / " + std::to_string(maxIt) + " iterations" : "") +
+                                               " (status: " + solved.status.asString() + ")");
+  f.planning_time_s = solved.wallTime;
+  f.planning_cpu_s = solved.cpuTime;
+  return f;
+}
+
+/// The solution's waypoints, with vertices reduced, shortcuts taken and close vertices
+/// collapsed when `simplify`.
+std::vector<JointVector> simplifiedPath(const Problem& p, bool simplify, unsigned dof) {
+  auto path = *p.pdef->getSolutionPath()->as<og::PathGeometric>();
+  if (simplify) {
+    og::PathSimplifier simplifier(p.si, p.pdef->getGoal(), p.objective);
+    simplifier.reduceVertices(path);
+    simplifier.shortcutPath(path);
+    simplifier.collapseCloseVertices(path);
+  }
+  std::vector<JointVector> waypoints;
+  for (std::size_t k = 0; k < path.getStateCount(); ++k) waypoints.push_back(detail::toJoints(path.getState(static_cast<unsigned>(k)), dof));
+  return waypoints;
+}
+
+PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Pose& T_flange_tcp, const PlanRequest& req,
+                    const Progress& progress) {
+  const collision::CollisionWorld world = worldIn;
+  if (auto bad = checkRequest(world, req)) return std::move(*bad);
+  GoalSelection goals = selectGoals(world, req);
+  if (goals.failure) return std::move(*goals.failure);
+  const JointVector& target = req.goals[static_cast<std::size_t>(goals.indices.front())];
   const auto cost = TcpCostModel::forGoal(world.robotPtr(), T_flange_tcp, target);
 
-  // --- OMPL, under the process-wide lock (its seed is global)
+  // OMPL, under the process-wide lock (its seed is global)
   detail::installOmplLogHandler();
   std::vector<JointVector> waypoints;
-  PlanResult result;
+  Solved solved;
+  double simplifyTime = 0.0;
   {
     std::lock_guard<std::mutex> lock(planMutex());
     ompl::RNG::setSeed(req.seed == 0 ? 1u : req.seed);
-    auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
-    ob::RealVectorBounds bounds(dof);
-    for (unsigned i = 0; i < dof; ++i) {
-      bounds.setLow(i, robot.limits(static_cast<int>(i)).lower);
-      bounds.setHigh(i, robot.limits(static_cast<int>(i)).upper);
-    }
-    space->setBounds(bounds);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<detail::ValidityChecker>(si, world));
-    si->setMotionValidator(std::make_shared<detail::JointMotionValidator>(si, req.settings.motionResolution));
-    si->setup();
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<> s(space);
-    detail::fromJoints(req.start, s.get());
-    pdef->addStartState(s);
-    auto goal = std::make_shared<ob::GoalStates>(si);
-    for (int g : validGoals) {
-      ob::ScopedState<> gs(space);
-      detail::fromJoints(req.goals[static_cast<std::size_t>(g)], gs.get());
-      goal->addState(gs);
-    }
-    pdef->setGoal(goal);
-    // BiTRRT: the Metropolis transition test on the state cost; the others optimise IC / length
-    ob::OptimizationObjectivePtr objective;
-    if (req.objective == ObjectiveType::Length) objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-    else if (req.planner == PlannerType::BiTRRT)
-      objective = std::make_shared<detail::TcpTransitionObjective>(si, cost, req.objective, req.weights);
-    else
-      objective = std::make_shared<detail::TcpCostObjective>(si, cost, req.objective, req.weights,
-                                                             4.0 * req.settings.motionResolution);
-    const bool anytime = req.planner == PlannerType::RRTstar || req.planner == PlannerType::PRMstar ||
-                         req.planner == PlannerType::LBTRRT;
-    // anytime planners stop as soon as the objective is "satisfied": any path satisfies an infinite threshold
-    if (anytime && req.stopAtFirstSolution) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
-    pdef->setOptimizationObjective(objective);
-    auto planner = detail::makePlanner(req.planner, si, req.settings.range);
-    planner->setProblemDefinition(pdef);
-    planner->setup();
-
-    const auto t0 = Clock::now();
-    const double cpu0 = threadCpuSeconds();
-    auto lastReport = std::make_shared<std::atomic<double>>(-1.0);
-    auto iterations = std::make_shared<std::atomic<std::uint64_t>>(0);
-    const double limit = req.timeLimit_s;
-    const std::uint64_t maxIt = req.maxIterations;
-    ob::PlannerTerminationCondition ptc([&progress, t0, limit, maxIt, lastReport, iterations] {
-      const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (el - lastReport->load() > 0.05) {
-        lastReport->store(el);
-        progress.report(std::min(1.0, el / limit), "planning");
-      }
-      return el >= limit || progress.cancelled() || (maxIt > 0 && ++*iterations > maxIt);
-    });
-    const ob::PlannerStatus st = planner->solve(ptc);
-    result.planning_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    result.planning_cpu_s = threadCpuSeconds() - cpu0;
+    const Problem problem = buildProblem(world, req, goals.indices, cost);
+    solved = solve(problem, req, progress);
     if (progress.cancelled()) return failure(PlanStatus::Cancelled, "planning cancelled by the user");
-    if (st != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
-      auto f = failure(PlanStatus::NoSolution, std::string(toString(req.planner)) + " found no path within " +
-                                                   std::to_string(req.timeLimit_s) + " s" +
-                                                   (maxIt ? " / " + std::to_string(maxIt) + " iterations" : "") +
-                                                   " (status: " + st.asString() + ")");
-      f.planning_time_s = result.planning_time_s;
-      f.planning_cpu_s = result.planning_cpu_s;
-      return f;
-    }
-    auto path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    if (solved.status != ob::PlannerStatus::EXACT_SOLUTION || !problem.pdef->hasExactSolution())
+      return noSolution(req, solved);
     const auto s0 = Clock::now();
-    if (req.settings.simplify) {
-      og::PathSimplifier simplifier(si, pdef->getGoal(), objective);
-      simplifier.reduceVertices(path);
-      simplifier.shortcutPath(path);
-      simplifier.collapseCloseVertices(path);
-    }
-    for (std::size_t k = 0; k < path.getStateCount(); ++k) waypoints.push_back(detail::toJoints(path.getState(static_cast<unsigned>(k)), dof));
-    result.simplify_time_s = std::chrono::duration<double>(Clock::now() - s0).count();
+    waypoints = simplifiedPath(problem, req.settings.simplify, static_cast<unsigned>(world.robot().dof()));
+    simplifyTime = std::chrono::duration<double>(Clock::now() - s0).count();
   }
-  const double planningTime = result.planning_time_s, simplifyTime = result.simplify_time_s;
-  const double planningCpu = result.planning_cpu_s;
-  result = finishPath(world, T_flange_tcp, waypoints, req.settings);
-  result.planning_time_s = planningTime;
-  result.planning_cpu_s = planningCpu;
+  PlanResult result = finishPath(world, T_flange_tcp, waypoints, req.settings);
+  result.planning_time_s = solved.wallTime;
+  result.planning_cpu_s = solved.cpuTime;
   result.simplify_time_s = simplifyTime;
-  for (int g : validGoals)
+  for (int g : goals.indices)
     if ((req.goals[static_cast<std::size_t>(g)] - waypoints.back()).norm() < 1e-6) result.goalIndex = g;
   if (result.ok()) result.message = std::string(toString(req.planner)) + ": " + result.message;
   progress.report(1.0, "planned");
