@@ -89,25 +89,19 @@ bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   return ok;
 }
 
-ob::Cost TcpCostObjective::stateCost(const ob::State* s) const {
-  return ob::Cost(cost_.stateCost(type_, toJoints(s, dof_), weights_));
-}
+ob::Cost TcpStateCostObjective::stateCost(const ob::State* s) const { return ob::Cost(c(toJoints(s, dof_))); }
 
 ob::Cost TcpCostObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
-  const JointVector a = toJoints(s1, dof_), b = toJoints(s2, dof_);
+  const JointVector a = toJoints(s1, dof()), b = toJoints(s2, dof());
   const double len = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(len / step_)));
-  double sum = 0.0, prev = cost_.stateCost(type_, a, weights_);
+  double sum = 0.0, prev = c(a);
   for (int k = 1; k <= n; ++k) {
-    const double c = cost_.stateCost(type_, a + (static_cast<double>(k) / n) * (b - a), weights_);
-    sum += 0.5 * (prev + c);
-    prev = c;
+    const double ck = c(a + (static_cast<double>(k) / n) * (b - a));
+    sum += 0.5 * (prev + ck);
+    prev = ck;
   }
   return ob::Cost(sum * len / n);
-}
-
-ob::Cost TcpTransitionObjective::stateCost(const ob::State* s) const {
-  return ob::Cost(cost_.stateCost(type_, toJoints(s, dof_), weights_));
 }
 
 ob::Cost TcpTransitionObjective::motionCost(const ob::State* s1, const ob::State* s2) const {

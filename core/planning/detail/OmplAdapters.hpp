@@ -57,46 +57,51 @@ class JointMotionValidator : public ob::MotionValidator {
   unsigned dof_;
 };
 
-/// IC = integral of c ds along the joint path, trapezoids of at most `step` [rad] (Euclidean in
-/// joint space). Own step rather than the space's segment length, which BiTRRT also uses for
-/// its connection range.
-class TcpCostObjective : public ob::OptimizationObjective {
+/// An objective whose state cost is the TCP cost c(q) of `type` (TcpCostModel::stateCost).
+class TcpStateCostObjective : public ob::OptimizationObjective {
  public:
-  TcpCostObjective(const ob::SpaceInformationPtr& si, TcpCostModel cost, ObjectiveType type, CostWeights weights,
-                   double step)
+  TcpStateCostObjective(const ob::SpaceInformationPtr& si, TcpCostModel cost, ObjectiveType type, CostWeights weights)
       : ob::OptimizationObjective(si), cost_(std::move(cost)), type_(type), weights_(weights),
-        dof_(si->getStateDimension()), step_(step) {
-    description_ = "TCP integral cost";
-  }
+        dof_(si->getStateDimension()) {}
   ob::Cost stateCost(const ob::State* s) const override;
-  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override;
+
+ protected:
+  [[nodiscard]] double c(const JointVector& q) const { return cost_.stateCost(type_, q, weights_); }
+  [[nodiscard]] unsigned dof() const { return dof_; }
 
  private:
   TcpCostModel cost_;
   ObjectiveType type_;
   CostWeights weights_;
   unsigned dof_;
+};
+
+/// IC = integral of c ds along the joint path, trapezoids of at most `step` [rad] (Euclidean in
+/// joint space). Own step rather than the space's segment length, which BiTRRT also uses for
+/// its connection range.
+class TcpCostObjective : public TcpStateCostObjective {
+ public:
+  TcpCostObjective(const ob::SpaceInformationPtr& si, TcpCostModel cost, ObjectiveType type, CostWeights weights,
+                   double step)
+      : TcpStateCostObjective(si, std::move(cost), type, weights), step_(step) {
+    description_ = "TCP integral cost";
+  }
+  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override;
+
+ private:
   double step_;
 };
 
 /// BiTRRT's objective (T-RRT's Metropolis test on the state cost): stateCost = c(q), the cost of
 /// a motion is the uphill part max(0, c(s2) - c(s1)) (mechanical work), so descending towards
 /// the target is free and climbing is accepted with a temperature-controlled probability.
-class TcpTransitionObjective : public ob::OptimizationObjective {
+class TcpTransitionObjective : public TcpStateCostObjective {
  public:
   TcpTransitionObjective(const ob::SpaceInformationPtr& si, TcpCostModel cost, ObjectiveType type, CostWeights weights)
-      : ob::OptimizationObjective(si), cost_(std::move(cost)), type_(type), weights_(weights),
-        dof_(si->getStateDimension()) {
+      : TcpStateCostObjective(si, std::move(cost), type, weights) {
     description_ = "TCP state-cost work";
   }
-  ob::Cost stateCost(const ob::State* s) const override;
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override;
-
- private:
-  TcpCostModel cost_;
-  ObjectiveType type_;
-  CostWeights weights_;
-  unsigned dof_;
 };
 
 /// range [rad]: tree extension step; 0 keeps OMPL's default (a fifth of the space's extent).
