@@ -1,22 +1,12 @@
 #include "common/PlyHeader.hpp"
 
 #include <algorithm>
-
-#include <charconv>
 #include <map>
 #include <sstream>
 
+#include "common/detail/HeaderLines.hpp"
+
 namespace weldcell {
-namespace {
-
-std::vector<std::string> words(const std::string& line) {
-  std::istringstream s(line);
-  std::vector<std::string> w;
-  for (std::string x; s >> x;) w.push_back(x);
-  return w;
-}
-
-}  // namespace
 
 int plyTypeBytes(std::string_view t) {
   static const std::map<std::string, int, std::less<>> sizes{
@@ -47,20 +37,16 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
   auto bad = [&file](const std::string& why) { return Error::parse(file + ": malformed PLY header: " + why); };
   if (head.substr(0, 3) != "ply") return Error::parse(file + ": not a PLY file (no 'ply' magic line)");
   PlyHeader h;
-  std::size_t pos = 0;
-  int lineNo = 0;
+  detail::HeaderLines lines(head);
   bool formatSeen = false;
   int commentLine = 0;  // a comment or obj_info since the last element line
   while (true) {
-    const std::size_t nl = head.find('\n', pos);
-    if (nl == std::string_view::npos)
-      return bad("no 'end_header' in the first " + std::to_string(head.size()) + " bytes (truncated?)");
-    std::string line(head.substr(pos, nl - pos));
-    pos = nl + 1;
-    ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto next = lines.next();
+    if (!next) return bad("no 'end_header' in the first " + std::to_string(head.size()) + " bytes (truncated?)");
+    const std::string& line = *next;
+    const int lineNo = lines.lineNo();
     if (line.find('\0') != std::string::npos) return bad("NUL byte in line " + std::to_string(lineNo));
-    const auto w = words(line);
+    const auto w = detail::words(line);
     const std::string where = "line " + std::to_string(lineNo) + " '" + line.substr(0, 60) + "'";
     if (lineNo == 1) {
       if (w.size() != 1 || w[0] != "ply") return bad(where + ": the first line must be 'ply'");
@@ -84,8 +70,7 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
     if (w[0] == "element") {
       if (w.size() != 3) return bad(where + ": expected 'element <name> <count>'");
       std::uint64_t n = 0;
-      const auto [p, ec] = std::from_chars(w[2].data(), w[2].data() + w[2].size(), n);
-      if (ec != std::errc() || p != w[2].data() + w[2].size()) return bad(where + ": the count is not a non-negative integer");
+      if (!detail::parseCount(w[2], n)) return bad(where + ": the count is not a non-negative integer");
       if (n > maxCount)
         return Error::invalid(file + ": PLY element '" + w[1] + "' has " + w[2] + " items, more than the limit of " +
                               std::to_string(maxCount));
@@ -116,7 +101,7 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
     if (e.count > 0 && e.properties.empty())
       return bad("element '" + e.name + "' announces " + std::to_string(e.count) + (e.count == 1 ? " item" : " items") +
                  " but has no property");
-  h.headerBytes = pos;
+  h.headerBytes = lines.offset();
   if (h.format != PlyHeader::Format::Ascii) {
     // lower bound of the body: every item's scalars and list counts (lists may be empty)
     long double need = 0;

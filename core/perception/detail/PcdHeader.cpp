@@ -1,25 +1,15 @@
 #include "perception/detail/PcdHeader.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cstring>
-#include <sstream>
 #include <vector>
+
+#include "common/detail/HeaderLines.hpp"
 
 namespace weldcell::perception::detail {
 namespace {
 
-std::vector<std::string> words(const std::string& line) {
-  std::istringstream s(line);
-  std::vector<std::string> w;
-  for (std::string x; s >> x;) w.push_back(x);
-  return w;
-}
-
-bool toCount(const std::string& s, std::uint64_t& out) {
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && p == s.data() + s.size();
-}
+using weldcell::detail::parseCount;
 
 }  // namespace
 
@@ -30,18 +20,15 @@ Result<PcdHeader> parsePcdHeader(std::string_view head, std::uint64_t fileBytes,
   std::vector<std::string> fields, types;
   std::vector<std::uint64_t> sizes, counts;
   bool widthSeen = false, pointsSeen = false, dataSeen = false;
-  std::size_t pos = 0;
-  int lineNo = 0;
+  weldcell::detail::HeaderLines lines(head);
   while (!dataSeen) {
-    const std::size_t nl = head.find('\n', pos);
-    if (nl == std::string_view::npos)
+    const auto next = lines.next();
+    if (!next)
       return bad("no DATA line in the first " + std::to_string(head.size()) + " bytes (truncated, or not a PCD file)");
-    std::string line(head.substr(pos, nl - pos));
-    pos = nl + 1;
-    ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string& line = *next;
+    const int lineNo = lines.lineNo();
     if (line.find('\0') != std::string::npos) return bad("binary data in header line " + std::to_string(lineNo));
-    const auto w = words(line);
+    const auto w = weldcell::detail::words(line);
     if (w.empty() || w[0][0] == '#') continue;
     const std::string where = "line " + std::to_string(lineNo) + " (" + w[0] + ")";
     const std::vector<std::string> rest(w.begin() + 1, w.end());
@@ -55,12 +42,12 @@ Result<PcdHeader> parsePcdHeader(std::string_view head, std::uint64_t fileBytes,
       v.clear();
       for (const auto& x : rest) {
         std::uint64_t n = 0;
-        if (!toCount(x, n)) return bad(where + ": '" + x + "' is not a non-negative integer");
+        if (!parseCount(x, n)) return bad(where + ": '" + x + "' is not a non-negative integer");
         v.push_back(n);
       }
     } else if (w[0] == "WIDTH" || w[0] == "HEIGHT" || w[0] == "POINTS") {
       std::uint64_t n = 0;
-      if (rest.size() != 1 || !toCount(rest[0], n)) return bad(where + ": expected one non-negative integer");
+      if (rest.size() != 1 || !parseCount(rest[0], n)) return bad(where + ": expected one non-negative integer");
       if (n > maxPoints)
         return Error::invalid(file + ": PCD " + w[0] + " " + rest[0] + " is more than the limit of " +
                               std::to_string(maxPoints) + " points");
@@ -78,7 +65,7 @@ Result<PcdHeader> parsePcdHeader(std::string_view head, std::uint64_t fileBytes,
       return bad(where + ": unknown keyword");
     }
   }
-  h.headerBytes = pos;
+  h.headerBytes = lines.offset();
   if (fields.empty()) return bad("no FIELDS");
   if (!widthSeen) return bad("no WIDTH");
   if (counts.empty()) counts.assign(fields.size(), 1);
