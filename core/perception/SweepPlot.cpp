@@ -6,6 +6,7 @@
 
 #include "common/AtomicFile.hpp"
 #include "common/NiceTicks.hpp"
+#include "common/SvgText.hpp"
 #include "common/Units.hpp"
 #include "perception/Sweep.hpp"
 
@@ -13,17 +14,6 @@ namespace weldcell::perception {
 namespace {
 
 const char* kMethodColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b"};
-
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
 
 std::string num(double v) {
   std::ostringstream s;
@@ -58,7 +48,7 @@ void panel(std::ostringstream& o, double x0, double y0, double w, double h, cons
   o << "<rect x='" << x0 << "' y='" << y0 << "' width='" << w << "' height='" << h
     << "' fill='none' stroke='#444'/>\n";
   o << "<text x='" << x0 - 8 << "' y='" << y0 + h / 2 << "' text-anchor='middle' transform='rotate(-90 " << x0 - 48
-    << " " << y0 + h / 2 << ")' font-size='12'>" << esc(label) << "</text>\n";
+    << " " << y0 + h / 2 << ")' font-size='12'>" << svgEscape(label) << "</text>\n";
   for (double yv : ya.ticks())
     o << "<line x1='" << x0 << "' x2='" << x0 + w << "' y1='" << py(yv) << "' y2='" << py(yv)
       << "' stroke='#ddd'/>\n<text class='ytick' x='" << x0 - 4 << "' y='" << py(yv) + 4
@@ -67,7 +57,7 @@ void panel(std::ostringstream& o, double x0, double y0, double w, double h, cons
     o << "<text class='xtick' x='" << px(xv) << "' y='" << y0 + h + 14 << "' text-anchor='middle' font-size='10'>"
       << formatTick(xv, xa.step) << "</text>\n";
   for (const auto& l : lines) {
-    o << "<polyline class='series' data-method='" << esc(l.name) << "' fill='none' stroke='" << l.colour
+    o << "<polyline class='series' data-method='" << svgEscape(l.name) << "' fill='none' stroke='" << l.colour
       << "' stroke-width='1.5' points='";
     for (std::size_t i = 0; i < l.xs.size(); ++i)
       if (std::isfinite(l.ys[i])) o << px(l.xs[i]) << ',' << py(l.ys[i]) << ' ';
@@ -75,7 +65,7 @@ void panel(std::ostringstream& o, double x0, double y0, double w, double h, cons
     for (std::size_t i = 0; i < l.xs.size(); ++i) {
       const double y = std::isfinite(l.ys[i]) ? l.ys[i] : ya.hi;
       o << "<circle cx='" << px(l.xs[i]) << "' cy='" << py(y) << "' r='3' fill='" << (l.ok[i] ? l.colour : "#d00")
-        << "' stroke='" << l.colour << "'><title>" << (l.name.empty() ? "" : esc(l.name) + ", ") << num(l.xs[i]) << ": "
+        << "' stroke='" << l.colour << "'><title>" << (l.name.empty() ? "" : svgEscape(l.name) + ", ") << num(l.xs[i]) << ": "
         << (std::isfinite(l.ys[i]) ? num(l.ys[i]) : "no pose") << (l.ok[i] ? "" : " (not converged)")
         << "</title></circle>\n";
     }
@@ -112,7 +102,7 @@ Status writeSweepSvg(const std::filesystem::path& path, const std::vector<SweepS
   std::ostringstream o;
   o << "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" << W
     << "' height='" << H << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text x='" << W / 2 << "' y='22' text-anchor='middle' font-size='15'>" << esc(title) << "</text>\n";
+  o << "<text x='" << W / 2 << "' y='22' text-anchor='middle' font-size='15'>" << svgEscape(title) << "</text>\n";
   panel(o, left, 40, pw, ph, "translation error [mm]", te);
   panel(o, left, 40 + ph + 40, pw, ph, "rotation error [deg]", re);
   panel(o, left, 40 + 2 * (ph + 40), pw, ph, "fitness [mm²]", fit);
@@ -122,7 +112,7 @@ Status writeSweepSvg(const std::filesystem::path& path, const std::vector<SweepS
       const double ly = 40 + 14 + 15 * static_cast<double>(k);
       o << "<g class='legend'><line x1='" << left + pw - 150 << "' x2='" << left + pw - 130 << "' y1='" << ly - 4
         << "' y2='" << ly - 4 << "' stroke='" << kMethodColours[k % 5] << "' stroke-width='2'/><text x='"
-        << left + pw - 124 << "' y='" << ly << "' font-size='11'>" << esc(series[k].method) << "</text></g>\n";
+        << left + pw - 124 << "' y='" << ly << "' font-size='11'>" << svgEscape(series[k].method) << "</text></g>\n";
     }
   }
   o << "<text x='" << left + pw / 2 << "' y='" << H - 8 << "' text-anchor='middle' font-size='12'>offset in "

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/NiceTicks.hpp"
+#include "common/SvgText.hpp"
 
 namespace weldcell::planning {
 
@@ -13,17 +14,6 @@ namespace {
 
 constexpr double kW = 460, kH = 300, kLeft = 64, kRight = 16, kTop = 34, kBottom = 46;
 const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#17becf"};
-
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
 
 /// Axis range widened to a nice tick step (common/NiceTicks).
 using Axis = NiceAxis;
@@ -35,7 +25,7 @@ class Panel {
   double px(double v) const { return ox_ + kLeft + (v - x_.lo) / (x_.hi - x_.lo) * (kW - kLeft - kRight); }
   double py(double v) const { return oy_ + kH - kBottom - (v - y_.lo) / (y_.hi - y_.lo) * (kH - kTop - kBottom); }
   void frame(const std::string& title, const std::string& xl, const std::string& yl, bool xTicks) {
-    s_ << "<text x='" << ox_ + kW / 2 << "' y='" << oy_ + 20 << "' text-anchor='middle' font-size='14'>" << esc(title)
+    s_ << "<text x='" << ox_ + kW / 2 << "' y='" << oy_ + 20 << "' text-anchor='middle' font-size='14'>" << svgEscape(title)
        << "</text>\n";
     s_ << "<rect x='" << px(x_.lo) << "' y='" << py(y_.hi) << "' width='" << px(x_.hi) - px(x_.lo) << "' height='"
        << py(y_.lo) - py(y_.hi) << "' fill='none' stroke='#444'/>\n";
@@ -48,10 +38,10 @@ class Panel {
       for (double v : x_.ticks())
         s_ << "<text x='" << px(v) << "' y='" << py(y_.lo) + 14 << "' text-anchor='middle' font-size='10'>"
            << formatTick(v, x_.step) << "</text>\n";
-    s_ << "<text x='" << ox_ + kW / 2 << "' y='" << oy_ + kH - 8 << "' text-anchor='middle' font-size='11'>" << esc(xl)
+    s_ << "<text x='" << ox_ + kW / 2 << "' y='" << oy_ + kH - 8 << "' text-anchor='middle' font-size='11'>" << svgEscape(xl)
        << "</text>\n";
     s_ << "<text transform='translate(" << ox_ + 14 << "," << oy_ + kH / 2 << ") rotate(-90)' text-anchor='middle' "
-       << "font-size='11'>" << esc(yl) << "</text>\n";
+       << "font-size='11'>" << svgEscape(yl) << "</text>\n";
   }
 
  private:
@@ -65,7 +55,7 @@ std::string open(std::ostringstream& s, const std::string& title, std::size_t n,
   const auto rows = static_cast<int>((n + static_cast<std::size_t>(cols) - 1) / static_cast<std::size_t>(cols));
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << kW * cols << "' height='" << kH * rows + 30
     << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n"
-    << "<text x='" << kW * cols / 2 << "' y='20' text-anchor='middle' font-size='16' font-weight='bold'>" << esc(title)
+    << "<text x='" << kW * cols / 2 << "' y='20' text-anchor='middle' font-size='16' font-weight='bold'>" << svgEscape(title)
     << "</text>\n";
   return {};
 }
@@ -91,7 +81,7 @@ std::string renderLinePanels(const std::string& title, const std::vector<LinePan
       for (std::size_t i = 0; i < se.x.size() && i < se.y.size(); ++i) s << pan.px(se.x[i]) << "," << pan.py(se.y[i]) << " ";
       s << "'/>\n<text x='" << kW * static_cast<double>(p % static_cast<std::size_t>(columns)) + kW - kRight - 4
         << "' y='" << 30 + kH * static_cast<double>(p / static_cast<std::size_t>(columns)) + kTop + 14 + 13 * static_cast<double>(k)
-        << "' text-anchor='end' font-size='11' fill='" << c << "'>" << esc(se.name) << "</text>\n";
+        << "' text-anchor='end' font-size='11' fill='" << c << "'>" << svgEscape(se.name) << "</text>\n";
     }
   }
   s << "</svg>\n";
@@ -114,7 +104,7 @@ std::string renderBoxPanels(const std::string& title, const std::vector<BoxPanel
       const double cx = pan.px(static_cast<double>(g) + 0.5), hw = 0.3 * (pan.px(1) - pan.px(0));
       const char* c = kColors[g % 7];
       s << "<text x='" << cx << "' y='" << pan.py(axisOf(std::min(0.0, y0), y1).lo) + 14
-        << "' text-anchor='middle' font-size='10'>" << esc(bp.groups[g]) << "</text>\n";
+        << "' text-anchor='middle' font-size='10'>" << svgEscape(bp.groups[g]) << "</text>\n";
       if (g >= bp.present.size() || !bp.present[g]) {
         s << "<text x='" << cx << "' y='" << pan.py(0) - 6 << "' text-anchor='middle' font-size='10'>n/a</text>\n";
         continue;
