@@ -10,6 +10,7 @@
 
 #include "common/Progress.hpp"
 #include "common/Result.hpp"
+#include "common/Units.hpp"
 #include "perception/PointCloud.hpp"
 #include "perception/Preprocess.hpp"
 #include "perception/RegistrationModel.hpp"
@@ -35,8 +36,8 @@ struct RegistrationSettings {
   double voxel = 0.004;                 ///< scene voxel leaf [m] (0: none)
   /// DoN of the pipeline; none: skip. The paper's r2 = 50 mm and threshold 0.1, but r1 = 12 mm:
   /// at Kinect noise (sigma_z 3-6 mm at 1.5-2 m) and pixel spacing (z / 365 = 5 mm at 2 m) a
-  /// 5 mm small scale is noise-dominated and its survivors mislead the global search
-  /// (measured: 10-14 mm pose errors with 5 mm, under 1 mm with 12 mm). DonSettings{} is the paper's.
+  /// 5 mm small scale is noise-dominated and its survivors mislead the global search (pose
+  /// errors of about a centimetre). DonSettings{} is the paper's.
   std::optional<DonSettings> don = DonSettings{0.012, 0.05, 0.1};
   std::size_t maxScenePoints = 2500;    ///< points handed to ICP (uniform subsample) (0: all)
   /// Final ICP on the DoN-filtered points (true) or on the whole cropped, voxelized scene
@@ -56,7 +57,7 @@ struct RegistrationSettings {
   /// Global-stage poses whose upright axis (uprightRotation's z) leaves the vertical by more
   /// than this are dropped while others are left [rad]: a part resting in its cell's fixtures
   /// cannot lie upside down (kRestingMaxTilt). π: any orientation (a model without a cell).
-  double maxTilt = M_PI;
+  double maxTilt = units::kPi;
   double coarseVoxel = 0.012;           ///< model/scene voxel for the search [m]
 
   // Acceptance
@@ -66,7 +67,7 @@ struct RegistrationSettings {
 };
 
 /// @brief maxTilt for a workpiece resting in its cell (its virtual rotation known): 30° [rad].
-inline constexpr double kRestingMaxTilt = 30.0 * M_PI / 180.0;
+inline constexpr double kRestingMaxTilt = units::degToRad(30.0);
 
 struct RegistrationResult {
   geometry::Pose T_scene_model = geometry::Pose::Identity();  ///< model (part) frame → scene (world) frame
@@ -75,7 +76,7 @@ struct RegistrationResult {
   double rmse = 0.0;         ///< sqrt(fitness) [m]
   double inlierRatio = 0.0;  ///< scene points within inlierDistance of the model
   int iterations = 0;        ///< ICP iterations of the final stage
-  double time_s = 0.0;       ///< wall time of the whole call
+  double time = 0.0;         ///< wall time of the whole call [s]
   std::size_t scenePoints = 0;  ///< points that went into the final ICP
   std::string message;       ///< why it did not converge, or what was done
 };

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/Units.hpp"
 #include "perception/Preprocess.hpp"
 #include "perception/detail/Icp.hpp"
 #include "perception/detail/KdTree.hpp"
@@ -28,20 +29,18 @@ struct Candidate {
   Score score;
 };
 
-constexpr double kSameBasinAngle = 1.5 * M_PI / 180.0;  ///< [rad]
+constexpr double kSameBasinAngle = units::degToRad(1.5);  ///< [rad]
 
 /// The coarse ICP runs accept neighbours up to three times as far as the nearest, and may find
 /// none for a point whose nearest lies beyond a third of the correspondence distance (a coarse
-/// alignment from a wrong yaw needs no exact ones, and far queries get much cheaper). Measured
-/// on bench_registration: the 48 coarse runs take ~100 instead of 255 ms; the answer moves by
-/// < 0.01 mm; the demo cell's sweeps over four seeds (x, y, z, yaw; 128 registrations) fail in
-/// 11 cases against 10 with exact neighbours, nearly all the same ones.
+/// alignment from a wrong yaw needs no exact ones, and far queries get much cheaper); the answer
+/// moves by < 0.01 mm, and the demo cell's sweeps fail in nearly the same cases as with exact
+/// neighbours.
 constexpr float kCoarseApproximation = 2.0f;
 
 /// The coarse ICP runs: every hypothesis this many iterations, then the best third (of those not
-/// yet settled) up to kCoarseIterations. Measured on bench_registration: 1004 -> 515 coarse
-/// iterations, the coarse stage 130 -> 69 ms, the pose unchanged; the demo cell's four-seed
-/// sweep (128 registrations) all found as before.
+/// yet settled) up to kCoarseIterations: about half the coarse iterations of running all to the
+/// limit, with the same pose.
 constexpr int kCoarseFirstIterations = 8;
 constexpr int kCoarseIterations = 25;
 
@@ -56,7 +55,7 @@ bool sameBasin(const geometry::Pose& a, const geometry::Pose& b, double coarseVo
 /// Drops the candidates tilted further than maxTilt from upright, unless none would be left
 /// (then the caller's inlier check decides). The order is kept.
 void dropTilted(std::vector<Candidate>& cands, const Eigen::Matrix3d& upright, double maxTilt) {
-  if (maxTilt >= M_PI) return;
+  if (maxTilt >= units::kPi) return;
   std::vector<Candidate> kept;
   for (const Candidate& c : cands)
     if (tiltFromUpright(c.T, upright) <= maxTilt) kept.push_back(c);
@@ -83,7 +82,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   const PointCloud coarseScene = voxelGrid(scene, coarseVoxel);
   // Two sets of hypotheses: driven by the given (DoN-filtered) points, whose edges pin the
   // braces, and by the whole visible surface, which the fixtures' corners do not distract. Both
-  // are ranked on the whole surface. Measured on the demo cell: either set alone lands in a
+  // are ranked on the whole surface. On the demo cell either set alone lands in a
   // wrong basin somewhere in the sweep (DoN alone: 23 mm off or turned by 180 deg with the part
   // 200 mm toward the robot or 600 mm up; the surface alone: 10 mm off at -600 mm in x).
   const PointCloud coarseSurface = voxelGrid(refineScene, coarseVoxel);
@@ -105,7 +104,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   std::vector<IcpOutcome> first(cands.size());
   tbb::parallel_for(std::size_t{0}, cands.size(), [&](std::size_t k) {
     if (progress.cancelled()) return;
-    const double yaw = 2.0 * M_PI * static_cast<double>(k % yaws) / static_cast<double>(yaws);
+    const double yaw = 2.0 * units::kPi * static_cast<double>(k % yaws) / static_cast<double>(yaws);
     geometry::Pose T_scene_model = geometry::Pose::Identity();
     T_scene_model.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * o.uprightRotation;
     T_scene_model.translation() = cs - T_scene_model.linear() * cm;
@@ -131,15 +130,14 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   if (progress.cancelled()) return Error::cancelled("global search: cancelled by the user");
   std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
   // A coarse ICP from a yaw far off can turn the part over (the chord's cylinder fits either
-  // way up); such a pose may even score best on the coarse copy (measured: 3 of 128 demo-cell
-  // sweep registrations ended turned by 180 deg about a horizontal axis, braces down into the
-  // bench, 74 % inliers against 91 %).
+  // way up); such a pose may even score best on the coarse copy (in the demo-cell sweep: turned
+  // by 180 deg about a horizontal axis, braces down into the bench).
   dropTilted(cands, o.uprightRotation, o.maxTilt);
 
   // Neighbouring yaw hypotheses often slide into the same basin; refining copies of one
-  // (possibly wrong) pose wastes the refinement. Keep the best of each basin only (measured:
-  // the demo cell with the part 200 mm toward the robot had its right basin at rank 8, behind
-  // four copies of a pose 23 mm / 2.3 deg off).
+  // (possibly wrong) pose wastes the refinement. Keep the best of each basin only (the demo
+  // cell with the part 200 mm toward the robot had its right basin behind four copies of a
+  // pose 23 mm / 2.3 deg off).
   std::vector<Candidate> distinct;
   for (const Candidate& c : cands) {
     const bool seen = std::any_of(distinct.begin(), distinct.end(),
@@ -166,8 +164,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   std::sort(fine.begin(), fine.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
   dropTilted(fine, o.uprightRotation, o.maxTilt);
   // Refinement often pulls two coarse basins into one pose; and a pose clearly worse than the
-  // best would only cost the caller a full ICP (measured on the bench scene: 2 of 4 refined
-  // poses were one basin, the other two cost 1.7x the best and took 40 final iterations each).
+  // best would only cost the caller a full ICP to the iteration limit.
   GlobalSearchResult r;
   for (const Candidate& c : fine) {
     if (c.score.truncatedCost > o.ambiguity * fine.front().score.truncatedCost) break;
@@ -186,7 +183,7 @@ geometry::Pose halfTurnStart(const Eigen::Matrix3d& uprightRotation, const geome
   // decomposition (exact for an upright pose, the nearest yaw for a tilted one).
   const Eigen::Quaterniond q(T_scene_model.linear() * uprightRotation.transpose());
   const double yaw = 2.0 * std::atan2(q.z(), q.w());
-  T_scene_model.linear() = Eigen::AngleAxisd(yaw + M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix() * uprightRotation;
+  T_scene_model.linear() = Eigen::AngleAxisd(yaw + units::kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix() * uprightRotation;
   return T_scene_model.inverse();  // the origin stays
 }
 
