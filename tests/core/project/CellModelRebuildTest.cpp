@@ -7,14 +7,14 @@
 namespace weldcell::test {
 namespace {
 
-project::CellModel demoModel() {
+project::CellModel demoModelWithMeshes() {
   auto m = project::loadCellModel(demoCell());
   EXPECT_TRUE(m.ok()) << m.error().message;
   return std::move(m).value();
 }
 
 TEST(CellModelRebuildTest, PoseEditReusesEveryMesh) {
-  const project::CellModel before = demoModel();
+  const project::CellModel before = demoModelWithMeshes();
   project::Cell cell = before.cell;
   cell.workpiece.T_world_part.translate(Eigen::Vector3d(0.01, 0, 0));
   cell.fixtures.at(0).T_world_fixture.translate(Eigen::Vector3d(0, 0.02, 0));
@@ -30,7 +30,7 @@ TEST(CellModelRebuildTest, PoseEditReusesEveryMesh) {
 }
 
 TEST(CellModelRebuildTest, JointParameterEditRemakesWorkpieceAndSections) {
-  const project::CellModel before = demoModel();
+  const project::CellModel before = demoModelWithMeshes();
   project::Cell cell = before.cell;
   ASSERT_TRUE(cell.workpiece.joint.has_value());
   cell.workpiece.joint->chordOuterDiameter *= 1.1;
@@ -45,7 +45,7 @@ TEST(CellModelRebuildTest, JointParameterEditRemakesWorkpieceAndSections) {
 }
 
 TEST(CellModelRebuildTest, InvalidEditIsRefusedWithTheField) {
-  const project::CellModel before = demoModel();
+  const project::CellModel before = demoModelWithMeshes();
   project::Cell cell = before.cell;
   cell.workpiece.joint->chordWallThickness = cell.workpiece.joint->chordOuterDiameter;  // wall >= radius
   auto after = project::rebuildCellModel(before, cell);
