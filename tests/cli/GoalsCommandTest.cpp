@@ -10,7 +10,7 @@ namespace weldcell::test {
 namespace {
 
 TEST(GoalsCommandTest, EveryDemoGoalIsReachableWithinLimits) {
-  const auto r = runCli({"goals", demoCell().string(), "--json"});
+  const auto r = runCli({"goals", demoCellFile().string(), "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["robot"], "abb_irb2600");
@@ -33,7 +33,7 @@ TEST(GoalsCommandTest, EveryDemoGoalIsReachableWithinLimits) {
 }
 
 TEST(GoalsCommandTest, NoCollisionsLeavesTheFlagOpen) {
-  const auto r = runCli({"goals", demoCell().string(), "--json", "--no-collisions"});
+  const auto r = runCli({"goals", demoCellFile().string(), "--json", "--no-collisions"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["collisions_checked"], false);
@@ -44,7 +44,7 @@ TEST(GoalsCommandTest, NoCollisionsLeavesTheFlagOpen) {
 }
 
 TEST(GoalsCommandTest, TextListsSolutionsAndASummary) {
-  const auto r = runCli({"goals", demoCell().string()});
+  const auto r = runCli({"goals", demoCellFile().string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("b0_crown_heel: reachable"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("within limits, collision-free"), std::string::npos) << r.out;
@@ -52,8 +52,8 @@ TEST(GoalsCommandTest, TextListsSolutionsAndASummary) {
 }
 
 TEST(GoalsCommandTest, FromSectionsGivesTheSameGoalsAsTheDemoCell) {
-  const auto a = runCli({"goals", demoCell().string(), "--json"});
-  const auto b = runCli({"goals", demoCell().string(), "--json", "--from-sections"});
+  const auto a = runCli({"goals", demoCellFile().string(), "--json"});
+  const auto b = runCli({"goals", demoCellFile().string(), "--json", "--from-sections"});
   ASSERT_EQ(a.exitCode, 0);
   ASSERT_EQ(b.exitCode, 0) << b.err;
   const auto ja = nlohmann::json::parse(a.out);

@@ -10,7 +10,7 @@ namespace weldcell::test {
 namespace {
 
 TEST(InfoCommandTest, PrintsRobotJointsToolWorkpieceSensorsGoals) {
-  const auto r = runCli({"info", demoCell().string()});
+  const auto r = runCli({"info", demoCellFile().string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (const char* s : {"abb_irb2600", "joint_1", "joint_6", "-95.0", "155.0", "swan_neck_torch", "K joint",
                         "saddle_left_a", "sensor_front", "sensor_side", "512x424", "b0_crown_heel", "BiTRRT"})
@@ -18,7 +18,7 @@ TEST(InfoCommandTest, PrintsRobotJointsToolWorkpieceSensorsGoals) {
 }
 
 TEST(InfoCommandTest, JsonHasJointLimitsInDegrees) {
-  const auto r = runCli({"info", demoCell().string(), "--json"});
+  const auto r = runCli({"info", demoCellFile().string(), "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["robot"]["name"], "abb_irb2600");

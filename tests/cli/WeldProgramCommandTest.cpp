@@ -13,7 +13,7 @@ namespace weldcell::test {
 namespace {
 
 TEST(WeldPathCommandTest, EverySectionOfTheDemoIsWeldedWhole) {
-  const auto r = runCli({"weld-path", demoCell().string()});
+  const auto r = runCli({"weld-path", demoCellFile().string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   int lines = 0;
   for (auto k = r.out.find("welded whole"); k != std::string::npos; k = r.out.find("welded whole", k + 1)) ++lines;
@@ -22,7 +22,7 @@ TEST(WeldPathCommandTest, EverySectionOfTheDemoIsWeldedWhole) {
 
 TEST(WeldPathCommandTest, OneSectionsPathAndMap) {
   TempDir dir;
-  const auto r = runCli({"weld-path", demoCell().string(), "--section", "b0_crown_heel", "--json", "--map", (dir / "m.csv").string(),
+  const auto r = runCli({"weld-path", demoCellFile().string(), "--section", "b0_crown_heel", "--json", "--map", (dir / "m.csv").string(),
                          "--plot", (dir / "m.svg").string(), "--map-json", (dir / "m.json").string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -50,21 +50,21 @@ TEST(WeldPathCommandTest, OneSectionsPathAndMap) {
 }
 
 TEST(WeldPathCommandTest, BadArgumentsAreNamed) {
-  auto r = runCli({"weld-path", demoCell().string(), "--map", "m.csv"});
+  auto r = runCli({"weld-path", demoCellFile().string(), "--map", "m.csv"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("--section"), std::string::npos) << r.err;
-  r = runCli({"weld-path", demoCell().string(), "--section", "b9_nowhere"});
+  r = runCli({"weld-path", demoCellFile().string(), "--section", "b9_nowhere"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("b9_nowhere"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("b0_crown_heel"), std::string::npos) << r.err;  // the sections there are
-  r = runCli({"weld-path", demoCell().string(), "--section", "b0_crown_heel", "--plot", "m.png"});
+  r = runCli({"weld-path", demoCellFile().string(), "--section", "b0_crown_heel", "--plot", "m.png"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find(".svg"), std::string::npos) << r.err;
 }
 
 TEST(ProgramCommandTest, WritesTheCheckedProgramOfTheDemo) {
   TempDir dir;
-  const auto r = runCli({"program", demoCell().string(), "--out", dir.path().string(), "--json"});
+  const auto r = runCli({"program", demoCellFile().string(), "--out", dir.path().string(), "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["ok"].get<bool>());
@@ -80,7 +80,7 @@ TEST(ProgramCommandTest, WritesTheCheckedProgramOfTheDemo) {
 
 TEST(ProgramCommandTest, OnlyTheFormatsAskedForAndTheSectionsNamed) {
   TempDir dir;
-  const auto r = runCli({"program", demoCell().string(), "--out", dir.path().string(), "--format", "rapid", "--section", "b1_crown_toe",
+  const auto r = runCli({"program", demoCellFile().string(), "--out", dir.path().string(), "--format", "rapid", "--section", "b1_crown_toe",
                          "--no-return"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "tky-demo.mod"));
@@ -89,7 +89,7 @@ TEST(ProgramCommandTest, OnlyTheFormatsAskedForAndTheSectionsNamed) {
   std::size_t starts = 0;
   for (auto k = mod.find("ArcLStart "); k != std::string::npos; k = mod.find("ArcLStart ", k + 1)) ++starts;
   EXPECT_EQ(starts, 1u);
-  const auto bad = runCli({"program", demoCell().string(), "--out", dir.path().string(), "--format", "krl"});
+  const auto bad = runCli({"program", demoCellFile().string(), "--out", dir.path().string(), "--format", "krl"});
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.err.find("krl"), std::string::npos) << bad.err;
 }
@@ -97,7 +97,7 @@ TEST(ProgramCommandTest, OnlyTheFormatsAskedForAndTheSectionsNamed) {
 TEST(ProgramCommandTest, ASectionThatCannotBeWeldedIsNamedAndNothingIsWritten) {
   // the demo cell with a 30 deg Y joint: its acute heel is narrower than the torch's nozzle
   TempDir dir;
-  auto cell = nlohmann::json::parse(readText(demoCell().string()));
+  auto cell = nlohmann::json::parse(readText(demoCellFile().string()));
   cell["workpiece"]["tubular_joint"] = {{"type", "Y"},
                                         {"chord_outer_diameter", 0.5},
                                         {"chord_wall_thickness", 0.02},

@@ -24,7 +24,7 @@ inline std::filesystem::path sharedDataDir() {
 }
 
 /// @brief The bundled demo cell, projects/tky-demo/tky-demo.wcell.
-inline std::filesystem::path demoCell() { return sourceDir() / "projects/tky-demo/tky-demo.wcell"; }
+inline std::filesystem::path demoCellFile() { return sourceDir() / "projects/tky-demo/tky-demo.wcell"; }
 
 /// @brief The bundled ABB IRB 2600 URDF (resources/robots/abb_irb2600).
 inline std::string irb2600Urdf() { return (sourceDir() / "resources/robots/abb_irb2600/abb_irb2600.urdf").string(); }

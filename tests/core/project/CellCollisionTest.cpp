@@ -42,7 +42,7 @@ collision::CollisionWorld worldOf(const project::CellModel& m, Captured& c) {
 class StoredAcm : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto m = project::loadCellModel(demoCell());
+    auto m = project::loadCellModel(demoCellFile());
     ASSERT_TRUE(m.ok()) << m.error().message;
     model_ = std::move(*m);
     // the robot as loaded, but its URDF (and so the matrix's place) in a fresh folder
@@ -105,7 +105,7 @@ TEST_F(StoredAcm, AnUnreadableMatrixIsRecomputedNamingTheFile) {
 
 TEST(StoredAcmOfTheDemoRobot, IsCurrentForItsUrdf) {
   // resources/robots/abb_irb2600/abb_irb2600.acm.json (weldcell-cli acm) matches the URDF.
-  auto m = project::loadCellModel(demoCell());
+  auto m = project::loadCellModel(demoCellFile());
   ASSERT_TRUE(m.ok()) << m.error().message;
   Captured c;
   worldOf(*m, c);
@@ -113,7 +113,7 @@ TEST(StoredAcmOfTheDemoRobot, IsCurrentForItsUrdf) {
 }
 
 TEST(CellPlanRequest, CarriesTheCellsWeightsAndSettings) {
-  auto m = project::loadCellModel(demoCell());
+  auto m = project::loadCellModel(demoCellFile());
   ASSERT_TRUE(m.ok()) << m.error().message;
   m->cell.planner.weightPosition = 2.5;
   m->cell.planner.weightOrientation = 0.25;
@@ -137,7 +137,7 @@ namespace {
 // The parametric workpiece collides as solid cylinders: never less cautious than its mesh, and
 // the same answer almost everywhere near the weld goals.
 TEST(TubularJointCollision, CylindersAreAtLeastAsCautiousAsTheMesh) {
-  auto m = project::loadCellModel(demoCell());
+  auto m = project::loadCellModel(demoCellFile());
   ASSERT_TRUE(m.ok()) << m.error().message;
   auto cylinders = project::makeCollisionWorld(*m);
   ASSERT_TRUE(cylinders.ok()) << cylinders.error().message;

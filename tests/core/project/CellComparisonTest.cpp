@@ -16,7 +16,7 @@ struct Demo {
 Demo demoWithWorld() {
   project::CellModelOptions o;
   o.loadMeshes = false;
-  auto m = project::loadCellModel(demoCell(), o);
+  auto m = project::loadCellModel(demoCellFile(), o);
   EXPECT_TRUE(m.ok()) << m.error().message;
   auto w = project::makeCollisionWorld(*m);
   EXPECT_TRUE(w.ok()) << w.error().message;

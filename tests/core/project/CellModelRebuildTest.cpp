@@ -8,7 +8,7 @@ namespace weldcell::test {
 namespace {
 
 project::CellModel demoModelWithMeshes() {
-  auto m = project::loadCellModel(demoCell());
+  auto m = project::loadCellModel(demoCellFile());
   EXPECT_TRUE(m.ok()) << m.error().message;
   return std::move(m).value();
 }

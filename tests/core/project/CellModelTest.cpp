@@ -18,13 +18,13 @@ namespace {
 project::CellModel demoModel() {
   project::CellModelOptions o;
   o.loadMeshes = false;
-  auto m = project::loadCellModel(demoCell(), o);
+  auto m = project::loadCellModel(demoCellFile(), o);
   EXPECT_TRUE(m.ok()) << m.error().message;
   return std::move(m).value();
 }
 
 TEST(CellModelTest, DemoCellLoadsWithEveryResource) {
-  auto m = project::loadCellModel(demoCell());
+  auto m = project::loadCellModel(demoCellFile());
   ASSERT_TRUE(m.ok()) << m.error().message;
   EXPECT_EQ(m->robot.name, "abb_irb2600");
   EXPECT_EQ(m->robot.dof(), 6);
@@ -101,7 +101,7 @@ TEST(CellModelTest, EveryDemoGoalHasASolutionWithinLimits) {
 }
 
 TEST(CellModelTest, EveryDemoGoalHasACollisionFreeSolution) {
-  auto m = project::loadCellModel(demoCell());
+  auto m = project::loadCellModel(demoCellFile());
   ASSERT_TRUE(m.ok()) << m.error().message;
   auto world = project::makeCollisionWorld(*m);
   ASSERT_TRUE(world.ok()) << world.error().message;
@@ -176,7 +176,7 @@ TEST(CellModelTest, PreferredConfigurationDecidesTheChoice) {
 
 TEST(CellModelTest, MissingUrdfNamesTheCellAndTheFile) {
   TempDir dir;
-  auto cell = project::loadProject(demoCell());
+  auto cell = project::loadProject(demoCellFile());
   ASSERT_TRUE(cell.ok());
   cell->robot.urdf = dir / "missing.urdf";
   cell->sourcePath = "demo.wcell";
@@ -188,7 +188,7 @@ TEST(CellModelTest, MissingUrdfNamesTheCellAndTheFile) {
 
 TEST(CellModelTest, MissingMeshesNameTheirField) {
   TempDir dir;
-  auto cell = project::loadProject(demoCell());
+  auto cell = project::loadProject(demoCellFile());
   ASSERT_TRUE(cell.ok());
   cell->sourcePath = "demo.wcell";
   project::Fixture f;
@@ -209,7 +209,7 @@ TEST(CellModelTest, MissingMeshesNameTheirField) {
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message.find("demo.wcell: workpiece.mesh: "), std::string::npos) << m.error().message;
 
-  cell = project::loadProject(demoCell());
+  cell = project::loadProject(demoCellFile());
   cell->sourcePath = "demo.wcell";
   cell->tool = project::ToolSetup{};
   cell->tool.mesh = dir / "torch.stl";
@@ -219,7 +219,7 @@ TEST(CellModelTest, MissingMeshesNameTheirField) {
 }
 
 TEST(CellModelTest, HomeAndPreferredConfigurationsAreCheckedAgainstTheRobot) {
-  auto cell = project::loadProject(demoCell());
+  auto cell = project::loadProject(demoCellFile());
   ASSERT_TRUE(cell.ok());
   cell->sourcePath = "demo.wcell";
   project::CellModelOptions o;
@@ -244,12 +244,12 @@ TEST(CellModelTest, HomeAndPreferredConfigurationsAreCheckedAgainstTheRobot) {
 }
 
 TEST(CellModelTest, DemoCellRoundTripsLosslessly) {
-  auto a = project::loadProject(demoCell());
+  auto a = project::loadProject(demoCellFile());
   ASSERT_TRUE(a.ok()) << a.error().message;
-  auto text = project::serializeProject(*a, demoCell());  // as if saved over itself, without writing
+  auto text = project::serializeProject(*a, demoCellFile());  // as if saved over itself, without writing
   ASSERT_TRUE(text.ok()) << text.error().message;
-  EXPECT_EQ(*text, readFile(demoCell()).value()) << "the committed demo cell is in the canonical form a save writes";
-  auto b = project::parseProject(*text, demoCell());
+  EXPECT_EQ(*text, readFile(demoCellFile()).value()) << "the committed demo cell is in the canonical form a save writes";
+  auto b = project::parseProject(*text, demoCellFile());
   ASSERT_TRUE(b.ok()) << b.error().message;
   expectCellsEqual(*a, *b);
 }

@@ -25,7 +25,7 @@ TEST(CellPerceptionTest, BoxMeshIsClosedAndSized) {
 }
 
 TEST(CellPerceptionTest, CaptureSeesTheDisplacedWorkpieceInsideTheCrop) {
-  auto model = project::loadCellModel(demoCell());
+  auto model = project::loadCellModel(demoCellFile());
   ASSERT_TRUE(model.ok()) << model.error().message;
   const geometry::Pose T_real = project::offsetPartPose(model->cell.workpiece.T_world_part, {0.1, 0, 0}, 0.0);
   project::CellCaptureOptions o;
@@ -53,7 +53,7 @@ TEST(CellPerceptionTest, CaptureSeesTheDisplacedWorkpieceInsideTheCrop) {
 }
 
 TEST(CellPerceptionTest, CellWithoutSensorsIsRefused) {
-  auto model = project::loadCellModel(demoCell());
+  auto model = project::loadCellModel(demoCellFile());
   ASSERT_TRUE(model.ok());
   model->cell.sensors.clear();
   auto clouds = project::captureCell(*model, {});
@@ -64,7 +64,7 @@ TEST(CellPerceptionTest, CellWithoutSensorsIsRefused) {
 TEST(CellPerceptionTest, LiveCaptureWithoutADeviceNamesOpenNI2AndTheSensor) {
   // No OpenNI2 device on a test machine (and a build may have no OpenNI2 at all): an error, never
   // a cloud from nowhere.
-  auto model = project::loadCellModel(demoCell());
+  auto model = project::loadCellModel(demoCellFile());
   ASSERT_TRUE(model.ok());
   auto clouds = project::captureCellLive(*model);
   ASSERT_FALSE(clouds.ok());

@@ -12,7 +12,7 @@ namespace weldcell::test {
 namespace {
 
 TEST(PedestalTest, DemoRobotStandsOnItsPedestal) {
-  auto cell = project::loadProject(demoCell());
+  auto cell = project::loadProject(demoCellFile());
   ASSERT_TRUE(cell.ok()) << cell.error().message;
   ASSERT_TRUE(cell->robot.pedestal.has_value());
   // top face at the base origin, bottom on the floor
@@ -20,31 +20,31 @@ TEST(PedestalTest, DemoRobotStandsOnItsPedestal) {
   EXPECT_NEAR(T.translation().z() + cell->robot.pedestal->z() / 2, cell->robot.T_world_base.translation().z(), 1e-12);
   EXPECT_NEAR(T.translation().z() - cell->robot.pedestal->z() / 2, 0.0, 1e-12);
 
-  auto text = project::serializeProject(*cell, demoCell());
+  auto text = project::serializeProject(*cell, demoCellFile());
   ASSERT_TRUE(text.ok()) << text.error().message;
-  auto again = project::parseProject(*text, demoCell());
+  auto again = project::parseProject(*text, demoCellFile());
   ASSERT_TRUE(again.ok()) << again.error().message;
   ASSERT_TRUE(again->robot.pedestal.has_value());
   EXPECT_TRUE(again->robot.pedestal->isApprox(*cell->robot.pedestal));
 }
 
 TEST(PedestalTest, NonPositiveSizeIsRefusedWithTheField) {
-  auto cell = project::loadProject(demoCell());
+  auto cell = project::loadProject(demoCellFile());
   ASSERT_TRUE(cell.ok());
-  auto text = project::serializeProject(*cell, demoCell());
+  auto text = project::serializeProject(*cell, demoCellFile());
   ASSERT_TRUE(text.ok());
   std::string bad = *text;
   const auto at = bad.find("\"pedestal\"");
   ASSERT_NE(at, std::string::npos);
   const auto open = bad.find('[', at);
   bad.replace(open + 1, bad.find(',', open) - open - 1, "-0.6");
-  auto parsed = project::parseProject(bad, demoCell());
+  auto parsed = project::parseProject(bad, demoCellFile());
   ASSERT_FALSE(parsed.ok());
   EXPECT_NE(parsed.error().message.find("robot.pedestal[0]"), std::string::npos) << parsed.error().message;
 }
 
 TEST(PedestalTest, PedestalIsAnObstacleForTheArmButNotTheBase) {
-  auto m = project::loadCellModel(demoCell());
+  auto m = project::loadCellModel(demoCellFile());
   ASSERT_TRUE(m.ok()) << m.error().message;
   auto world = project::makeCollisionWorld(*m);
   ASSERT_TRUE(world.ok()) << world.error().message;

@@ -63,7 +63,7 @@ WeldProcedure nonDefaultProcedure() {
 
 /// The demo cell's text as version 2 wrote it: no weld procedure, the given weld_sections stand-off.
 std::string version2DemoText(double standoff) {
-  ordered_json j = readJson(demoCell());
+  ordered_json j = readJson(demoCellFile());
   j["version"] = 2;
   j["workpiece"].erase("weld_procedure");
   j["workpiece"].erase("section_procedures");
@@ -173,10 +173,10 @@ TEST(WeldProcedureFileTest, UnknownMembersOfTheProcedureSurviveASave) {
 }
 
 TEST(WeldProcedureFileTest, BundledDemoIsVersion3WithTheDefaultProcedure) {
-  const ordered_json j = readJson(demoCell());
+  const ordered_json j = readJson(demoCellFile());
   EXPECT_EQ(j["version"], project::currentProjectVersion());
   EXPECT_TRUE(j["workpiece"].contains("weld_procedure"));
-  auto demo = project::loadProject(demoCell());
+  auto demo = project::loadProject(demoCellFile());
   ASSERT_TRUE(demo.ok()) << demo.error().message;
   expectProceduresEqual(demo->workpiece.procedure, WeldProcedure{}, "demo");
   EXPECT_TRUE(demo->workpiece.sectionProcedures.empty());
@@ -184,7 +184,7 @@ TEST(WeldProcedureFileTest, BundledDemoIsVersion3WithTheDefaultProcedure) {
 
 TEST(WeldProcedureFileTest, Version2FileTakesItsStandoffFromWeldSections) {
   // Read as if it lay next to the demo, so that its relative paths resolve the same.
-  auto v2 = project::parseProject(version2DemoText(0.021), demoCell().parent_path() / "v2.wcell");
+  auto v2 = project::parseProject(version2DemoText(0.021), demoCellFile().parent_path() / "v2.wcell");
   ASSERT_TRUE(v2.ok()) << v2.error().message;
   WeldProcedure expected;
   expected.standoff = 0.021;
@@ -193,7 +193,7 @@ TEST(WeldProcedureFileTest, Version2FileTakesItsStandoffFromWeldSections) {
   EXPECT_TRUE(v2->workpiece.sectionProcedures.empty());
 
   // The migrated cell is the demo but for the stand-off, and saves as version 3.
-  auto demo = project::loadProject(demoCell());
+  auto demo = project::loadProject(demoCellFile());
   ASSERT_TRUE(demo.ok()) << demo.error().message;
   demo->workpiece.sections.standoff = 0.021;
   expectCellsEqual(*demo, *v2);

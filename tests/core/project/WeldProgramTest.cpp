@@ -23,13 +23,13 @@ namespace {
 
 using units::degToRad;
 
-Cell demoCell() {
+Cell demoCellFile() {
   return loadProject(test::sourceDir() / "projects/tky-demo/tky-demo.wcell").value();
 }
 
 /// The demo cell with its workpiece replaced by `joint`, rolled `rollDeg` about the chord on the saddles.
 Cell cellWith(const geometry::TubularJointParameters& joint, double rollDeg) {
-  Cell cell = demoCell();
+  Cell cell = demoCellFile();
   cell.workpiece.joint = joint;
   cell.goals.clear();
   const Eigen::Vector3d rpy = geometry::rpyFromRotation(cell.workpiece.T_world_part.linear());
@@ -175,7 +175,7 @@ TEST(WeldProgram, AcuteHeelOfAThirtyDegreeYIsReportedWithItsSpanAndReason) {
 TEST(WeldProgram, TheLazyCollisionCheckFindsWhatTheFullMapFinds) {
   // The program checks collisions only where the optimal path goes; weld-path checks every cell.
   // On every section of the demo cell both give pieces of the same extent and cost, collision-free.
-  auto l = load(demoCell());
+  auto l = load(demoCellFile());
   for (int i = 0; i < static_cast<int>(l.model.sections.size()); ++i) {
     WeldProgramOptions lazy, full;
     full.fullMaps = true;
@@ -210,7 +210,7 @@ TEST(WeldProgram, TheThirtyDegreeYsToeIsWeldedAsTheProcedureSays) {
 TEST(WeldProgram, TheDemoProgramsRapidPassesTheSyntaxCheck) {
   // the whole demo program, not only the export tests' fixture: declarations before use, argument
   // types, aggregate sizes, ArcLStart ... ArcLEnd order, fine zones at arc start and end
-  auto l = load(demoCell());
+  auto l = load(demoCellFile());
   auto plan = planWeldProgram(l.model, *l.world);
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   ASSERT_TRUE(plan->ok) << plan->message;
@@ -266,7 +266,7 @@ TEST(WeldProgram, BadProceduresAreNamedAndNothingIsWritten) {
 }
 
 TEST(WeldProgram, AMeshWorkpieceHasNoSectionsToWeld) {
-  Cell cell = demoCell();
+  Cell cell = demoCellFile();
   cell.workpiece.joint.reset();
   cell.workpiece.mesh = test::sourceDir() / "resources/tools/swan_neck_torch/meshes/swan_neck_torch.stl";
   auto l = load(cell);
