@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "common/Diagnostics.hpp"
+#include "common/Units.hpp"
 #include "geometry/TubularJoint.hpp"
 #include "perception/ModelCloud.hpp"
 #include "perception/PclIcp.hpp"
@@ -58,13 +59,13 @@ struct Fixture {
     p.braces[0].outerDiameter = 0.168;
     p.braces[0].wallThickness = 0.008;
     p.braces[0].length = 0.5;
-    p.braces[0].angle = 60.0 * M_PI / 180.0;
+    p.braces[0].angle = units::degToRad(60.0);
     const geometry::TriangleMesh joint = *geometry::makeTubularJointMesh(p);
     f.model = *makeModelCloud(joint);
     f.T_virtual.translation() = Eigen::Vector3d(0.0, 0.0, 0.75 + 0.15);
     f.T_true = f.T_virtual;
     f.T_true.translation() += Eigen::Vector3d(0.03, -0.02, 0.0);
-    f.T_true.linear() = Eigen::AngleAxisd(3.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    f.T_true.linear() = Eigen::AngleAxisd(units::degToRad(3.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     std::vector<SceneObject> objects{
         {"bench", boxMesh({-1.5, -1.0, 0.0}, {1.5, 1.0, 0.75}), geometry::Pose::Identity()},
         {std::getenv("WC_NO_CLAMPS") ? "x" : "clamp_a", boxMesh({-0.5, -0.2, 0.75}, {-0.4, 0.2, 0.82}), geometry::Pose::Identity()},
@@ -91,7 +92,7 @@ struct Fixture {
 void report(benchmark::State& state, const geometry::Pose& T, const geometry::Pose& truth) {
   const auto e = geometry::poseError(T, truth);
   state.counters["trans_err_mm"] = e.translation * 1000.0;
-  state.counters["rot_err_deg"] = e.rotation * 180.0 / M_PI;
+  state.counters["rot_err_deg"] = units::radToDeg(e.rotation);
 }
 
 geometry::Pose runPipeline(const Fixture& f, bool prepareEachTime = false) {
@@ -180,9 +181,9 @@ void BM_SpeedRatio(benchmark::State& state) {
   state.counters["speedup"] = tq / tp;
   const auto ep = geometry::poseError(Tp, f.T_true), eq = geometry::poseError(Tq, f.T_true);
   state.counters["pipeline_err_mm"] = ep.translation * 1000.0;
-  state.counters["pipeline_err_deg"] = ep.rotation * 180.0 / M_PI;
+  state.counters["pipeline_err_deg"] = units::radToDeg(ep.rotation);
   state.counters["pcl_err_mm"] = eq.translation * 1000.0;
-  state.counters["pcl_err_deg"] = eq.rotation * 180.0 / M_PI;
+  state.counters["pcl_err_deg"] = units::radToDeg(eq.rotation);
 }
 
 BENCHMARK(BM_Pipeline_CropDonGlobalIcp)->Unit(benchmark::kMillisecond)->MinTime(2.0);

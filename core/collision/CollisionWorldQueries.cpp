@@ -4,11 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <numbers>
 #include <random>
 
 #include "collision/CollisionWorld.hpp"
 #include "collision/detail/CollisionWorldImpl.hpp"
+#include "common/Units.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 
 namespace weldcell::collision {
@@ -247,7 +247,7 @@ AllowedCollisionMatrix CollisionWorld::sampleAllowedCollisions(AllowedCollisionM
   JointVector q(robot.dof());
   for (int s = 0; s < samples; ++s) {
     for (int i = 0; i < q.size(); ++i) {
-      const double a = std::max(lo[i], -4.0 * std::numbers::pi), b = std::min(hi[i], 4.0 * std::numbers::pi);
+      const double a = std::max(lo[i], -4.0 * units::kPi), b = std::min(hi[i], 4.0 * units::kPi);
       q[i] = std::uniform_real_distribution<double>(a, b)(rng);
     }
     I.update(q);

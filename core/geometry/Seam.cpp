@@ -1,8 +1,9 @@
 #include "geometry/Seam.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <string>
+
+#include "common/Units.hpp"
 
 namespace weldcell::geometry {
 namespace {
@@ -56,7 +57,7 @@ Result<std::vector<SeamPoint>> sampleSeam(const TubularJointParameters& params, 
   std::vector<SeamPoint> points;
   points.reserve(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k)
-    points.push_back(seamPoint(axis, axis.outerRadius, R, 2.0 * std::numbers::pi * k / count));
+    points.push_back(seamPoint(axis, axis.outerRadius, R, 2.0 * units::kPi * k / count));
   return points;
 }
 

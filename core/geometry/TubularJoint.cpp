@@ -2,18 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
 #include "common/Diagnostics.hpp"
+#include "common/Units.hpp"
 #include "geometry/Seam.hpp"
 
 namespace weldcell::geometry {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
-constexpr double kMinAngle = 10.0 * kDeg;
+using units::kPi;
+constexpr double kMinAngle = units::degToRad(10.0);
 constexpr double kMinClearance = 1e-3;  // [m] brace end past the heel, footprint to chord end
 
 std::string num(double v) {
@@ -98,9 +97,9 @@ Status validateSizes(const TubularJointParameters& p) {
                             " m leaves no bore in a brace of outer diameter " + num(b.outerDiameter) + " m");
     if (auto s = positiveLength(b.length, n + ".length"); !s) return s;
     if (!std::isfinite(b.angle) || b.angle < kMinAngle - 1e-12 || b.angle > 0.5 * kPi + 1e-12)
-      return Error::invalid(n + ".angle: " + num(b.angle / kDeg) + " deg is outside [10, 90] deg");
+      return Error::invalid(n + ".angle: " + num(units::radToDeg(b.angle)) + " deg is outside [10, 90] deg");
     if (p.type == TubularJointType::T && std::abs(b.angle - 0.5 * kPi) > 1e-9)
-      return Error::invalid(n + ".angle: a T joint's brace stands at 90 deg, got " + num(b.angle / kDeg) +
+      return Error::invalid(n + ".angle: a T joint's brace stands at 90 deg, got " + num(units::radToDeg(b.angle)) +
                             " deg (use a Y joint)");
     if (p.type != TubularJointType::K && !std::isfinite(b.position))
       return Error::invalid(n + ".position: not a finite number");
@@ -143,15 +142,15 @@ TubularJointParameters TubularJointParameters::defaults(TubularJointType type) {
     b.length = 0.8;
     p.braces = {b};
   } else if (type == TubularJointType::Y) {
-    b.angle = 45.0 * kDeg;
+    b.angle = units::degToRad(45.0);
     b.length = 0.9;
     p.braces = {b};
   } else {
     BraceParameters b0 = b;
-    b0.angle = 45.0 * kDeg;
+    b0.angle = units::degToRad(45.0);
     b0.length = 0.9;
     BraceParameters b1 = b;
-    b1.angle = 60.0 * kDeg;
+    b1.angle = units::degToRad(60.0);
     b1.length = 0.8;
     p.braces = {b0, b1};
     p.gap = 0.06;

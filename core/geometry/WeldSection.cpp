@@ -2,12 +2,13 @@
 
 #include <cmath>
 #include <map>
-#include <numbers>
+
+#include "common/Units.hpp"
 
 namespace weldcell::geometry {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using units::kPi;
 
 /// Name of the place at seam parameter t of a brace whose e2 points to `side` (+1: +y).
 std::string placeName(double t, double side) {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <random>
 
+#include "common/Units.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "kinematics/Jacobian.hpp"
 #include "kinematics/OpwKinematics.hpp"
@@ -13,7 +13,7 @@
 namespace weldcell::kinematics {
 
 namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kTwoPi = 2.0 * units::kPi;
 /// At most this many turns per joint (the ones nearest the reference when limits allow more).
 constexpr double kMaxTurns = 3.0;
 
@@ -154,7 +154,7 @@ IkResult solveNumerical(const RobotModel& m, const Pose& T, const JointVector* n
   for (int k = 0; k < o.dlsRestarts; ++k) {
     JointVector s(m.dof());
     for (int i = 0; i < m.dof(); ++i) {
-      std::uniform_real_distribution<double> d(std::max(lo[i], -std::numbers::pi), std::min(hi[i], std::numbers::pi));
+      std::uniform_real_distribution<double> d(std::max(lo[i], -units::kPi), std::min(hi[i], units::kPi));
       s[i] = d(rng);
     }
     seeds.push_back(s);

@@ -1,17 +1,17 @@
 #include "kinematics/OpwKinematics.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <sstream>
 
+#include "common/Units.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 
 namespace weldcell::kinematics {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using units::kPi;
 
 double wrap(double a) {
   // (-pi, pi]; the angles here are atan2 results plus offsets, within a turn or two, where a

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/Units.hpp"
 #include "perception/Preprocess.hpp"
 #include "perception/VirtualSensor.hpp"
 
@@ -31,7 +32,7 @@ std::vector<Eigen::Vector3d> truncatedIcosahedronVertices() {
 std::vector<Eigen::Vector3d> viewDirections(int count) {
   if (count == 60) return truncatedIcosahedronVertices();
   std::vector<Eigen::Vector3d> out;
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  const double golden = units::kPi * (3.0 - std::sqrt(5.0));
   for (int i = 0; i < count; ++i) {
     const double z = 1.0 - 2.0 * (i + 0.5) / count;
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
@@ -54,7 +55,7 @@ Result<PointCloud> makeModelCloud(const geometry::TriangleMesh& mesh, const Mode
   const Eigen::Vector3d center = box.center();
   const double radius = std::max(1e-6, 0.5 * box.diagonal().norm());
   const double distance = s.distanceFactor * radius;
-  const double f = 0.5 * s.imageWidth / std::tan(0.5 * s.fovDeg * M_PI / 180.0);
+  const double f = 0.5 * s.imageWidth / std::tan(units::degToRad(0.5 * s.fovDeg));
 
   SensorSpec cam;
   cam.intrinsics.width = s.imageWidth;

@@ -10,6 +10,7 @@
 
 #include "common/Progress.hpp"
 #include "common/Result.hpp"
+#include "common/Units.hpp"
 #include "perception/PointCloud.hpp"
 #include "perception/Preprocess.hpp"
 #include "perception/RegistrationModel.hpp"
@@ -56,7 +57,7 @@ struct RegistrationSettings {
   /// Global-stage poses whose upright axis (uprightRotation's z) leaves the vertical by more
   /// than this are dropped while others are left [rad]: a part resting in its cell's fixtures
   /// cannot lie upside down (kRestingMaxTilt). π: any orientation (a model without a cell).
-  double maxTilt = M_PI;
+  double maxTilt = units::kPi;
   double coarseVoxel = 0.012;           ///< model/scene voxel for the search [m]
 
   // Acceptance
@@ -66,7 +67,7 @@ struct RegistrationSettings {
 };
 
 /// @brief maxTilt for a workpiece resting in its cell (its virtual rotation known): 30° [rad].
-inline constexpr double kRestingMaxTilt = 30.0 * M_PI / 180.0;
+inline constexpr double kRestingMaxTilt = units::degToRad(30.0);
 
 struct RegistrationResult {
   geometry::Pose T_scene_model = geometry::Pose::Identity();  ///< model (part) frame → scene (world) frame

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/Result.hpp"
+#include "common/Units.hpp"
 #include "planning/Trajectory.hpp"
 #include "planning/TrajectoryCheck.hpp"
 
@@ -53,7 +54,7 @@ Result<ObjectiveType> parseObjective(const std::string& name);  ///< "c_pos", "c
 [[nodiscard]] const std::vector<PlannerType>& allPlanners();
 
 struct PlanSettings {
-  double motionResolution = 0.5 * 3.14159265358979323846 / 180.0;  ///< [rad] max joint step of motion checks
+  double motionResolution = units::degToRad(0.5);  ///< [rad] max joint step of motion checks
   double sampleDt = 0.01;          ///< [s] trajectory sample period
   double velocityScale = 1.0;      ///< fraction of the joint velocity limits used (0, 1]
   double accelerationScale = 1.0;  ///< fraction of the joint acceleration limits used (0, 1]

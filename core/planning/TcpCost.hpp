@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/Units.hpp"
 #include "kinematics/RobotModel.hpp"
 #include "planning/PlanningTypes.hpp"
 
@@ -54,6 +55,6 @@ struct PathMetrics {
 
 /// @brief Trapezoid rule on each segment split into steps of at most `resolution` [rad].
 [[nodiscard]] PathMetrics measurePath(const TcpCostModel& cost, const std::vector<JointVector>& path,
-                                      double resolution = 0.5 * 3.14159265358979323846 / 180.0);
+                                      double resolution = units::degToRad(0.5));
 
 }  // namespace weldcell::planning

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "collision/CollisionWorld.hpp"
+#include "common/Units.hpp"
 #include "planning/Trajectory.hpp"
 
 namespace weldcell::planning {
 
 struct CheckSettings {
-  double maxJointStep = 0.5 * 3.14159265358979323846 / 180.0;  ///< [rad] between checked states
+  double maxJointStep = units::degToRad(0.5);  ///< [rad] between checked states
   double maxTcpStep = 1e-3;                                     ///< [m] between checked states
   double limitTolerance = 1e-9;                                 ///< [rad] on position limits
   double rateTolerance = 1e-6;                                  ///< relative, on velocity/acceleration limits

@@ -1,12 +1,13 @@
 #include "project/GoalReach.hpp"
 
 #include <cmath>
-#include <numbers>
+
+#include "common/Units.hpp"
 
 namespace weldcell::project {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using units::kPi;
 
 /// The same arm with every revolute joint free on (-pi, pi]: its solutions are all the arm's
 /// solutions, one per branch, whatever the limits.

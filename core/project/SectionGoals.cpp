@@ -1,7 +1,8 @@
 #include "project/SectionGoals.hpp"
 
 #include <cmath>
-#include <numbers>
+
+#include "common/Units.hpp"
 
 namespace weldcell::project {
 
@@ -16,10 +17,10 @@ std::vector<Goal> goalsFromSections(const CellModel& model, const SectionGoalOpt
     const geometry::Pose T_world_approach = model.cell.workpiece.T_world_part * s.T_part_approach;
     g.T_world_tcp = T_world_approach;
     if (options.spinStep > 0) {
-      const int steps = static_cast<int>(std::floor(std::numbers::pi / options.spinStep + 1e-9));
+      const int steps = static_cast<int>(std::floor(units::kPi / options.spinStep + 1e-9));
       for (int k = 0; k <= 2 * steps; ++k) {
         const int turn = (k + 1) / 2 * (k % 2 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
-        if (k > 0 && std::abs(turn) * options.spinStep > std::numbers::pi - 1e-9 && turn < 0) continue;  // +-pi once
+        if (k > 0 && std::abs(turn) * options.spinStep > units::kPi - 1e-9 && turn < 0) continue;  // +-pi once
         Goal candidate = g;
         candidate.T_world_tcp = T_world_approach * Eigen::AngleAxisd(turn * options.spinStep, Eigen::Vector3d::UnitZ());
         if (solveGoal(model, candidate, options.collisionFree).reachable()) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/Progress.hpp"
+#include "common/Units.hpp"
 #include "geometry/Pose.hpp"
 #include "kinematics/ArmConfiguration.hpp"
 #include "kinematics/RobotModel.hpp"
@@ -45,9 +46,9 @@ struct MapCell {
 
 /// @brief Rotations sampled about the torch axis: from `from` to `to` inclusive in `step`.
 struct RotationSampling {
-  double from = -3.14159265358979323846;  ///< [rad]
-  double to = 3.14159265358979323846;     ///< [rad] (to = from + 2 pi repeats `from`: left out)
-  double step = 0.0872664625997165;       ///< [rad] 5 deg, > 0
+  double from = -units::kPi;         ///< [rad]
+  double to = units::kPi;            ///< [rad] (to = from + 2 pi repeats `from`: left out)
+  double step = 0.0872664625997165;  ///< [rad] 5 deg, > 0
   [[nodiscard]] std::vector<double> values() const;
 };
 

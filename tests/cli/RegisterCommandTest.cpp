@@ -10,6 +10,7 @@
 #include "PerceptionCliFixtures.hpp"
 #include "RunCli.hpp"
 #include "TestData.hpp"
+#include "common/Units.hpp"
 
 namespace weldcell::test {
 namespace {
@@ -55,7 +56,7 @@ TEST(RegisterCommand, FindsThePartWithoutAGuess) {
   TempDir dir;
   writeStl(dir / "L.stl");
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(10.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.linear() = Eigen::AngleAxisd(units::degToRad(10.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(0.2, -0.1, 0.0);
   writeScene(dir / "scene.pcd", T);
   const auto r = runCli({"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "scene.pcd").string(),
@@ -71,7 +72,7 @@ TEST(RegisterCommand, FindsThePartWithoutAGuess) {
   for (int i = 0; i < 3; ++i)  // row-major: the translation is the last column
     EXPECT_DOUBLE_EQ(j["matrix"][4 * i + 3].get<double>(), j["translation"][i].get<double>()) << i;
   for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(j["matrix"][12 + i].get<double>(), i == 3 ? 1.0 : 0.0);
-  const double yaw = std::atan2(j["matrix"][4].get<double>(), j["matrix"][0].get<double>()) * 180.0 / M_PI;
+  const double yaw = units::radToDeg(std::atan2(j["matrix"][4].get<double>(), j["matrix"][0].get<double>()));
   EXPECT_NEAR(yaw, j["rpy_deg"][2].get<double>(), 1e-6);
   for (const char* key : {"fitness", "rmse", "inlier_ratio", "iterations", "time_s"}) EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_NEAR(j["rmse"].get<double>(), std::sqrt(j["fitness"].get<double>()), 1e-12);
@@ -81,7 +82,7 @@ TEST(RegisterCommand, IcpMethodsFromAnInitialGuess) {
   TempDir dir;
   writeStl(dir / "L.stl");
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(4.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.linear() = Eigen::AngleAxisd(units::degToRad(4.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(0.1, 0.05, 0.0);
   writeScene(dir / "scene.pcd", T);
   for (const char* method : {"icp", "icp-plane"}) {
@@ -105,8 +106,8 @@ TEST(RegisterCommand, UprightSetsAModelLyingOnItsSide) {
   TempDir dir;
   writeStl(dir / "L.stl");
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(25.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))
+  T.linear() = (Eigen::AngleAxisd(units::degToRad(25.0), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(units::kPi / 2, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   T.translation() = Eigen::Vector3d(-0.1, 0.1, 0.05);
   writeScene(dir / "scene.pcd", T);
@@ -119,7 +120,7 @@ TEST(RegisterCommand, UprightSetsAModelLyingOnItsSide) {
   for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = j["matrix"][i].get<double>();
   EXPECT_LT((m.topRightCorner<3, 1>() - T.translation()).norm(), 0.003) << m;
   const double angle = Eigen::AngleAxisd(Eigen::Matrix3d(m.topLeftCorner<3, 3>().transpose() * T.linear())).angle();
-  EXPECT_LT(angle, 0.5 * M_PI / 180.0) << m;
+  EXPECT_LT(angle, units::degToRad(0.5)) << m;
 
   auto bad = runCli(
       {"register", "--model", (dir / "L.stl").string(), "--scene", (dir / "scene.pcd").string(), "--upright", "90,0"});

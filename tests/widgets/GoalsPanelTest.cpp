@@ -10,6 +10,7 @@
 
 #include "PanelTestSupport.hpp"
 #include "QtTestMain.hpp"
+#include "common/Units.hpp"
 #include "document/CellDocument.hpp"
 #include "goals/GoalsPanel.hpp"
 #include "goals/JogPanel.hpp"
@@ -135,9 +136,9 @@ class GoalsPanelTest : public QObject {
     JogPanel* jog = panel_->jog();
     QCOMPARE(jog->jointCount(), 6);
     const auto& limits = doc_->model()->robot.limits(0);
-    QVERIFY(std::abs(jog->slider(0)->maximum() / 10.0 - limits.upper * 180.0 / 3.14159265358979) < 0.2);
+    QVERIFY(std::abs(jog->slider(0)->maximum() / 10.0 - weldcell::units::radToDeg(limits.upper)) < 0.2);
     jog->slider(0)->setValue(300);  // 30 degrees
-    QVERIFY(std::abs(doc_->displayedJoints()[0] - 30.0 * 3.14159265358979 / 180.0) < 1e-9);
+    QVERIFY(std::abs(doc_->displayedJoints()[0] - weldcell::units::degToRad(30.0)) < 1e-9);
     QVERIFY(std::abs(jog->spinBox(0)->value() - 30.0) < 1e-9);
     QVERIFY(jog->tcpText().contains("mm"));
     QCOMPARE(doc_->undoStack()->count(), 0);

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 
+#include "common/Units.hpp"
 #include "geometry/Seam.hpp"
 #include "scene/RobotActors.hpp"
 #include "scene/VtkConvert.hpp"
@@ -213,7 +214,7 @@ void CellScene::addSensors(const project::CellModel& m) {
     // tripod: three legs from just below the camera to the floor
     const Eigen::Vector3d head = o - Eigen::Vector3d(0, 0, 0.06);
     for (int k = 0; k < 3; ++k) {
-      const double a = 2.0 * 3.14159265358979 * k / 3.0;
+      const double a = 2.0 * units::kPi * k / 3.0;
       seg.emplace_back(head, Eigen::Vector3d(o.x() + 0.35 * std::cos(a), o.y() + 0.35 * std::sin(a), 0.0));
     }
     auto frustum = polyActor(lines(seg), {0.10, 0.35, 0.75}, geometry::Pose::Identity());

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "common/Units.hpp"
+
 namespace weldcell::widgets {
 
 ViewRay viewRayAt(vtkRenderer* renderer, int x, int y) {
@@ -32,7 +34,7 @@ double halfViewHeightAt(vtkRenderer* renderer, const Eigen::Vector3d& p) {
   if (camera->GetParallelProjection()) return camera->GetParallelScale();
   const double* eye = camera->GetPosition();
   const double distance = (Eigen::Vector3d(eye[0], eye[1], eye[2]) - p).norm();
-  return distance * std::tan(camera->GetViewAngle() * 3.14159265358979 / 360.0);
+  return distance * std::tan(0.5 * units::degToRad(camera->GetViewAngle()));
 }
 
 double lineParameterNearest(const ViewRay& ray, const Eigen::Vector3d& o, const Eigen::Vector3d& axis, double fallback) {

@@ -5,6 +5,7 @@
 #include "CliOptions.hpp"
 #include "Command.hpp"
 #include "PerceptionCell.hpp"
+#include "common/Units.hpp"
 #include "perception/CloudIO.hpp"
 #include "perception/LiveCapture.hpp"
 #include "project/CellPerception.hpp"
@@ -12,7 +13,6 @@
 namespace weldcell::cli {
 namespace capture_command {  // file-local (named: the CLI is a unity build)
 
-constexpr double kDeg = M_PI / 180.0;
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
@@ -43,7 +43,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     if (!opt->offset.empty()) {
       auto v = parseNumberList(opt->offset, "--part-offset", 4);
       if (!v) return ctx.fail(v.error());
-      T_true = project::offsetPartPose(T_true, Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]), (*v)[3] * kDeg);
+      T_true = project::offsetPartPose(T_true, Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]), units::degToRad((*v)[3]));
     }
     // Each sensor's noise seed is seed + its index in the cell, as captureCell numbers them, so
     // --sensor NAME gives the same cloud as that sensor's file from a capture of all of them.

@@ -1,6 +1,7 @@
 // weldcell-cli check: re-checks a JSON trajectory against a cell densely (limits,
 // velocities, accelerations, collisions); exit 1 naming the first failing time.
 #include "PlanningCli.hpp"
+#include "common/Units.hpp"
 #include "export/JsonTrajectory.hpp"
 #include "planning/TrajectoryCheck.hpp"
 
@@ -28,7 +29,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       nlohmann::ordered_json j{{"passed", report.passed},
                                {"summary", report.summary()},
                                {"states_checked", report.statesChecked},
-                               {"max_joint_step_deg", report.maxJointStep * 180.0 / std::numbers::pi},
+                               {"max_joint_step_deg", units::radToDeg(report.maxJointStep)},
                                {"max_tcp_step_m", report.maxTcpStep},
                                {"issues", nlohmann::ordered_json::array()}};
       for (const auto& i : report.issues)

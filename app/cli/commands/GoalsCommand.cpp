@@ -1,9 +1,9 @@
 // weldcell-cli goals: every goal of a cell with all its IK solutions and their flags.
 #include <iomanip>
 #include <nlohmann/json.hpp>
-#include <numbers>
 
 #include "Command.hpp"
+#include "common/Units.hpp"
 #include "geometry/Pose.hpp"
 #include "project/CellModel.hpp"
 #include "project/CellCollision.hpp"
@@ -15,11 +15,10 @@ namespace weldcell::cli {
 namespace goals_command {  // file-local (named: the CLI is a unity build)
 
 using nlohmann::ordered_json;
-constexpr double kToDeg = 180.0 / std::numbers::pi;
 
 ordered_json degrees(const kinematics::JointVector& q) {
   ordered_json a = ordered_json::array();
-  for (Eigen::Index i = 0; i < q.size(); ++i) a.push_back(q[i] * kToDeg);
+  for (Eigen::Index i = 0; i < q.size(); ++i) a.push_back(units::radToDeg(q[i]));
   return a;
 }
 
@@ -102,7 +101,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       for (std::size_t i = 0; i < r.solutions.size(); ++i) {
         const auto& s = r.solutions[i];
         ctx.out << (static_cast<int>(i) == r.chosen ? "  * " : "    ");
-        for (Eigen::Index k = 0; k < s.q.size(); ++k) ctx.out << std::setw(7) << s.q[k] * kToDeg;
+        for (Eigen::Index k = 0; k < s.q.size(); ++k) ctx.out << std::setw(7) << units::radToDeg(s.q[k]);
         ctx.out << "  " << (s.withinLimits ? "within limits" : "OUT OF LIMITS")
                 << (s.collisionFree ? (*s.collisionFree ? ", collision-free" : ", COLLIDES") : ", collisions not checked")
                 << '\n';

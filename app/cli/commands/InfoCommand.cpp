@@ -1,10 +1,10 @@
 // weldcell-cli info: what a cell holds — robot and joints, tool, workpiece, fixtures, sensors, goals.
 #include <iomanip>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <sstream>
 
 #include "Command.hpp"
+#include "common/Units.hpp"
 #include "geometry/Pose.hpp"
 #include "project/CellModel.hpp"
 
@@ -12,17 +12,15 @@ namespace weldcell::cli {
 namespace info_command {  // file-local (named: the CLI is a unity build)
 
 using nlohmann::ordered_json;
-constexpr double kToDeg = 180.0 / std::numbers::pi;
-
 ordered_json poseJson(const geometry::Pose& T) {
   const Eigen::Vector3d t = T.translation();
-  const Eigen::Vector3d rpy = (geometry::rpyFromRotation(T.rotation()) * kToDeg).array() + 0.0;  // no -0.0
+  const Eigen::Vector3d rpy = (geometry::rpyFromRotation(T.rotation()) * units::radToDeg(1.0)).array() + 0.0;  // no -0.0
   return {{"xyz", {t.x(), t.y(), t.z()}}, {"rpy_deg", {rpy.x(), rpy.y(), rpy.z()}}};
 }
 
 std::string poseText(const geometry::Pose& T) {
   const Eigen::Vector3d t = T.translation();
-  const Eigen::Vector3d rpy = (geometry::rpyFromRotation(T.rotation()) * kToDeg).array() + 0.0;  // no -0.0
+  const Eigen::Vector3d rpy = (geometry::rpyFromRotation(T.rotation()) * units::radToDeg(1.0)).array() + 0.0;  // no -0.0
   std::ostringstream s;
   s << std::fixed << std::setprecision(3) << "xyz [" << t.x() << ", " << t.y() << ", " << t.z() << "] m, "
     << std::setprecision(1) << "rpy [" << rpy.x() << ", " << rpy.y() << ", " << rpy.z() << "] deg";
@@ -48,7 +46,7 @@ ordered_json infoJson(const project::CellModel& m) {
   for (int i = 0; i < m.robot.dof(); ++i) {
     const auto& joint = m.robot.joints[static_cast<std::size_t>(m.robot.activeJoints[static_cast<std::size_t>(i)])];
     const bool angular = joint.type != kinematics::Joint::Type::Prismatic;
-    const double k = angular ? kToDeg : 1.0;
+    const double k = angular ? units::radToDeg(1.0) : 1.0;
     joints.push_back({{"name", joint.name},
                       {"type", jointTypeName(joint.type)},
                       {angular ? "lower_deg" : "lower_m", joint.limits.lower * k},
@@ -71,7 +69,7 @@ ordered_json infoJson(const project::CellModel& m) {
     const auto& p = *c.workpiece.joint;
     ordered_json braces = ordered_json::array();
     for (const auto& b : p.braces)
-      braces.push_back({{"outer_diameter", b.outerDiameter}, {"angle_deg", b.angle * kToDeg}, {"length", b.length}});
+      braces.push_back({{"outer_diameter", b.outerDiameter}, {"angle_deg", units::radToDeg(b.angle)}, {"length", b.length}});
     wp["tubular_joint"] = {{"type", std::string(geometry::toString(p.type))},
                            {"chord_outer_diameter", p.chordOuterDiameter},
                            {"chord_length", p.chordLength},
@@ -103,7 +101,7 @@ ordered_json infoJson(const project::CellModel& m) {
                        {"noise", s.noise.type == perception::NoiseModel::Type::Kinect ? "kinect" : "none"}});
   j["sensors"] = sensors;
   ordered_json home = ordered_json::array();
-  for (Eigen::Index i = 0; i < m.home.size(); ++i) home.push_back(m.home[i] * kToDeg);
+  for (Eigen::Index i = 0; i < m.home.size(); ++i) home.push_back(units::radToDeg(m.home[i]));
   j["home_deg"] = home;
   ordered_json goals = ordered_json::array();
   for (const auto& g : c.goals) {
@@ -126,7 +124,7 @@ void printText(std::ostream& out, const project::CellModel& m) {
   for (int i = 0; i < m.robot.dof(); ++i) {
     const auto& joint = m.robot.joints[static_cast<std::size_t>(m.robot.activeJoints[static_cast<std::size_t>(i)])];
     const bool angular = joint.type != kinematics::Joint::Type::Prismatic;
-    const double k = angular ? kToDeg : 1.0;
+    const double k = angular ? units::radToDeg(1.0) : 1.0;
     out << "  " << std::left << std::setw(10) << joint.name << std::right << std::setprecision(1) << " ["
         << std::setw(7) << joint.limits.lower * k << ", " << std::setw(7) << joint.limits.upper * k << "] "
         << (angular ? "deg" : "m") << ", " << joint.limits.velocity * k << (angular ? " deg/s" : " m/s") << '\n';
@@ -139,7 +137,7 @@ void printText(std::ostream& out, const project::CellModel& m) {
     const auto& p = *c.workpiece.joint;
     out << geometry::toString(p.type) << " joint, chord " << p.chordOuterDiameter << " m x " << p.chordLength << " m";
     for (const auto& b : p.braces)
-      out << std::setprecision(3) << ", brace " << b.outerDiameter << " m at " << std::setprecision(1) << b.angle * kToDeg << " deg";
+      out << std::setprecision(3) << ", brace " << b.outerDiameter << " m at " << std::setprecision(1) << units::radToDeg(b.angle) << " deg";
     out << ", " << m.sections.size() << " weld sections";
   } else {
     out << "mesh " << c.workpiece.mesh.string();
@@ -159,7 +157,7 @@ void printText(std::ostream& out, const project::CellModel& m) {
         << s.intrinsics.fx << ", noise " << (s.noise.type == perception::NoiseModel::Type::Kinect ? "kinect" : "none")
         << ", at " << poseText(s.T_world_sensor) << '\n';
   out << "Home:" << std::setprecision(1);
-  for (Eigen::Index i = 0; i < m.home.size(); ++i) out << ' ' << m.home[i] * kToDeg;
+  for (Eigen::Index i = 0; i < m.home.size(); ++i) out << ' ' << units::radToDeg(m.home[i]);
   out << " deg\nGoals (" << c.goals.size() << "):\n";
   for (const auto& g : c.goals) {
     out << "  " << g.name << ": " << poseText(g.T_world_tcp);

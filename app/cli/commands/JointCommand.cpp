@@ -4,12 +4,12 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <sstream>
 
 #include "CliOptions.hpp"
 #include "Command.hpp"
 #include "common/AtomicFile.hpp"
+#include "common/Units.hpp"
 #include "geometry/MeshIO.hpp"
 #include "geometry/Seam.hpp"
 #include "geometry/TubularJoint.hpp"
@@ -19,7 +19,6 @@ namespace weldcell::cli {
 namespace joint_command {  // file-local (named: the CLI is a unity build)
 
 using namespace weldcell::geometry;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Options {
   std::string type = "Y";
@@ -114,7 +113,7 @@ Result<TubularJointParameters> parameters(const Options& o) {
                  perBrace(o.braceDiameter, "--brace-diameter", p, &BraceParameters::outerDiameter),
                  perBrace(o.braceThickness, "--brace-thickness", p, &BraceParameters::wallThickness),
                  perBrace(o.braceLength, "--brace-length", p, &BraceParameters::length),
-                 perBrace(o.braceAngle, "--brace-angle", p, &BraceParameters::angle, kDeg),
+                 perBrace(o.braceAngle, "--brace-angle", p, &BraceParameters::angle, units::degToRad(1.0)),
                  perBrace(o.bracePosition, "--brace-position", p, &BraceParameters::position)})
     if (!s) return s.error();
   if (!o.gap.empty() && p.type != TubularJointType::K) return Error::invalid("--gap: only K joints have a gap");
@@ -139,7 +138,7 @@ std::string num(double v) {
 std::string sectionAt(const std::vector<WeldSection>& sections, int brace, double t) {
   for (const auto& s : sections) {
     if (s.brace != brace) continue;
-    for (double u : {t, t - 2 * std::numbers::pi, t + 2 * std::numbers::pi})
+    for (double u : {t, t - 2 * units::kPi, t + 2 * units::kPi})
       if (u >= s.tStart && u < s.tEnd) return s.name;
   }
   return "";
@@ -153,7 +152,7 @@ std::string seamCsv(const TubularJointParameters& p, const std::vector<WeldSecti
     auto seam = sampleSeam(p, b, count);
     if (!seam) continue;  // parameters were validated
     for (const SeamPoint& s : *seam) {
-      csv += std::to_string(b) + ',' + num(s.t / kDeg);
+      csv += std::to_string(b) + ',' + num(units::radToDeg(s.t));
       for (const Eigen::Vector3d* v : {&s.position, &s.tangent, &s.chordNormal, &s.braceNormal})
         for (int k = 0; k < 3; ++k) csv += ',' + num((*v)[k]);
       csv += ',' + sectionAt(sections, b, s.t) + '\n';
@@ -177,8 +176,8 @@ int run(const Options& o, const Context& ctx) {
   WeldSectionSettings ws;
   ws.sectionsPerBrace = o.sections;
   ws.standoff = o.standoff;
-  ws.workAngle = o.workAngle * kDeg;
-  ws.travelAngle = o.travelAngle * kDeg;
+  ws.workAngle = units::degToRad(o.workAngle);
+  ws.travelAngle = units::degToRad(o.travelAngle);
   auto sections = makeWeldSections(p, ws);
   if (!sections) return ctx.fail(withFlagNames(sections.error().message));
   if (auto s = saveMesh(o.out, *mesh); !s) return ctx.fail(s.error());
@@ -195,7 +194,7 @@ int run(const Options& o, const Context& ctx) {
                       {"outer_diameter_m", b.outerDiameter},
                       {"wall_thickness_m", b.wallThickness},
                       {"length_m", b.length},
-                      {"angle_deg", b.angle / kDeg},
+                      {"angle_deg", units::radToDeg(b.angle)},
                       {"axis_origin_m", vec(a.origin)},
                       {"axis_direction", vec(a.d)}});
   }
@@ -204,8 +203,8 @@ int run(const Options& o, const Context& ctx) {
     const auto q = toXyzQuat(s.T_part_approach);
     js.push_back({{"brace", s.brace},
                   {"name", s.name},
-                  {"t_start_deg", s.tStart / kDeg},
-                  {"t_end_deg", s.tEnd / kDeg},
+                  {"t_start_deg", units::radToDeg(s.tStart)},
+                  {"t_end_deg", units::radToDeg(s.tEnd)},
                   {"start_m", vec(s.start.position)},
                   {"approach", {{"position", {q[0], q[1], q[2]}}, {"quaternion", {q[3], q[4], q[5], q[6]}}}}});
   }
@@ -242,7 +241,7 @@ int run(const Options& o, const Context& ctx) {
   if (!o.seam.empty()) ctx.out << "  seam " << o.seam << '\n';
   for (const auto& s : *sections) {
     const auto q = toXyzQuat(s.T_part_approach);
-    ctx.out << "  brace " << s.brace << " " << s.name << ": t " << s.tStart / kDeg << " .. " << s.tEnd / kDeg
+    ctx.out << "  brace " << s.brace << " " << s.name << ": t " << units::radToDeg(s.tStart) << " .. " << units::radToDeg(s.tEnd)
             << " deg, approach at (" << q[0] << ", " << q[1] << ", " << q[2] << ") m\n";
   }
   return kExitOk;

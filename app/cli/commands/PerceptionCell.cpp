@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "CliOptions.hpp"
+#include "common/Units.hpp"
 #include "geometry/MeshIO.hpp"
 #include "geometry/TubularJoint.hpp"
 #include "perception/CloudIO.hpp"
@@ -13,7 +14,6 @@
 namespace weldcell::cli {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -79,7 +79,7 @@ Result<geometry::Pose> parsePose6(const std::string& text, const std::string& fl
   auto v = parseNumberList(text, flag, 6);
   if (!v) return v.error();
   const auto& a = *v;
-  return geometry::poseFromXyzRpy({a[0], a[1], a[2]}, {a[3] * kDeg, a[4] * kDeg, a[5] * kDeg});
+  return geometry::poseFromXyzRpy({a[0], a[1], a[2]}, {units::degToRad(a[3]), units::degToRad(a[4]), units::degToRad(a[5])});
 }
 
 Result<std::optional<perception::DonSettings>> parseDon(const std::string& text) {
@@ -97,7 +97,7 @@ Result<std::optional<perception::DonSettings>> parseDon(const std::string& text)
 
 nlohmann::json poseJson(const geometry::Pose& T) {
   const auto m = geometry::toRowMajor(T);
-  const Eigen::Vector3d rpy = geometry::rpyFromRotation(T.linear()) / kDeg;
+  const Eigen::Vector3d rpy = geometry::rpyFromRotation(T.linear()) * units::radToDeg(1.0);
   return {{"matrix", std::vector<double>(m.begin(), m.end())},
           {"translation", {T.translation().x(), T.translation().y(), T.translation().z()}},
           {"rpy_deg", {rpy.x(), rpy.y(), rpy.z()}}};

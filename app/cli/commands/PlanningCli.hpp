@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <numbers>
 #include <optional>
 #include <string>
 
 #include "Command.hpp"
+#include "common/Units.hpp"
 #include "project/CellCollision.hpp"
 
 namespace weldcell::cli {
@@ -48,7 +48,7 @@ inline Result<planning::NamedGoal> resolveStop(const PlanningProject& p, const s
 
 inline nlohmann::ordered_json degreesJson(const kinematics::JointVector& q) {
   auto a = nlohmann::ordered_json::array();
-  for (Eigen::Index i = 0; i < q.size(); ++i) a.push_back(q[i] * 180.0 / std::numbers::pi);
+  for (Eigen::Index i = 0; i < q.size(); ++i) a.push_back(units::radToDeg(q[i]));
   return a;
 }
 

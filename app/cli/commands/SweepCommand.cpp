@@ -3,12 +3,12 @@
 
 #include "Command.hpp"
 #include "PerceptionCell.hpp"
+#include "common/Units.hpp"
 #include "perception/Sweep.hpp"
 
 namespace weldcell::cli {
 namespace sweep_command {  // file-local (named: the CLI is a unity build)
 
-constexpr double kDeg = M_PI / 180.0;
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   struct Options {
@@ -63,7 +63,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     scene.modelCloud = std::move(*model);
     perception::SweepSettings s;
     s.axis = *axis;
-    s.maxOffset = *axis == perception::SweepAxis::Yaw ? opt->max * kDeg : opt->max;
+    s.maxOffset = *axis == perception::SweepAxis::Yaw ? units::degToRad(opt->max) : opt->max;
     s.steps = opt->steps;
     s.seed = opt->seed;
     s.registration.method = *method;
@@ -95,10 +95,10 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       for (const auto& r : rs) {
         const bool refused = !r.error.empty();  // no pose: no errors to report
         const auto value = [&](double v) { return refused ? nlohmann::json(nullptr) : nlohmann::json(v); };
-        j.push_back({{"offset", yaw ? r.offset / kDeg : r.offset},
+        j.push_back({{"offset", yaw ? units::radToDeg(r.offset) : r.offset},
                      {"converged", r.result.converged},
                      {"translation_error", value(r.translationError)},
-                     {"rotation_error_deg", value(r.rotationError / kDeg)},
+                     {"rotation_error_deg", value(units::radToDeg(r.rotationError))},
                      {"fitness", value(r.result.fitness)},
                      {"rmse", value(r.result.rmse)},
                      {"inlier_ratio", value(r.result.inlierRatio)},
@@ -116,12 +116,12 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
         if (compare) ctx.out << se.method << ":\n";
         for (const auto& r : se.rows)
           if (!r.error.empty()) {
-            ctx.out << (yaw ? r.offset / kDeg : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": refused: " << r.error
+            ctx.out << (yaw ? units::radToDeg(r.offset) : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": refused: " << r.error
                     << '\n';
           } else {
-            ctx.out << (yaw ? r.offset / kDeg : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": "
+            ctx.out << (yaw ? units::radToDeg(r.offset) : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": "
                     << (r.result.converged ? "converged" : "NOT converged") << ", error " << r.translationError * 1000.0
-                    << " mm / " << r.rotationError / kDeg << " deg, rmse " << r.result.rmse * 1000.0 << " mm\n";
+                    << " mm / " << units::radToDeg(r.rotationError) << " deg, rmse " << r.result.rmse * 1000.0 << " mm\n";
           }
       }
       ctx.out << "-> " << opt->csv << (opt->plot.empty() ? "" : ", " + opt->plot) << '\n';

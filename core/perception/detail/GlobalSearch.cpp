@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/Units.hpp"
 #include "perception/Preprocess.hpp"
 #include "perception/detail/Icp.hpp"
 #include "perception/detail/KdTree.hpp"
@@ -28,7 +29,7 @@ struct Candidate {
   Score score;
 };
 
-constexpr double kSameBasinAngle = 1.5 * M_PI / 180.0;  ///< [rad]
+constexpr double kSameBasinAngle = units::degToRad(1.5);  ///< [rad]
 
 /// The coarse ICP runs accept neighbours up to three times as far as the nearest, and may find
 /// none for a point whose nearest lies beyond a third of the correspondence distance (a coarse
@@ -56,7 +57,7 @@ bool sameBasin(const geometry::Pose& a, const geometry::Pose& b, double coarseVo
 /// Drops the candidates tilted further than maxTilt from upright, unless none would be left
 /// (then the caller's inlier check decides). The order is kept.
 void dropTilted(std::vector<Candidate>& cands, const Eigen::Matrix3d& upright, double maxTilt) {
-  if (maxTilt >= M_PI) return;
+  if (maxTilt >= units::kPi) return;
   std::vector<Candidate> kept;
   for (const Candidate& c : cands)
     if (tiltFromUpright(c.T, upright) <= maxTilt) kept.push_back(c);
@@ -105,7 +106,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   std::vector<IcpOutcome> first(cands.size());
   tbb::parallel_for(std::size_t{0}, cands.size(), [&](std::size_t k) {
     if (progress.cancelled()) return;
-    const double yaw = 2.0 * M_PI * static_cast<double>(k % yaws) / static_cast<double>(yaws);
+    const double yaw = 2.0 * units::kPi * static_cast<double>(k % yaws) / static_cast<double>(yaws);
     geometry::Pose T_scene_model = geometry::Pose::Identity();
     T_scene_model.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * o.uprightRotation;
     T_scene_model.translation() = cs - T_scene_model.linear() * cm;
@@ -186,7 +187,7 @@ geometry::Pose halfTurnStart(const Eigen::Matrix3d& uprightRotation, const geome
   // decomposition (exact for an upright pose, the nearest yaw for a tilted one).
   const Eigen::Quaterniond q(T_scene_model.linear() * uprightRotation.transpose());
   const double yaw = 2.0 * std::atan2(q.z(), q.w());
-  T_scene_model.linear() = Eigen::AngleAxisd(yaw + M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix() * uprightRotation;
+  T_scene_model.linear() = Eigen::AngleAxisd(yaw + units::kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix() * uprightRotation;
   return T_scene_model.inverse();  // the origin stays
 }
 

@@ -7,6 +7,7 @@
 
 #include "common/Progress.hpp"
 #include "common/Result.hpp"
+#include "common/Units.hpp"
 #include "perception/PointCloud.hpp"
 #include "perception/detail/PreparedModel.hpp"
 
@@ -22,7 +23,7 @@ struct GlobalSearchOptions {
   double ambiguity = 1.5;
   /// Poses tilted further from upright than this [rad] are dropped while an upright one is
   /// left (tiltFromUpright); π keeps every pose.
-  double maxTilt = M_PI;
+  double maxTilt = units::kPi;
   std::uint64_t seed = 1;
 };
 

@@ -6,7 +6,6 @@
 /// and export tests and by the benchmarks.
 
 #include <memory>
-#include <numbers>
 
 #include "collision/CollisionWorld.hpp"
 #include "common/Units.hpp"
@@ -56,7 +55,7 @@ inline geometry::Pose at(double x, double y, double z) {
 /// Pose at (x,y,z) whose local z points along the parent's x (capsules along the forearm).
 inline geometry::Pose alongX(double x, double y, double z) {
   geometry::Pose T = at(x, y, z);
-  T.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  T.linear() = Eigen::AngleAxisd(units::kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   return T;
 }
 
@@ -121,7 +120,7 @@ inline collision::CollisionWorld makeCell(bool withRobotAcm = true) {
   add("floor", box({4, 4, 0.02}, geometry::Pose::Identity()), at(0, 0, -0.011));
   add("workbench", box({0.8, 1.2, 0.6}, geometry::Pose::Identity()), at(1.25, 0, 0.3));
   geometry::Pose chord = at(1.25, 0, 0.76);
-  chord.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  chord.linear() = Eigen::AngleAxisd(units::kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   add("chord", cylinder(0.11, 1.0, geometry::Pose::Identity()), chord);
   add("brace", cylinder(0.08, 0.45, geometry::Pose::Identity()), at(1.25, 0, 1.09));
   add("fixture_left", box({0.12, 0.12, 0.05}, geometry::Pose::Identity()), at(1.25, 0.35, 0.625));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "ExportFixture.hpp"
+#include "common/Units.hpp"
 #include "export/JsonTrajectory.hpp"
 #include "export/RapidWriter.hpp"
 
@@ -32,7 +33,7 @@ TEST(ExportGate, APassingTrajectoryIsExportedWithTheFreshVerdict) {
   EXPECT_FALSE(writeRapid(doc).ok()) << "the verdict of the file alone is not enough";
   const auto report = recheck(doc, world, test::torchTcp());
   ASSERT_TRUE(report.passed) << report.summary();
-  EXPECT_LE(report.maxJointStep, 0.5 * 3.14159265358979 / 180.0 + 1e-12);
+  EXPECT_LE(report.maxJointStep, units::degToRad(0.5) + 1e-12);
   EXPECT_LE(report.maxTcpStep, 1e-3 + 1e-12);
   EXPECT_GT(report.statesChecked, 10u);
   const auto mod = writeRapid(doc);

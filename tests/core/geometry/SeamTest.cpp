@@ -4,14 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <random>
+
+#include "common/Units.hpp"
 
 namespace weldcell::geometry {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+using units::kPi;
 using P = TubularJointParameters;
 
 double distanceToChordAxis(const Eigen::Vector3d& p) {
@@ -37,7 +37,7 @@ std::vector<P> randomJoints(int count) {
     for (auto& b : p.braces) {
       b.outerDiameter = p.chordOuterDiameter * (0.2 + 0.78 * u(rng));
       b.wallThickness = 0.2 * b.outerDiameter * (0.1 + 0.9 * u(rng));
-      b.angle = type == TubularJointType::T ? kPi / 2 : (15.0 + 75.0 * u(rng)) * kDeg;
+      b.angle = type == TubularJointType::T ? kPi / 2 : units::degToRad(15.0 + 75.0 * u(rng));
       b.length = 5.0;
       b.position = 0.2 * (u(rng) - 0.5);
       b.lean = u(rng) < 0.5 ? BraceLean::PlusX : BraceLean::MinusX;
@@ -78,12 +78,12 @@ TEST(SeamTest, MatchesTheClassicSaddleCurve) {
   // x = x_b + lean (a cos phi + r cos t sin phi), y = lean r sin t, z = sqrt(R^2 - r^2 sin^2 t),
   // a = (z + r cos t cos phi) / sin phi.
   P p = P::defaults(TubularJointType::Y);
-  p.braces[0].angle = 50 * kDeg;
+  p.braces[0].angle = units::degToRad(50);
   p.braces[0].position = 0.07;
   p.braces[0].lean = BraceLean::MinusX;
   auto axes = resolveBraces(p);
   ASSERT_TRUE(axes.ok());
-  const double R = 0.25, r = p.braces[0].outerDiameter / 2, phi = 50 * kDeg, lean = -1;
+  const double R = 0.25, r = p.braces[0].outerDiameter / 2, phi = units::degToRad(50), lean = -1;
   for (int k = 0; k < 36; ++k) {
     const double t = 2 * kPi * k / 36;
     const double z = std::sqrt(R * R - r * r * std::sin(t) * std::sin(t));

@@ -5,17 +5,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <set>
 
+#include "common/Units.hpp"
 #include "geometry/TubularJoint.hpp"
 
 namespace weldcell::geometry {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+using units::kPi;
 using P = TubularJointParameters;
 
 /// Volume of a brace cylinder of radius rho from the chord's outer cylinder (radius R) to the
@@ -55,7 +54,7 @@ P variant(TubularJointType type, int i) {
       b.wallThickness = 0.03;
       b.length = 1.2;
     }
-    if (type == TubularJointType::Y) p.braces[0].angle = 30 * kDeg, p.braces[0].length = 1.5;
+    if (type == TubularJointType::Y) p.braces[0].angle = units::degToRad(30), p.braces[0].length = 1.5;
     if (type == TubularJointType::K) p.gap = 0.03, p.chordLength = 3.0;
   }
   return p;
@@ -156,7 +155,7 @@ bool edgeCrossesTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, con
 TEST(TubularJointMeshTest, HasNoSelfIntersections) {
   for (auto type : {TubularJointType::Y, TubularJointType::K}) {
     P p = P::defaults(type);
-    if (type == TubularJointType::Y) p.braces[0].angle = 25 * kDeg, p.braces[0].length = 1.5;  // thin heel wedge
+    if (type == TubularJointType::Y) p.braces[0].angle = units::degToRad(25), p.braces[0].length = 1.5;  // thin heel wedge
     if (type == TubularJointType::K) p.gap = 0.01;
     auto mesh = makeTubularJointMesh(p, {24, 2});
     ASSERT_TRUE(mesh.ok()) << mesh.error().message;
@@ -206,7 +205,7 @@ TEST(TubularJointMeshTest, RandomValidJointsGiveClosedOutwardMeshes) {
     for (auto& b : p.braces) {
       b.outerDiameter = p.chordOuterDiameter * (0.1 + 0.89 * u(rng));
       b.wallThickness = b.outerDiameter * (0.01 + 0.4 * u(rng));
-      b.angle = type == TubularJointType::T ? kPi / 2 : (10 + 80 * u(rng)) * kDeg;
+      b.angle = type == TubularJointType::T ? kPi / 2 : units::degToRad(10 + 80 * u(rng));
       b.length = 0.2 + 4 * u(rng);
       b.position = 0.5 * (u(rng) - 0.5);
       b.lean = u(rng) < 0.5 ? BraceLean::PlusX : BraceLean::MinusX;

@@ -4,14 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
+#include "common/Units.hpp"
 #include "geometry/Seam.hpp"
 
 namespace weldcell::geometry {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 using P = TubularJointParameters;
 
 std::string errorOf(const P& p) {
@@ -31,7 +30,7 @@ TEST(TubularJointTest, DefaultsAreValidAndOfOffshoreProportions) {
     }
   }
   EXPECT_EQ(P::defaults(TubularJointType::K).braces.size(), 2u);
-  EXPECT_NEAR(P::defaults(TubularJointType::T).braces[0].angle, 90 * kDeg, 1e-12);
+  EXPECT_NEAR(P::defaults(TubularJointType::T).braces[0].angle, units::degToRad(90), 1e-12);
 }
 
 TEST(TubularJointTest, TypeNamesRoundTrip) {
@@ -57,13 +56,13 @@ TEST(TubularJointTest, BraceWiderThanChordIsRejected) {
 TEST(TubularJointTest, AnglesOutsideTheRangeAreRejected) {
   P p = P::defaults(TubularJointType::Y);
   for (double deg : {0.0, -30.0, 91.0, 180.0, 5.0}) {
-    p.braces[0].angle = deg * kDeg;
+    p.braces[0].angle = units::degToRad(deg);
     EXPECT_NE(errorOf(p).find("braces[0].angle"), std::string::npos) << deg << ": " << errorOf(p);
   }
   p.braces[0].angle = std::nan("");
   EXPECT_NE(errorOf(p).find("braces[0].angle"), std::string::npos);
   P t = P::defaults(TubularJointType::T);
-  t.braces[0].angle = 60 * kDeg;
+  t.braces[0].angle = units::degToRad(60);
   EXPECT_NE(errorOf(t).find("braces[0].angle"), std::string::npos);
 }
 
@@ -123,8 +122,8 @@ TEST(TubularJointTest, KBracePositionsFollowFromTheGap) {
     ASSERT_TRUE(axes.ok()) << axes.error().message;
     const double R = 0.5 * p.chordOuterDiameter;
     // crown toes (t = pi) on the chord's top line, gap apart, symmetric about x = 0
-    const SeamPoint toe0 = seamPoint((*axes)[0], (*axes)[0].outerRadius, R, std::numbers::pi);
-    const SeamPoint toe1 = seamPoint((*axes)[1], (*axes)[1].outerRadius, R, std::numbers::pi);
+    const SeamPoint toe0 = seamPoint((*axes)[0], (*axes)[0].outerRadius, R, units::kPi);
+    const SeamPoint toe1 = seamPoint((*axes)[1], (*axes)[1].outerRadius, R, units::kPi);
     EXPECT_NEAR(toe0.position.z(), R, 1e-12);
     EXPECT_NEAR(toe0.position.y(), 0.0, 1e-12);
     EXPECT_NEAR(toe0.position.x(), -gap / 2, 1e-12);
@@ -138,13 +137,13 @@ TEST(TubularJointTest, KBracePositionsFollowFromTheGap) {
 
 TEST(TubularJointTest, BraceFramesAreRightHandedAndFollowTheAngle) {
   P p = P::defaults(TubularJointType::Y);
-  p.braces[0].angle = 55 * kDeg;
+  p.braces[0].angle = units::degToRad(55);
   p.braces[0].position = 0.1;
   p.braces[0].lean = BraceLean::MinusX;
   auto axes = resolveBraces(p);
   ASSERT_TRUE(axes.ok());
   const BraceAxis& a = (*axes)[0];
-  EXPECT_NEAR(std::acos(std::abs(a.d.x())), 55 * kDeg, 1e-12);
+  EXPECT_NEAR(std::acos(std::abs(a.d.x())), units::degToRad(55), 1e-12);
   EXPECT_LT(a.d.x(), 0.0);
   EXPECT_NEAR(a.origin.x(), 0.1, 1e-15);
   EXPECT_NEAR(a.e1.cross(a.e2).dot(a.d), 1.0, 1e-12);

@@ -4,14 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <set>
+
+#include "common/Units.hpp"
 
 namespace weldcell::geometry {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+using units::kPi;
 using P = TubularJointParameters;
 
 TEST(WeldSectionTest, FourNamedSectionsPerBraceByDefault) {
@@ -100,10 +100,10 @@ TEST(WeldSectionTest, WorkAndTravelAnglesTiltTheTorch) {
   auto plain = makeWeldSections(p);
   ASSERT_TRUE(plain.ok());
   WeldSectionSettings work;
-  work.workAngle = 10 * kDeg;
+  work.workAngle = units::degToRad(10);
   auto tilted = makeWeldSections(p, work);
   WeldSectionSettings travel;
-  travel.travelAngle = 15 * kDeg;
+  travel.travelAngle = units::degToRad(15);
   auto pushed = makeWeldSections(p, travel);
   ASSERT_TRUE(tilted.ok() && pushed.ok());
   for (std::size_t i = 0; i < plain->size(); ++i) {
@@ -111,9 +111,9 @@ TEST(WeldSectionTest, WorkAndTravelAnglesTiltTheTorch) {
     const Eigen::Vector3d zw = (*tilted)[i].T_part_approach.linear().col(2);
     const Eigen::Vector3d zt = (*pushed)[i].T_part_approach.linear().col(2);
     const SeamPoint& s = (*plain)[i].start;
-    EXPECT_NEAR(std::acos(std::clamp(z0.dot(zw), -1.0, 1.0)), 10 * kDeg, 1e-12);
+    EXPECT_NEAR(std::acos(std::clamp(z0.dot(zw), -1.0, 1.0)), units::degToRad(10), 1e-12);
     EXPECT_GT(zw.dot(-s.braceNormal), z0.dot(-s.braceNormal));  // aims more at the brace wall
-    EXPECT_NEAR(zt.dot(s.tangent), std::sin(15 * kDeg), 1e-9);  // points ahead: push
+    EXPECT_NEAR(zt.dot(s.tangent), std::sin(units::degToRad(15)), 1e-9);  // points ahead: push
     // still at the stand-off from the seam point, along the tilted axis
     const Pose& T = (*tilted)[i].T_part_approach;
     EXPECT_LT((T.translation() + work.standoff * zw - s.position).norm(), 1e-12);
@@ -133,7 +133,7 @@ TEST(WeldSectionTest, BadSettingsAreNamed) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("standoff"), std::string::npos);
   s = {};
-  s.workAngle = 95 * kDeg;
+  s.workAngle = units::degToRad(95);
   r = makeWeldSections(p, s);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("workAngle"), std::string::npos);

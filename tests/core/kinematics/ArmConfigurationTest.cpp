@@ -14,7 +14,7 @@
 namespace weldcell::kinematics {
 namespace {
 
-using test::deg;
+using units::degToRad;
 
 JointVector q6(double a, double b, double c, double d, double e, double f) {
   JointVector q(6);
@@ -47,15 +47,15 @@ TEST(ArmConfiguration, ZeroIsCfx0AndTheQuadrants) {
   EXPECT_EQ(*cd, (std::array<int, 4>{0, 0, 0, 0}));
   EXPECT_EQ(quadrant(0.0), 0);
   EXPECT_EQ(quadrant(-1e-12), 0) << "within the tolerance of the border";
-  EXPECT_EQ(quadrant(deg(89.9)), 0);
-  EXPECT_EQ(quadrant(deg(90.0)), 1);
-  EXPECT_EQ(quadrant(deg(-0.1)), -1);
-  EXPECT_EQ(quadrant(deg(-90.1)), -2);
-  EXPECT_EQ(quadrant(deg(179.0)), 1);
-  EXPECT_EQ(quadrant(deg(-180.0)), -2);
-  EXPECT_EQ(quadrant(deg(370.0)), 4);
-  EXPECT_EQ(quadrant(deg(-370.0)), -5);
-  const auto c = abbConfData(m, q6(deg(135), 0, 0, deg(-100), deg(20), deg(300)));
+  EXPECT_EQ(quadrant(degToRad(89.9)), 0);
+  EXPECT_EQ(quadrant(degToRad(90.0)), 1);
+  EXPECT_EQ(quadrant(degToRad(-0.1)), -1);
+  EXPECT_EQ(quadrant(degToRad(-90.1)), -2);
+  EXPECT_EQ(quadrant(degToRad(179.0)), 1);
+  EXPECT_EQ(quadrant(degToRad(-180.0)), -2);
+  EXPECT_EQ(quadrant(degToRad(370.0)), 4);
+  EXPECT_EQ(quadrant(degToRad(-370.0)), -5);
+  const auto c = abbConfData(m, q6(degToRad(135), 0, 0, degToRad(-100), degToRad(20), degToRad(300)));
   ASSERT_TRUE(c.ok());
   EXPECT_EQ(*c, (std::array<int, 4>{1, -2, 3, 0}));
 }
@@ -69,16 +69,16 @@ TEST(ArmConfiguration, HandMadeConfigurationsOfEachBranch) {
   // IRB 2600: the elbow is behind the lower arm when q3 < -81.8 deg (atan(115/795) past -90);
   // q2 = -86 deg leans the arm back past axis 1
   const Case cases[] = {
-      {q6(0, 0, 0, 0, deg(30), 0), 0},
-      {q6(0, 0, 0, 0, deg(-30), 0), 1},
-      {q6(0, deg(34), deg(-115), 0, deg(30), 0), 2},
-      {q6(0, deg(34), deg(-115), 0, deg(-30), 0), 3},
-      {q6(0, deg(-86), 0, 0, deg(30), 0), 4},
-      {q6(0, deg(-86), 0, 0, deg(-30), 0), 5},
-      {q6(0, deg(-86), deg(-115), 0, deg(30), 0), 6},
-      {q6(0, deg(-86), deg(-115), 0, deg(-30), 0), 7},
-      {q6(deg(150), deg(-86), deg(-115), deg(200), deg(-30), deg(-200)), 7},  // axis 1 turned: same branch
-      {q6(deg(-120), deg(34), deg(-115), 0, deg(30), 0), 2},
+      {q6(0, 0, 0, 0, degToRad(30), 0), 0},
+      {q6(0, 0, 0, 0, degToRad(-30), 0), 1},
+      {q6(0, degToRad(34), degToRad(-115), 0, degToRad(30), 0), 2},
+      {q6(0, degToRad(34), degToRad(-115), 0, degToRad(-30), 0), 3},
+      {q6(0, degToRad(-86), 0, 0, degToRad(30), 0), 4},
+      {q6(0, degToRad(-86), 0, 0, degToRad(-30), 0), 5},
+      {q6(0, degToRad(-86), degToRad(-115), 0, degToRad(30), 0), 6},
+      {q6(0, degToRad(-86), degToRad(-115), 0, degToRad(-30), 0), 7},
+      {q6(degToRad(150), degToRad(-86), degToRad(-115), degToRad(200), degToRad(-30), degToRad(-200)), 7},  // axis 1 turned: same branch
+      {q6(degToRad(-120), degToRad(34), degToRad(-115), 0, degToRad(30), 0), 2},
   };
   for (const auto& c : cases) {
     const auto a = armConfiguration(m, c.q);
@@ -86,7 +86,7 @@ TEST(ArmConfiguration, HandMadeConfigurationsOfEachBranch) {
     EXPECT_EQ(a->cfx(), c.cfx) << "q = " << c.q.transpose() << ": " << a->describe();
     EXPECT_EQ(*a, fromLinkFrames(m, c.q)) << "q = " << c.q.transpose();
   }
-  EXPECT_EQ(armConfiguration(m, q6(0, deg(-86), deg(-115), 0, deg(-30), 0))->describe(), "back/back/-");
+  EXPECT_EQ(armConfiguration(m, q6(0, degToRad(-86), degToRad(-115), 0, degToRad(-30), 0))->describe(), "back/back/-");
 }
 
 TEST(ArmConfiguration, AgreesWithTheLinkFramesOnRandomConfigurations) {

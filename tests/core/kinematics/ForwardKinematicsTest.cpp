@@ -3,17 +3,18 @@
 #include <gtest/gtest.h>
 
 #include "KinematicsTestUtil.hpp"
+#include "common/Units.hpp"
 #include "kinematics/Jacobian.hpp"
 
 namespace weldcell::kinematics {
 namespace {
 
-using test::deg;
+using units::degToRad;
 
 JointVector joints(const std::vector<double>& degrees) {
   JointVector q(static_cast<Eigen::Index>(degrees.size()));
   Eigen::Index i = 0;
-  for (double d : degrees) q[i++] = deg(d);
+  for (double d : degrees) q[i++] = degToRad(d);
   return q;
 }
 

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "KinematicsTestUtil.hpp"
+#include "common/Units.hpp"
 #include "kinematics/DlsSolver.hpp"
 #include "kinematics/InverseKinematics.hpp"
 #include "kinematics/Tool.hpp"
@@ -121,7 +122,7 @@ TEST(Tool, SwanNeckTorchLoadsAndItsTcpIsReachable) {
   const double reach = t->T_flange_tcp.translation().norm();
   EXPECT_GT(reach, 0.35);
   EXPECT_LT(reach, 0.45);
-  const double bend = std::acos(t->T_flange_tcp.linear().col(2).z()) * 180 / M_PI;
+  const double bend = units::radToDeg(std::acos(t->T_flange_tcp.linear().col(2).z()));
   EXPECT_GT(bend, 22.0);
   EXPECT_LT(bend, 45.0);
   ASSERT_EQ(t->visuals.size(), 1u);

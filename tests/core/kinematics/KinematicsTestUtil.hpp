@@ -5,6 +5,7 @@
 #include <random>
 
 #include "TestData.hpp"
+#include "common/Units.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "kinematics/UrdfLoader.hpp"
 
@@ -41,8 +42,6 @@ inline kinematics::JointVector randomConfig(const kinematics::RobotModel& m, std
   }
   return q;
 }
-
-inline double deg(double d) { return d * M_PI / 180.0; }
 
 /// Translation [m] and rotation [rad] between two poses, accurate near zero (the rotation
 /// through the quaternion, not acos of the trace, whose resolution is only ~1e-8 rad).

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "KinematicsTestUtil.hpp"
+#include "common/Units.hpp"
 #include "kinematics/InverseKinematics.hpp"
 #include "kinematics/OpwKinematics.hpp"
 #include "kinematics/RobotDescription.hpp"
@@ -10,7 +11,7 @@
 namespace weldcell::kinematics {
 namespace {
 
-using test::deg;
+using units::degToRad;
 
 TEST(OpwDetection, BundledRobotHasTheDocumentedParameters) {
   const RobotModel& m = test::bundledRobot();
@@ -93,7 +94,7 @@ TEST(OpwIk, KukaKr16ParametersAndSignCorrections) {
   // (horizontal at q = 0), axis 4 35 mm below axis 3, wrist 670 mm further, flange 158 mm
   EXPECT_NEAR(p.a1, 0.260, 1e-9);
   EXPECT_NEAR(p.a2, 0.035, 1e-9);
-  EXPECT_NEAR(p.offsets[1], -M_PI / 2, 1e-12);
+  EXPECT_NEAR(p.offsets[1], -units::kPi / 2, 1e-12);
   EXPECT_NEAR(p.c1, 0.675, 1e-9);
   EXPECT_NEAR(p.c2, 0.680, 1e-9);
   EXPECT_NEAR(p.c3, 0.670, 1e-9);
@@ -128,7 +129,7 @@ TEST(OpwIk, AllEightBranchesOfAGenericPose) {
   const IkResult r = solveIk(m, forwardKinematics(m, q), &q);
   EXPECT_GT(r.solutions.size(), 8u);
   JointVector turned = q;
-  turned[5] -= 2 * M_PI;
+  turned[5] -= 2 * units::kPi;
   bool hasTurn = false;
   for (const auto& sol : r.solutions) hasTurn = hasTurn || (sol - turned).cwiseAbs().maxCoeff() < 1e-9;
   EXPECT_TRUE(hasTurn);
@@ -176,7 +177,7 @@ TEST(OpwIk, UnreachableAndOutOfLimitPoses) {
   JointVector q(6);
   q << 0, 0.2, -0.3, 0, 0, 0;
   Pose T = forwardKinematics(m, q);
-  T.linear() = T.linear() * Eigen::AngleAxisd(deg(179), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  T.linear() = T.linear() * Eigen::AngleAxisd(degToRad(179), Eigen::Vector3d::UnitY()).toRotationMatrix();
   const IkResult o = solveIk(m, T);
   for (const auto& s : o.solutions) EXPECT_TRUE(m.withinLimits(s));
   if (!o.ok()) {
@@ -216,7 +217,7 @@ TEST(OpwDetection, RejectsChainsThatAreNotOpw) {
   RobotModel m = test::bundledRobot();
   m.opw.reset();
   // tilt axis 3 by a degree: axes 2 and 3 no longer parallel
-  m.joints[2].axis = Eigen::Vector3d(0, std::cos(deg(1)), std::sin(deg(1)));
+  m.joints[2].axis = Eigen::Vector3d(0, std::cos(degToRad(1)), std::sin(degToRad(1)));
   auto r = detectOpwParameters(m);
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("not an OPW arm"), std::string::npos);

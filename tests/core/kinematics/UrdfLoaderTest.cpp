@@ -4,13 +4,14 @@
 #include <fstream>
 
 #include "KinematicsTestUtil.hpp"
+#include "common/Units.hpp"
 #include "geometry/MeshIO.hpp"
 #include "kinematics/UrdfLoader.hpp"
 
 namespace weldcell::kinematics {
 namespace {
 
-using test::deg;
+using units::degToRad;
 namespace fs = std::filesystem;
 
 void write(const fs::path& p, const std::string& text) {
@@ -38,9 +39,9 @@ TEST(UrdfLoader, BundledRobotHasTheSpecifiedJoints) {
   const double lo[] = {-180, -95, -180, -400, -120, -400}, hi[] = {180, 155, 75, 400, 120, 400};
   const double vel[] = {175, 175, 175, 360, 360, 360}, acc[] = {10, 10, 10, 25, 25, 25};
   for (int i = 0; i < 6; ++i) {
-    EXPECT_NEAR(m.limits(i).lower, deg(lo[i]), 1e-12) << i;
-    EXPECT_NEAR(m.limits(i).upper, deg(hi[i]), 1e-12) << i;
-    EXPECT_NEAR(m.limits(i).velocity, deg(vel[i]), 1e-12) << i;
+    EXPECT_NEAR(m.limits(i).lower, degToRad(lo[i]), 1e-12) << i;
+    EXPECT_NEAR(m.limits(i).upper, degToRad(hi[i]), 1e-12) << i;
+    EXPECT_NEAR(m.limits(i).velocity, degToRad(vel[i]), 1e-12) << i;
     EXPECT_DOUBLE_EQ(m.limits(i).acceleration, acc[i]) << i;  // from abb_irb2600.robot.json
   }
   for (int l = 0; l < m.tipLink; ++l) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common/Units.hpp"
 #include "geometry/TriangleMesh.hpp"
 #include "perception/ModelCloud.hpp"
 #include "perception/Preprocess.hpp"
@@ -16,7 +17,7 @@ namespace weldcell::perception::scenes {
 inline geometry::TriangleMesh cylinder(double r, double length, int segments = 64) {
   geometry::TriangleMesh m;
   for (int i = 0; i < segments; ++i) {
-    const double a = 2.0 * M_PI * i / segments;
+    const double a = 2.0 * units::kPi * i / segments;
     m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
     m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), length);
   }
@@ -49,12 +50,12 @@ inline geometry::TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector
 inline geometry::TriangleMesh joint() {
   geometry::TriangleMesh chord = cylinder(0.1, 0.8, 96);
   geometry::Pose T = geometry::Pose::Identity();
-  T.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  T.linear() = Eigen::AngleAxisd(units::kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(-0.4, 0, 0);
   chord.transform(T);
   geometry::TriangleMesh brace = cylinder(0.06, 0.4, 64);
   geometry::Pose B = geometry::Pose::Identity();
-  B.linear() = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitY()).toRotationMatrix();  // 60° from chord
+  B.linear() = Eigen::AngleAxisd(units::kPi / 6, Eigen::Vector3d::UnitY()).toRotationMatrix();  // 60° from chord
   B.translation() = Eigen::Vector3d(0.1, 0, 0.0);
   brace.transform(B);
   chord.append(brace);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "TestData.hpp"
+#include "common/Units.hpp"
 #include "geometry/MeshIO.hpp"
 #include "perception/CloudIO.hpp"
 #include "perception/ModelCloud.hpp"
@@ -43,7 +44,7 @@ TEST(RealScan, TeeMeshFoundInTheTableScanWithoutAGuess) {
   EXPECT_NEAR(t.y(), -0.6096, 0.03) << t.transpose();
   EXPECT_NEAR(t.z(), 0.0254, 0.02) << t.transpose();
   const Eigen::Vector3d up = r->T_scene_model.linear() * Eigen::Vector3d::UnitZ();
-  EXPECT_GT(up.z(), std::cos(5.0 * M_PI / 180.0)) << "the tee stands upright";
+  EXPECT_GT(up.z(), std::cos(units::degToRad(5.0))) << "the tee stands upright";
   EXPECT_GT(r->inlierRatio, 0.5);
 }
 

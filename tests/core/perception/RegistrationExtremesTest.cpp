@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "PerceptionTestScenes.hpp"
+#include "common/Units.hpp"
 #include "perception/Registration.hpp"
 #include "perception/Sweep.hpp"
 
@@ -28,15 +29,15 @@ TEST_P(GlobalExtremes, RecoverThePoseTo2mmAndHalfADegree) {
   EXPECT_TRUE(r->converged) << r->message;
   const auto e = geometry::poseError(r->T_scene_model, truth);
   EXPECT_LT(e.translation, 0.002);
-  EXPECT_LT(e.rotation, 0.5 * M_PI / 180.0);
+  EXPECT_LT(e.rotation, units::degToRad(0.5));
 }
 
 INSTANTIATE_TEST_SUITE_P(Sweep, GlobalExtremes,
                          ::testing::Values(Extreme{"x600mm", SweepAxis::X, 0.6}, Extreme{"xMinus600mm", SweepAxis::X, -0.6},
                                            Extreme{"y600mm", SweepAxis::Y, 0.6}, Extreme{"z600mm", SweepAxis::Z, 0.6},
-                                           Extreme{"yaw18deg", SweepAxis::Yaw, 18.0 * M_PI / 180.0},
+                                           Extreme{"yaw18deg", SweepAxis::Yaw, units::degToRad(18.0)},
                                            Extreme{"y1m", SweepAxis::Y, -1.0},
-                                           Extreme{"yaw180deg", SweepAxis::Yaw, M_PI}),
+                                           Extreme{"yaw180deg", SweepAxis::Yaw, units::kPi}),
                          [](const ::testing::TestParamInfo<Extreme>& p) { return std::string(p.param.name); });
 
 }  // namespace

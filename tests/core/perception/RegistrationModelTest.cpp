@@ -7,6 +7,7 @@
 #include <random>
 
 #include "PerceptionTestScenes.hpp"
+#include "common/Units.hpp"
 #include "perception/Registration.hpp"
 #include "perception/detail/GlobalSearch.hpp"
 #include "perception/detail/Icp.hpp"
@@ -15,12 +16,11 @@
 namespace weldcell::perception {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 geometry::Pose shiftedTruth() {
   geometry::Pose T = scenes::nominalPose();
   T.translation() += Eigen::Vector3d(0.12, -0.05, 0.0);
-  T.linear() = Eigen::AngleAxisd(7.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.linear() = Eigen::AngleAxisd(units::degToRad(7.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return T;
 }
 
@@ -44,7 +44,7 @@ TEST(RegistrationModel, APreparedModelRegistersAsTheCloudDoes) {
   EXPECT_TRUE(viaPrepared->T_scene_model.isApprox(viaCloud->T_scene_model, 1e-9));
   const auto e = geometry::poseError(viaPrepared->T_scene_model, truth);
   EXPECT_LT(e.translation, 0.002);
-  EXPECT_LT(e.rotation, 0.5 * kDeg);
+  EXPECT_LT(e.rotation, units::degToRad(0.5));
 
   // the same prepared model again (as the sweep does): the same answer
   auto again = registerModel(*model, clouds, s);
@@ -90,13 +90,13 @@ TEST(ChordTurnStarts, TurnThePoseAboutThePartsLongAxisThroughItsTop) {
   geometry::Pose T = geometry::Pose::Identity();  // T_model_scene
   T.translation() = Eigen::Vector3d(0.3, -0.2, 0.1);
   T.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const auto starts = detail::chordTurnStarts(detail::prepared(*model), Eigen::Matrix3d::Identity(), T, 2.0 * kDeg);
+  const auto starts = detail::chordTurnStarts(detail::prepared(*model), Eigen::Matrix3d::Identity(), T, units::degToRad(2.0));
   ASSERT_EQ(starts.size(), 2u);
   const Eigen::Vector3d top = detail::prepared(*model).coarse.centroid() +
                               Eigen::Vector3d(0, 0, 0.2 - detail::prepared(*model).coarse.centroid().z());
   for (const auto& S : starts) {
     const geometry::Pose turn = T * S.inverse();  // part-frame motion between the two T_scene_model
-    EXPECT_NEAR(Eigen::AngleAxisd(turn.linear()).angle(), 2.0 * kDeg, 1e-9);
+    EXPECT_NEAR(Eigen::AngleAxisd(turn.linear()).angle(), units::degToRad(2.0), 1e-9);
     EXPECT_NEAR(std::abs(Eigen::AngleAxisd(turn.linear()).axis().x()), 1.0, 1e-3);
     EXPECT_LT((turn * top - top).norm(), 1e-3) << "the top stays";
   }
@@ -104,7 +104,7 @@ TEST(ChordTurnStarts, TurnThePoseAboutThePartsLongAxisThroughItsTop) {
 
 TEST(TiltFromUpright, MeasuresHowFarThePartLeftUpright) {
   // upright as a part 45 deg about x (the demo K joint's roll): any yaw keeps it upright
-  const Eigen::Matrix3d upright = Eigen::AngleAxisd(-45.0 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d upright = Eigen::AngleAxisd(units::degToRad(-45.0), Eigen::Vector3d::UnitX()).toRotationMatrix();
   const auto atRotation = [](const Eigen::Matrix3d& R) {  // T_model_scene of a part at rotation R
     geometry::Pose T_scene_model = geometry::Pose::Identity();
     T_scene_model.linear() = R;
@@ -112,17 +112,17 @@ TEST(TiltFromUpright, MeasuresHowFarThePartLeftUpright) {
     return geometry::Pose(T_scene_model.inverse());
   };
   for (const double yaw : {0.0, 37.0, 180.0, -90.0})
-    EXPECT_NEAR(detail::tiltFromUpright(atRotation(Eigen::AngleAxisd(yaw * kDeg, Eigen::Vector3d::UnitZ()) * upright), upright),
+    EXPECT_NEAR(detail::tiltFromUpright(atRotation(Eigen::AngleAxisd(units::degToRad(yaw), Eigen::Vector3d::UnitZ()) * upright), upright),
                 0.0, 1e-9)
         << yaw;
-  const Eigen::Matrix3d tipped = Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix() * upright;
-  EXPECT_NEAR(detail::tiltFromUpright(atRotation(tipped), upright), 20.0 * kDeg, 1e-9);
-  const Eigen::Matrix3d over = Eigen::AngleAxisd(M_PI, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix() * upright;
-  EXPECT_NEAR(detail::tiltFromUpright(atRotation(over), upright), M_PI, 1e-9);
+  const Eigen::Matrix3d tipped = Eigen::AngleAxisd(units::degToRad(20.0), Eigen::Vector3d::UnitY()).toRotationMatrix() * upright;
+  EXPECT_NEAR(detail::tiltFromUpright(atRotation(tipped), upright), units::degToRad(20.0), 1e-9);
+  const Eigen::Matrix3d over = Eigen::AngleAxisd(units::kPi, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix() * upright;
+  EXPECT_NEAR(detail::tiltFromUpright(atRotation(over), upright), units::kPi, 1e-9);
 }
 
 TEST(HalfTurnStart, TurnsThePartRoundTheVerticalThroughItsOrigin) {
-  const Eigen::Matrix3d upright = Eigen::AngleAxisd(-45.0 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d upright = Eigen::AngleAxisd(units::degToRad(-45.0), Eigen::Vector3d::UnitX()).toRotationMatrix();
   geometry::Pose T_scene_model = geometry::Pose::Identity();
   T_scene_model.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix() * upright;
   T_scene_model.translation() = Eigen::Vector3d(0.9, 0.1, 1.2);
@@ -130,26 +130,26 @@ TEST(HalfTurnStart, TurnsThePartRoundTheVerticalThroughItsOrigin) {
   const geometry::Pose turned = detail::halfTurnStart(upright, T).inverse();  // T_scene_model'
   EXPECT_LT((turned.translation() - T_scene_model.translation()).norm(), 1e-12) << "the origin stays";
   const Eigen::AngleAxisd d(turned.linear() * T_scene_model.linear().transpose());  // in the scene
-  EXPECT_NEAR(d.angle(), M_PI, 1e-9);
+  EXPECT_NEAR(d.angle(), units::kPi, 1e-9);
   EXPECT_NEAR(std::abs(d.axis().z()), 1.0, 1e-9) << "about the vertical";
   EXPECT_NEAR(detail::tiltFromUpright(turned.inverse(), upright), 0.0, 1e-9);
   EXPECT_TRUE(detail::halfTurnStart(upright, detail::halfTurnStart(upright, T)).isApprox(T, 1e-12));
 }
 
 TEST(HalfTurnStart, SetsATiltedPartUprightAtTheTurnedYaw) {
-  const Eigen::Matrix3d upright = Eigen::AngleAxisd(-45.0 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d upright = Eigen::AngleAxisd(units::degToRad(-45.0), Eigen::Vector3d::UnitX()).toRotationMatrix();
   for (const double yaw : {-170.0, -80.0, 0.0, 35.0, 100.0}) {
     geometry::Pose T_scene_model = geometry::Pose::Identity();  // yaw, then tipped 20 deg about a horizontal axis
-    T_scene_model.linear() = Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix() *
-                             Eigen::AngleAxisd(yaw * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() * upright;
+    T_scene_model.linear() = Eigen::AngleAxisd(units::degToRad(20.0), Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix() *
+                             Eigen::AngleAxisd(units::degToRad(yaw), Eigen::Vector3d::UnitZ()).toRotationMatrix() * upright;
     T_scene_model.translation() = Eigen::Vector3d(0.9, 0.1, 1.2);
-    ASSERT_NEAR(detail::tiltFromUpright(T_scene_model.inverse(), upright), 20.0 * kDeg, 1e-9);
+    ASSERT_NEAR(detail::tiltFromUpright(T_scene_model.inverse(), upright), units::degToRad(20.0), 1e-9);
     const geometry::Pose turned = detail::halfTurnStart(upright, T_scene_model.inverse()).inverse();
     EXPECT_NEAR(detail::tiltFromUpright(turned.inverse(), upright), 0.0, 1e-9) << yaw;
     EXPECT_LT((turned.translation() - T_scene_model.translation()).norm(), 1e-12) << "the origin stays";
     // turned round: 180 deg from the tipped pose's heading, within the tilt
-    const Eigen::Matrix3d expected = Eigen::AngleAxisd((yaw + 180.0) * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() * upright;
-    EXPECT_LT(Eigen::AngleAxisd(turned.linear() * expected.transpose()).angle(), 20.0 * kDeg) << yaw;
+    const Eigen::Matrix3d expected = Eigen::AngleAxisd(units::degToRad(yaw + 180.0), Eigen::Vector3d::UnitZ()).toRotationMatrix() * upright;
+    EXPECT_LT(Eigen::AngleAxisd(turned.linear() * expected.transpose()).angle(), units::degToRad(20.0)) << yaw;
   }
 }
 

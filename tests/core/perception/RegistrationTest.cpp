@@ -3,12 +3,12 @@
 #include <random>
 
 #include "PerceptionTestScenes.hpp"
+#include "common/Units.hpp"
 #include "perception/Registration.hpp"
 
 namespace weldcell::perception {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 RegistrationSettings settingsFor(RegistrationMethod m) {
   RegistrationSettings s;
@@ -29,7 +29,7 @@ geometry::Pose perturbation(std::mt19937_64& rng, double maxT, double maxR) {
 geometry::Pose offsetTruth() {
   geometry::Pose T = scenes::nominalPose();
   T.translation().x() += 0.05;
-  T.linear() = Eigen::AngleAxisd(4.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.linear() = Eigen::AngleAxisd(units::degToRad(4.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return T;
 }
 
@@ -42,7 +42,7 @@ TEST_P(IcpRecovers, KnownTransformFromSeededPerturbationsInBothDirections) {
   const auto clouds = scenes::capture(truth, 11);
   std::mt19937_64 rng(1234);
   for (int trial = 0; trial < 2; ++trial) {
-    const geometry::Pose d = perturbation(rng, 0.02, 3.0 * kDeg);
+    const geometry::Pose d = perturbation(rng, 0.02, units::degToRad(3.0));
     for (const geometry::Pose& guess : {geometry::Pose(truth * d), geometry::Pose(truth * d.inverse())}) {
       RegistrationSettings s = settingsFor(GetParam());
       s.initialGuess = guess;
@@ -55,7 +55,7 @@ TEST_P(IcpRecovers, KnownTransformFromSeededPerturbationsInBothDirections) {
       EXPECT_TRUE(r->converged) << r->message;
       const auto e = geometry::poseError(r->T_scene_model, truth);
       EXPECT_LT(e.translation, 0.002) << "trial " << trial;
-      EXPECT_LT(e.rotation, 0.5 * kDeg) << "trial " << trial;
+      EXPECT_LT(e.rotation, units::degToRad(0.5)) << "trial " << trial;
       EXPECT_GT(r->inlierRatio, 0.6);
       EXPECT_LT(r->rmse, 0.006);
       EXPECT_GE(r->iterations, 1);
@@ -89,14 +89,14 @@ INSTANTIATE_TEST_SUITE_P(Methods, IcpRecovers,
 TEST(GlobalRegistration, RecoversThePapers200mmOffsetWithoutAGuess) {
   geometry::Pose truth = scenes::nominalPose();
   truth.translation().x() += 0.2;
-  truth.linear() = Eigen::AngleAxisd(3.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  truth.linear() = Eigen::AngleAxisd(units::degToRad(3.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const auto clouds = scenes::capture(truth, 21);
   auto r = registerModel(scenes::jointModelCloud(), clouds, settingsFor(RegistrationMethod::GlobalIcp));
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_TRUE(r->converged) << r->message;
   const auto e = geometry::poseError(r->T_scene_model, truth);
   EXPECT_LT(e.translation, 0.002);
-  EXPECT_LT(e.rotation, 0.5 * kDeg);
+  EXPECT_LT(e.rotation, units::degToRad(0.5));
 }
 
 TEST(GlobalRegistration, PlainIcpFromTheVirtualPoseFailsThere) {
@@ -104,7 +104,7 @@ TEST(GlobalRegistration, PlainIcpFromTheVirtualPoseFailsThere) {
   // what makes the difference (the test would pass trivially if ICP always converged).
   geometry::Pose truth = scenes::nominalPose();
   truth.translation().x() += 0.2;
-  truth.linear() = Eigen::AngleAxisd(12.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  truth.linear() = Eigen::AngleAxisd(units::degToRad(12.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const auto clouds = scenes::capture(truth, 22);
   RegistrationSettings s = settingsFor(RegistrationMethod::Icp);
   s.initialGuess = scenes::nominalPose();

@@ -5,6 +5,7 @@
 
 #include "PerceptionTestScenes.hpp"
 #include "TestData.hpp"
+#include "common/Units.hpp"
 #include "perception/Sweep.hpp"
 
 namespace weldcell::perception {
@@ -35,7 +36,7 @@ TEST(Sweep, RecordsErrorsAgainstTheTruthAndWritesCsvAndSvg) {
     EXPECT_TRUE(r.error.empty()) << r.error;
     EXPECT_TRUE(r.result.converged) << r.result.message;
     EXPECT_LT(r.translationError, 0.002);
-    EXPECT_LT(r.rotationError, 0.5 * M_PI / 180.0);
+    EXPECT_LT(r.rotationError, units::degToRad(0.5));
   }
   weldcell::test::TempDir dir;
   ASSERT_TRUE(writeSweepCsv(dir / "s.csv", *rows, s.axis).ok());
@@ -132,7 +133,7 @@ TEST(Sweep, AComparisonRegistersTheSameCapturesWithEveryMethod) {
 
 TEST(Sweep, OffsetPoseRotatesAboutWorldZThroughThePartOrigin) {
   const geometry::Pose T = scenes::nominalPose();
-  const geometry::Pose Y = offsetPose(T, SweepAxis::Yaw, M_PI / 2);
+  const geometry::Pose Y = offsetPose(T, SweepAxis::Yaw, units::kPi / 2);
   EXPECT_TRUE(Y.translation().isApprox(T.translation()));
   EXPECT_TRUE((Y.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
   EXPECT_NEAR(offsetPose(T, SweepAxis::Z, 0.6).translation().z(), T.translation().z() + 0.6, 1e-12);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "PerceptionTestScenes.hpp"
+#include "common/Units.hpp"
 #include "perception/VirtualSensor.hpp"
 
 namespace weldcell::perception {
@@ -56,7 +57,7 @@ TEST(VirtualSensor, DepthOfACylinderMatchesTheRayCylinderIntersection) {
   const double r = 0.15;
   // Cylinder along world x (rotate +z onto +x), centred on the origin, 2 m long, fine facets.
   geometry::Pose T = geometry::Pose::Identity();
-  T.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  T.linear() = Eigen::AngleAxisd(units::kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(-1.0, 0, 0);
   auto vs = VirtualSensor::create({{"cyl", scenes::cylinder(r, 2.0, 720), T}});
   ASSERT_TRUE(vs.ok());

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "TestCell.hpp"
+#include "common/Units.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 
 namespace weldcell::planning {
@@ -12,7 +13,7 @@ namespace {
 
 /// Independent of the planner's motion validator: every straight segment sampled at 0.25 deg.
 void expectPathFree(const collision::CollisionWorld& world, const std::vector<JointVector>& path) {
-  const double step = 0.25 * 3.14159265358979323846 / 180;
+  const double step = units::degToRad(0.25);
   for (std::size_t s = 0; s + 1 < path.size(); ++s) {
     const JointVector d = path[s + 1] - path[s];
     const int n = std::max(1, static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / step)));
@@ -146,7 +147,7 @@ TEST(MotionPlanner, CostWeightsChangeTheResult) {
 TEST(MotionPlanner, PicksTheNearestValidGoalOrAnyInAllMode) {
   const auto world = test::makeCell();
   JointVector far = test::goal1();
-  far[5] += 2 * 3.14159265358979323846;  // same pose, joint 6 a turn away
+  far[5] += 2 * units::kPi;  // same pose, joint 6 a turn away
   JointVector colliding = test::deg({0, 60, 0, 0, 30, 0});
   auto r = request(PlannerType::RRTConnect, test::home(), test::goal1());
   r.goals = {colliding, far, test::goal1()};
@@ -211,14 +212,14 @@ TEST(MotionPlanner, WalledInGoalEndsWithinTheTimeLimit) {
   robot->tipLink = 1;
   auto caged = collision::CollisionWorld::create(robot).value();
   // walls at +-45 deg either side of the goal at 90 deg: the arm cannot swing from 0 to 90 deg
-  for (double a : {3.14159265358979323846 / 4, 3 * 3.14159265358979323846 / 4}) {
+  for (double a : {units::kPi / 4, 3 * units::kPi / 4}) {
     geometry::Pose T = test::at(std::cos(a), std::sin(a), 0);
     T.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     ASSERT_TRUE(caged.addObject({"wall_" + std::to_string(a), test::box({2.0, 0.02, 1.0}, geometry::Pose::Identity()), T}));
   }
   PlanRequest r;
   r.start = JointVector::Zero(1);
-  r.goals = {JointVector::Constant(1, 3.14159265358979323846 / 2)};
+  r.goals = {JointVector::Constant(1, units::kPi / 2)};
   ASSERT_TRUE(caged.isValid(r.start));
   ASSERT_TRUE(caged.isValid(r.goals[0]));
   for (auto p : {PlannerType::BiTRRT, PlannerType::RRTConnect, PlannerType::PRMstar}) {

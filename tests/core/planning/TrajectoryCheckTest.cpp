@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "TestCell.hpp"
+#include "common/Units.hpp"
 #include "planning/TimeParameterization.hpp"
 
 namespace weldcell::planning {
@@ -21,7 +22,7 @@ TEST(TrajectoryCheck, PassesAFreeMotionAtFineSteps) {
   up[0] += 0.5;
   const auto report = checkTrajectory(world, test::torchTcp(), timed(world, {test::home(), up}));
   EXPECT_TRUE(report.passed) << report.summary();
-  EXPECT_LE(report.maxJointStep, 0.5 * 3.14159265358979323846 / 180 + 1e-12);
+  EXPECT_LE(report.maxJointStep, units::degToRad(0.5) + 1e-12);
   EXPECT_LE(report.maxTcpStep, 1e-3 + 1e-12);
   EXPECT_GT(report.statesChecked, 100u);  // a 0.5 rad swing at ~1 m radius needs > 500 one-mm steps
 }

@@ -6,14 +6,15 @@
 
 #include <filesystem>
 
+#include "common/Units.hpp"
 #include "geometry/Pose.hpp"
 #include "project/Cell.hpp"
 
 namespace weldcell::test {
 
 inline geometry::Pose pose(double x, double y, double z, double rollDeg, double pitchDeg, double yawDeg) {
-  constexpr double d = 3.14159265358979323846 / 180.0;
-  return geometry::poseFromXyzRpy({x, y, z}, {rollDeg * d, pitchDeg * d, yawDeg * d});
+  return geometry::poseFromXyzRpy({x, y, z},
+                                  {units::degToRad(rollDeg), units::degToRad(pitchDeg), units::degToRad(yawDeg)});
 }
 
 /// @brief A cell using every feature of the format; paths absolute under `dir`.
@@ -33,11 +34,11 @@ inline project::Cell makeFullCell(const std::filesystem::path& dir) {
   c.T_world_work = pose(1.0, 0, 0.75, 0, 0, 10);
   c.workpiece.name = "Y joint";
   c.workpiece.joint = geometry::TubularJointParameters::defaults(geometry::TubularJointType::Y);
-  c.workpiece.joint->braces[0].angle = 50.0 * 3.14159265358979323846 / 180.0;
+  c.workpiece.joint->braces[0].angle = units::degToRad(50.0);
   c.workpiece.T_world_part = pose(1.0, 0.05, 1.0, 0, 0, -20);
   c.workpiece.sections.sectionsPerBrace = 6;
   c.workpiece.sections.standoff = 0.02;
-  c.workpiece.sections.workAngle = 10.0 * 3.14159265358979323846 / 180.0;
+  c.workpiece.sections.workAngle = units::degToRad(10.0);
   project::Fixture box;
   box.name = "saddle_a";
   box.boxSize = {0.1, 0.4, 0.2};

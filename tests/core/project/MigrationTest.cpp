@@ -6,6 +6,7 @@
 #include "CellTestSupport.hpp"
 #include "TestData.hpp"
 #include "common/AtomicFile.hpp"
+#include "common/Units.hpp"
 #include "project/ProjectFile.hpp"
 
 namespace weldcell::test {
@@ -43,7 +44,7 @@ TEST(MigrationTest, Version1FixtureLoadsWithEveryValueConverted) {
   EXPECT_EQ(c.sensors[1].noise.type, perception::NoiseModel::Type::None);
   expectPoseNear(c.sensors[1].T_world_sensor, pose(2.6, 0, 1.5, -110, 0, 90), "sensor");
   ASSERT_EQ(c.home.size(), 6);
-  EXPECT_NEAR(c.home[2], 0.5 * 3.14159265358979323846, 1e-12);  // 90 deg
+  EXPECT_NEAR(c.home[2], 0.5 * units::kPi, 1e-12);  // 90 deg
   ASSERT_EQ(c.goals.size(), 2u);
   EXPECT_EQ(c.goals[1].name, "saddle");
   expectPoseNear(c.goals[1].T_world_tcp, pose(1.25, 0.1, 1.4, 180, 20, 0), "target");
