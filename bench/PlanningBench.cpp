@@ -31,11 +31,11 @@ void BM_Plan(benchmark::State& state, planning::PlannerType planner, bool simpli
         r.planner = planner;
         r.start = from;
         r.goals = g.configurations;
-        r.timeLimit_s = 1.0;
+        r.timeLimit = 1.0;
         r.seed = static_cast<std::uint32_t>(seed);
         r.settings.simplify = simplify;
         const auto res = planning::plan(*c.world, c.T_flange_tcp, r);
-        times.push_back(res.planning_time_s);
+        times.push_back(res.planningTime);
         if (!res.ok()) ++failures;
         from = res.ok() ? res.waypoints.back() : g.configurations.front();
       }

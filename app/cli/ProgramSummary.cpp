@@ -23,8 +23,8 @@ ordered_json programSummaryJson(const project::WeldProgramPlan& plan) {
   for (std::size_t i = 0; i < plan.transitions.size(); ++i) {
     const auto& t = plan.transitions[i];
     transitions.push_back({{"transition", plan.transitionNames[i]}, {"status", planning::toString(t.status)},
-                           {"planning_time_s", t.planning_time_s}, {"ic_pos", t.ic_pos}, {"ic_orient", t.ic_orient},
-                           {"duration_s", t.duration_s}});
+                           {"planning_time_s", t.planningTime}, {"ic_pos", t.icPos}, {"ic_orient", t.icOrient},
+                           {"duration_s", t.duration}});
   }
   return {{"ok", plan.ok},
           {"message", plan.message},
@@ -44,7 +44,7 @@ void printProgramSummary(std::ostream& out, const project::WeldProgramPlan& plan
         << w.path.length() * 1e3 << " mm, " << w.solution.message << '\n';
   for (std::size_t i = 0; i < plan.transitions.size(); ++i)
     out << indent << "transition " << plan.transitionNames[i] << ": " << planning::toString(plan.transitions[i].status) << ", "
-        << plan.transitions[i].duration_s << " s\n";
+        << plan.transitions[i].duration << " s\n";
   if (!prog.trajectory.empty())
     out << indent << "program " << prog.trajectory.duration() << " s (arc on " << prog.weldTime() << " s over "
         << prog.weldLength() * 1e3 << " mm), dense check: " << prog.check.summary() << '\n';

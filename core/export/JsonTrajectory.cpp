@@ -52,9 +52,9 @@ Result<std::string> writeJsonTrajectory(TrajectoryDocument doc, bool force) {
          {"tool", {{"name", doc.tool.name}, {"T_flange_tcp", json::array()}, {"mass_kg", r9(doc.tool.mass)},
                    {"cog_m", {r9(doc.tool.cog.x()), r9(doc.tool.cog.y()), r9(doc.tool.cog.z())}}}},
          {"costs", {{"planner", doc.costs.planner}, {"objective", doc.costs.objective},
-                    {"planning_time_s", r9(doc.costs.planning_time_s)}, {"ic_pos", r9(doc.costs.ic_pos)},
-                    {"ic_orient", r9(doc.costs.ic_orient)}, {"joint_path_length", r9(doc.costs.joint_path_length)},
-                    {"tcp_path_length", r9(doc.costs.tcp_path_length)}, {"duration_s", r9(tr.duration())}}},
+                    {"planning_time_s", r9(doc.costs.planningTime)}, {"ic_pos", r9(doc.costs.icPos)},
+                    {"ic_orient", r9(doc.costs.icOrient)}, {"joint_path_length", r9(doc.costs.jointLength)},
+                    {"tcp_path_length", r9(doc.costs.tcpLength)}, {"duration_s", r9(tr.duration())}}},
          {"check", {{"performed", doc.check.performed}, {"passed", doc.check.passed}, {"summary", doc.check.summary}}},
          {"override", doc.checkOverridden ? json(overrideNote(doc)) : json(nullptr)}};
   for (double v : T) j["tool"]["T_flange_tcp"].push_back(r9(v));

@@ -9,13 +9,13 @@ TrajectoryDocument makeSequenceDocument(const kinematics::RobotModel& robot, con
   doc.costs.planner = planner;
   doc.costs.objective = objective;
   for (const auto& l : seq.legs) {
-    doc.costs.planning_time_s += l.planning_time_s;
-    doc.costs.ic_pos += l.ic_pos;
-    doc.costs.ic_orient += l.ic_orient;
-    doc.costs.joint_path_length += l.joint_path_length;
-    doc.costs.tcp_path_length += l.tcp_path_length;
+    doc.costs.planningTime += l.planningTime;
+    doc.costs.icPos += l.icPos;
+    doc.costs.icOrient += l.icOrient;
+    doc.costs.jointLength += l.jointLength;
+    doc.costs.tcpLength += l.tcpLength;
   }
-  doc.costs.duration_s = seq.trajectory.duration();
+  doc.costs.duration = seq.trajectory.duration();
   // planSequence checks the joined trajectory once every leg planned (the last leg is then a success)
   const bool checked = !seq.legs.empty() && seq.legs.back().ok();
   doc.check = {checked, checked && seq.check.passed, checked ? seq.check.summary() : seq.message};

@@ -13,15 +13,15 @@ TrajectoryDocument makeDocument(const kinematics::RobotModel& robot, const ToolI
   doc.tcp.reserve(trajectory.points.size());
   for (const auto& p : trajectory.points)
     doc.tcp.push_back(geometry::toXyzQuat(kinematics::forwardKinematics(robot, p.q) * tool.T_flange_tcp));
-  doc.costs.duration_s = trajectory.duration();
+  doc.costs.duration = trajectory.duration();
   return doc;
 }
 
 TrajectoryDocument makeDocument(const kinematics::RobotModel& robot, const ToolInfo& tool,
                                 const planning::PlanResult& r, const std::string& planner, const std::string& objective) {
   TrajectoryDocument doc = makeDocument(robot, tool, r.trajectory);
-  doc.costs = {planner, objective, r.planning_time_s, r.ic_pos, r.ic_orient, r.joint_path_length, r.tcp_path_length,
-               r.duration_s};
+  doc.costs = {planner, objective, r.planningTime, r.icPos, r.icOrient, r.jointLength, r.tcpLength,
+               r.duration};
   doc.check = {true, r.check.passed, r.check.summary()};
   return doc;
 }

@@ -26,12 +26,12 @@ struct ToolInfo {
 struct TrajectoryCosts {
   std::string planner;
   std::string objective;
-  double planning_time_s = 0.0;
-  double ic_pos = 0.0;
-  double ic_orient = 0.0;
-  double joint_path_length = 0.0;  ///< [rad]
-  double tcp_path_length = 0.0;    ///< [m]
-  double duration_s = 0.0;
+  double planningTime = 0.0;  ///< [s]
+  double icPos = 0.0;         ///< [m rad]
+  double icOrient = 0.0;      ///< [rad]
+  double jointLength = 0.0;   ///< [rad]
+  double tcpLength = 0.0;     ///< [m]
+  double duration = 0.0;      ///< [s]
 };
 
 struct CheckVerdict {

@@ -44,7 +44,7 @@ Result<PointCloud> captureLive(const SensorSpec& sensor, const LiveCaptureOption
     grabber.start();
     {
       std::unique_lock<std::mutex> lock(m);
-      cv.wait_for(lock, std::chrono::duration<double>(options.timeout_s), [&] { return got; });
+      cv.wait_for(lock, std::chrono::duration<double>(options.timeout), [&] { return got; });
     }
     grabber.stop();
     if (!got) return Error::failed("live capture (" + sensor.name + "): no frame from the OpenNI2 device within the timeout");

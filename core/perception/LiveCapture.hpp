@@ -12,7 +12,7 @@ namespace weldcell::perception {
 
 struct LiveCaptureOptions {
   std::string deviceUri;   ///< empty: the first device ("#1")
-  double timeout_s = 5.0;  ///< wait at most this long for a frame
+  double timeout = 5.0;  ///< wait at most this long for a frame [s]
 };
 
 /// @brief True when this build has PCL's OpenNI2 grabber.

@@ -151,7 +151,7 @@ Result<RegistrationResult> registerModel(const PointCloud& model, const std::vec
                                          std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) +
                                          " s (" + std::to_string(model.size()) + " points)");
   auto r = registerModel(*prepared, scenes, s, progress);
-  if (r) r->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();  // with preparing
+  if (r) r->time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();  // with preparing
   return r;
 }
 
@@ -395,7 +395,7 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
     RegistrationResult r;
     r.T_scene_model = T_scene_guess;
     r.message = std::move(*why);
-    r.time_s = clock.seconds();
+    r.time = clock.seconds();
     return r;
   }
   // The DoN-filtered points drive the global search; the final ICP runs on the filtered or,
@@ -417,7 +417,7 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
   RegistrationResult r = describe(best, s, global, how);
   r.scenePoints = source.size();
   noteCropReach(r, pm, s);
-  r.time_s = clock.seconds();
+  r.time = clock.seconds();
   progress.report(1.0, "registration done");
   return r;
 }

@@ -76,7 +76,7 @@ struct RegistrationResult {
   double rmse = 0.0;         ///< sqrt(fitness) [m]
   double inlierRatio = 0.0;  ///< scene points within inlierDistance of the model
   int iterations = 0;        ///< ICP iterations of the final stage
-  double time_s = 0.0;       ///< wall time of the whole call
+  double time = 0.0;         ///< wall time of the whole call [s]
   std::size_t scenePoints = 0;  ///< points that went into the final ICP
   std::string message;       ///< why it did not converge, or what was done
 };

@@ -111,7 +111,7 @@ void csvRow(std::ostringstream& o, const SweepRow& r, bool yaw) {
   } else {
     o << ",,,,,,";  // refused: no pose, so no score and no error
   }
-  o << r.result.time_s << ",\"" << msg << "\"\n";
+  o << r.result.time << ",\"" << msg << "\"\n";
 }
 
 const char* kCsvColumns =

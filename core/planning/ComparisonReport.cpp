@@ -37,8 +37,8 @@ std::string trialsCsv(const ComparisonResult& r) {
        "ic_orient,duration_s\n";
   for (const auto& t : r.trials)
     s << toString(t.planner) << "," << t.transition << "," << t.trial << "," << t.seed << "," << toString(t.status) << ","
-      << (t.success() ? 1 : 0) << "," << g(t.planning_time_s) << "," << g(t.joint_path_length) << ","
-      << g(t.tcp_path_length) << "," << g(t.ic_pos) << "," << g(t.ic_orient) << "," << g(t.duration_s) << "\n";
+      << (t.success() ? 1 : 0) << "," << g(t.planningTime) << "," << g(t.jointLength) << ","
+      << g(t.tcpLength) << "," << g(t.icPos) << "," << g(t.icOrient) << "," << g(t.duration) << "\n";
   return s.str();
 }
 

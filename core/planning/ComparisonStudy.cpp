@@ -41,12 +41,12 @@ std::vector<PlannerSummary> summarize(const std::vector<TrialRecord>& trials, co
       ++s.trials;
       if (!t.success()) continue;
       ++s.successes;
-      time.push_back(t.planning_time_s);
-      jl.push_back(t.joint_path_length);
-      tl.push_back(t.tcp_path_length);
-      icp.push_back(t.ic_pos);
-      ico.push_back(t.ic_orient);
-      dur.push_back(t.duration_s);
+      time.push_back(t.planningTime);
+      jl.push_back(t.jointLength);
+      tl.push_back(t.tcpLength);
+      icp.push_back(t.icPos);
+      ico.push_back(t.icOrient);
+      dur.push_back(t.duration);
     }
     s.planningTime = summarizeMetric(time);
     s.jointLength = summarizeMetric(jl);
@@ -85,13 +85,13 @@ ComparisonResult runComparison(const collision::CollisionWorld& world, const geo
         t.trial = k;
         t.seed = r.seed;
         t.status = res.status;
-        t.planning_time_s = res.planning_time_s;
+        t.planningTime = res.planningTime;
         if (res.ok()) {
-          t.joint_path_length = res.joint_path_length;
-          t.tcp_path_length = res.tcp_path_length;
-          t.ic_pos = res.ic_pos;
-          t.ic_orient = res.ic_orient;
-          t.duration_s = res.duration_s;
+          t.jointLength = res.jointLength;
+          t.tcpLength = res.tcpLength;
+          t.icPos = res.icPos;
+          t.icOrient = res.icOrient;
+          t.duration = res.duration;
           t.costCurve = res.costCurve;
         }
         result.trials.push_back(std::move(t));

@@ -32,7 +32,7 @@ struct TrialRecord {
   int trial = 0;
   std::uint32_t seed = 0;
   PlanStatus status = PlanStatus::NoSolution;
-  double planning_time_s = 0, joint_path_length = 0, tcp_path_length = 0, ic_pos = 0, ic_orient = 0, duration_s = 0;
+  double planningTime = 0, jointLength = 0, tcpLength = 0, icPos = 0, icOrient = 0, duration = 0;  ///< as in PlanResult
   std::vector<CostSample> costCurve;
   [[nodiscard]] bool success() const { return status == PlanStatus::Success; }
 };

@@ -75,14 +75,14 @@ PlanResult finishPath(const collision::CollisionWorld& world, const geometry::Po
                                 robot.activeJointNames());
   if (!timed) return failure(PlanStatus::InvalidInput, timed.error().message);
   r.trajectory = std::move(*timed);
-  r.duration_s = r.trajectory.duration();
+  r.duration = r.trajectory.duration();
   const auto cost = TcpCostModel::forGoal(world.robotPtr(), T_flange_tcp, waypoints.back());
   // the reported lengths and integrals at the dense check's joint step, whatever the planner's
   const auto m = measurePath(cost, waypoints, std::min(settings.motionResolution, settings.check.maxJointStep));
-  r.joint_path_length = m.jointLength;
-  r.tcp_path_length = m.tcpLength;
-  r.ic_pos = m.icPos;
-  r.ic_orient = m.icOrient;
+  r.jointLength = m.jointLength;
+  r.tcpLength = m.tcpLength;
+  r.icPos = m.icPos;
+  r.icOrient = m.icOrient;
   const std::size_t stride = std::max<std::size_t>(1, r.trajectory.points.size() / 400);
   for (std::size_t k = 0; k < r.trajectory.points.size(); k += stride) {
     const auto& p = r.trajectory.points[k];
@@ -110,7 +110,7 @@ std::optional<PlanResult> checkRequest(const collision::CollisionWorld& world, c
   for (const auto& g : req.goals)
     if (g.size() != robot.dof() || !finite(g))
       return failure(PlanStatus::InvalidInput, "goal: expected " + std::to_string(dof) + " finite joint values");
-  if (!(req.timeLimit_s > 0)) return failure(PlanStatus::InvalidInput, "time limit must be positive");
+  if (!(req.timeLimit > 0)) return failure(PlanStatus::InvalidInput, "time limit must be positive");
   if (!robot.withinLimits(req.start)) return failure(PlanStatus::StartOutOfLimits, describeLimits(robot, req.start, "start"));
   if (const auto hit = world.firstCollision(req.start))
     return failure(PlanStatus::StartInCollision, "start: " + hit->first + " collides with " + hit->second);
@@ -234,7 +234,7 @@ Solved solve(const Problem& p, const PlanRequest& req, const Progress& progress)
   const double cpu0 = threadCpuSeconds();
   auto lastReport = std::make_shared<std::atomic<double>>(-1.0);
   auto iterations = std::make_shared<std::atomic<std::uint64_t>>(0);
-  const double limit = req.timeLimit_s;
+  const double limit = req.timeLimit;
   const std::uint64_t maxIt = req.maxIterations;
   ob::PlannerTerminationCondition ptc([&progress, t0, limit, maxIt, lastReport, iterations] {
     const double el = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -254,11 +254,11 @@ Solved solve(const Problem& p, const PlanRequest& req, const Progress& progress)
 PlanResult noSolution(const PlanRequest& req, const Solved& solved) {
   const std::uint64_t maxIt = req.maxIterations;
   auto f = failure(PlanStatus::NoSolution, std::string(toString(req.planner)) + " found no path within " +
-                                               std::to_string(req.timeLimit_s) + " s" +
+                                               std::to_string(req.timeLimit) + " s" +
                                                (maxIt ? " / " + std::to_string(maxIt) + " iterations" : "") +
                                                " (status: " + solved.status.asString() + ")");
-  f.planning_time_s = solved.wallTime;
-  f.planning_cpu_s = solved.cpuTime;
+  f.planningTime = solved.wallTime;
+  f.planningCpuTime = solved.cpuTime;
   return f;
 }
 
@@ -304,9 +304,9 @@ PlanResult planOnce(const collision::CollisionWorld& worldIn, const geometry::Po
     simplifyTime = std::chrono::duration<double>(Clock::now() - s0).count();
   }
   PlanResult result = finishPath(world, T_flange_tcp, waypoints, req.settings);
-  result.planning_time_s = solved.wallTime;
-  result.planning_cpu_s = solved.cpuTime;
-  result.simplify_time_s = simplifyTime;
+  result.planningTime = solved.wallTime;
+  result.planningCpuTime = solved.cpuTime;
+  result.simplifyTime = simplifyTime;
   for (int g : goals.indices)
     if ((req.goals[static_cast<std::size_t>(g)] - waypoints.back()).norm() < 1e-6) result.goalIndex = g;
   if (result.ok()) result.message = std::string(toString(req.planner)) + ": " + result.message;
@@ -328,17 +328,17 @@ PlanResult plan(const collision::CollisionWorld& world, const geometry::Pose& T_
     PlanRequest a = req;
     a.seed = req.seed + static_cast<std::uint32_t>(attempt) * 7919u;
     r = planOnce(world, T_flange_tcp, a, progress);
-    planningTime += r.planning_time_s;
-    planningCpu += r.planning_cpu_s;
-    simplifyTime += r.simplify_time_s;
+    planningTime += r.planningTime;
+    planningCpu += r.planningCpuTime;
+    simplifyTime += r.simplifyTime;
     const bool collisionOnly = r.status == PlanStatus::CheckFailed && !r.check.issues.empty() &&
                                r.check.issues.front().kind == CheckIssue::Kind::Collision;
     if (!collisionOnly) break;
   }
-  r.planning_time_s = planningTime;
-  r.planning_cpu_s = planningCpu;
-  r.simplify_time_s = simplifyTime;
-  r.total_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.planningTime = planningTime;
+  r.planningCpuTime = planningCpu;
+  r.simplifyTime = simplifyTime;
+  r.totalTime = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
 

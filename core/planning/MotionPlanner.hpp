@@ -20,11 +20,11 @@ namespace weldcell::planning {
 /// Every planner runs in the calling thread (PRMstar too: its roadmap grows in fixed batches
 /// with a solution check after each), so one seed reproduces the path whenever the run ends by
 /// itself — the first solution (BiTRRT, RRTConnect, any planner with stopAtFirstSolution) or
-/// maxIterations. An anytime run stopped by timeLimit_s depends on how much the machine did.
+/// maxIterations. An anytime run stopped by timeLimit depends on how much the machine did.
 /// `world` is copied, so the caller's instance is never touched. A path that passes the
 /// planner's joint-resolution motion checks but fails the dense check on a collision (rare:
 /// the dense check also steps <= 1 mm of TCP travel) is planned again, at most twice, with
-/// seeds derived from request.seed; planning_time_s sums the attempts.
+/// seeds derived from request.seed; planningTime sums the attempts.
 [[nodiscard]] PlanResult plan(const collision::CollisionWorld& world, const geometry::Pose& T_flange_tcp,
                               const PlanRequest& request, const Progress& progress = Progress::none());
 

@@ -70,11 +70,11 @@ struct PlanRequest {
   PlannerType planner = PlannerType::BiTRRT;
   ObjectiveType objective = ObjectiveType::CPos;
   CostWeights weights;               ///< of ObjectiveType::Weighted (ignored by the others)
-  double timeLimit_s = 5.0;          ///< [s] wall-time budget of the planner (simplification excluded)
+  double timeLimit = 5.0;            ///< [s] wall-time budget of the planner (simplification excluded)
   std::uint64_t maxIterations = 0;   ///< planner iterations (0: no bound); deterministic tests use it
   bool stopAtFirstSolution = false;  ///< anytime planners (RRT*, PRM*, LBTRRT) return the first exact path
   /// The same seed reproduces the same path for every planner whenever the run ends by itself
-  /// (first solution, stopAtFirstSolution, or maxIterations), not by timeLimit_s: an anytime
+  /// (first solution, stopAtFirstSolution, or maxIterations), not by timeLimit: an anytime
   /// planner stopped by the clock has done as many iterations as the machine allowed.
   std::uint32_t seed = 1;
   PlanSettings settings;
@@ -90,15 +90,15 @@ struct CostSample {
 struct PlanResult {
   PlanStatus status = PlanStatus::InvalidInput;
   std::string message;
-  double planning_time_s = 0.0;     ///< the planner's solve() only [s] (all attempts)
-  double planning_cpu_s = 0.0;      ///< CPU time of the planning thread in solve() [s]: planning_time_s without the waits of a loaded machine
-  double simplify_time_s = 0.0;     ///< shortcutting and vertex reduction [s]
-  double total_time_s = 0.0;        ///< the whole plan() call: setup, solve, simplify, timing, dense check [s]
-  double ic_pos = 0.0;              ///< integral of c_pos over the joint-space path [m rad]
-  double ic_orient = 0.0;           ///< integral of c_orient over the joint-space path [rad]
-  double joint_path_length = 0.0;   ///< [rad]
-  double tcp_path_length = 0.0;     ///< [m]
-  double duration_s = 0.0;          ///< of the timed trajectory [s]
+  double planningTime = 0.0;     ///< the planner's solve() only [s] (all attempts)
+  double planningCpuTime = 0.0;  ///< CPU time of the planning thread in solve() [s]: planningTime without the waits of a loaded machine
+  double simplifyTime = 0.0;     ///< shortcutting and vertex reduction [s]
+  double totalTime = 0.0;        ///< the whole plan() call: setup, solve, simplify, timing, dense check [s]
+  double icPos = 0.0;            ///< integral of c_pos over the joint-space path [m rad]
+  double icOrient = 0.0;         ///< integral of c_orient over the joint-space path [rad]
+  double jointLength = 0.0;      ///< joint-space path length [rad]
+  double tcpLength = 0.0;        ///< TCP path length [m]
+  double duration = 0.0;         ///< of the timed trajectory [s]
   std::vector<JointVector> waypoints;  ///< simplified geometric path, start and goal included
   Trajectory trajectory;
   int goalIndex = -1;               ///< which of request.goals was reached

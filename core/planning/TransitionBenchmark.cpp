@@ -40,9 +40,9 @@ std::vector<PlannerBenchmark> benchmarkTransitions(const collision::CollisionWor
         r.seed = static_cast<std::uint32_t>(1000 * seed) + static_cast<std::uint32_t>(i);
         const auto res = plan(world, T_flange_tcp, r);
         ++b.plans;
-        solve.push_back(res.planning_time_s);
-        cpu.push_back(res.planning_cpu_s);
-        all.push_back(res.total_time_s);
+        solve.push_back(res.planningTime);
+        cpu.push_back(res.planningCpuTime);
+        all.push_back(res.totalTime);
         if (res.ok()) {
           ++b.solved;
           from = res.waypoints.back();

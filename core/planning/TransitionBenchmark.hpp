@@ -30,9 +30,9 @@ struct PlannerBenchmark {
   PlannerType planner = PlannerType::BiTRRT;
   int plans = 0;
   int solved = 0;          ///< status Success: found within the time limit and passed the dense check
-  TimeStats solve;         ///< PlanResult::planning_time_s: the planner's solve(), wall clock (what the targets mean)
-  TimeStats solveCpu;      ///< PlanResult::planning_cpu_s: the same in CPU time (robust on a loaded machine)
-  TimeStats total;         ///< PlanResult::total_time_s: setup + solve + simplify + timing + dense check
+  TimeStats solve;         ///< PlanResult::planningTime: the planner's solve(), wall clock (what the targets mean)
+  TimeStats solveCpu;      ///< PlanResult::planningCpuTime: the same in CPU time (robust on a loaded machine)
+  TimeStats total;         ///< PlanResult::totalTime: setup + solve + simplify + timing + dense check
   std::string firstFailure;  ///< "seed 3, home -> g1: ..." (empty when every plan succeeded)
 };
 

@@ -191,7 +191,7 @@ Result<planning::PlanRequest> planRequestFromCell(const CellModel& model) {
   r.planner = *p;
   r.objective = s.objective == "path_length" ? planning::ObjectiveType::Length : planning::ObjectiveType::Weighted;
   r.weights = {s.weightPosition, s.weightOrientation};
-  r.timeLimit_s = s.timeLimit;
+  r.timeLimit = s.timeLimit;
   r.seed = static_cast<std::uint32_t>(s.seed);
   r.settings.simplify = s.simplify;
   r.settings.range = s.range;

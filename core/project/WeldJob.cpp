@@ -78,7 +78,7 @@ Result<WeldJobResult> runWeldJob(const CellModel& model, const WeldJobOptions& o
     auto reg = perception::registerModel(*cloud, options.clouds, settings, subRange(progress, 0.1, regShare));
     if (!reg) return reg.error();
     out.registration = *reg;
-    out.registration_s = secondsSince(t0);
+    out.registrationTime = secondsSince(t0);
     if (!reg->converged) return Error::failed("registration did not converge: " + reg->message);
     Cell moved = model.cell;
     setWorkpiecePose(moved, reg->T_scene_model);
@@ -95,7 +95,7 @@ Result<WeldJobResult> runWeldJob(const CellModel& model, const WeldJobOptions& o
   auto plan = planWeldProgram(out.model, *world, options.program, subRange(progress, regShare, 0.95));
   if (!plan) return plan.error();
   out.plan = std::move(*plan);
-  out.program_s = secondsSince(t1);
+  out.programTime = secondsSince(t1);
 
   // 3. Export: only a whole, checked program. `force` overrides the dense check and a weld speed
   // not held (recorded in the files), never a missing section or transition.
@@ -105,7 +105,7 @@ Result<WeldJobResult> runWeldJob(const CellModel& model, const WeldJobOptions& o
     if (!written) return written.error();
     out.written = std::move(*written);
   }
-  out.export_s = secondsSince(t2);
+  out.exportTime = secondsSince(t2);
   progress.report(1.0, "done");
   return out;
 }

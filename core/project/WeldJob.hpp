@@ -42,7 +42,7 @@ struct WeldJobResult {
   CellModel model;  ///< the cell as welded (workpiece and goals at the registered pose)
   WeldProgramPlan plan;
   std::vector<std::filesystem::path> written;
-  double registration_s = 0.0, program_s = 0.0, export_s = 0.0;  ///< wall time of each stage [s]
+  double registrationTime = 0.0, programTime = 0.0, exportTime = 0.0;  ///< wall time of each stage [s]
 };
 
 /// @brief Registration (optional) -> weld program -> export. Errors: bad input, a registration

@@ -57,9 +57,9 @@ class PlanningPanelTest : public QObject {
     QCOMPARE(table->item(0, 0)->text(), "home -> " + goal);
     QCOMPARE(table->item(0, 1)->text(), QString("success"));
     const auto& leg = path->result.legs.front();
-    QCOMPARE(table->item(0, 2)->text(), QString::number(leg.planning_time_s * 1e3, 'f', 1));
-    QCOMPARE(table->item(0, 3)->text(), QString::number(leg.ic_pos, 'f', 4));
-    QCOMPARE(table->item(0, 5)->text(), QString::number(leg.duration_s, 'f', 2));
+    QCOMPARE(table->item(0, 2)->text(), QString::number(leg.planningTime * 1e3, 'f', 1));
+    QCOMPARE(table->item(0, 3)->text(), QString::number(leg.icPos, 'f', 4));
+    QCOMPARE(table->item(0, 5)->text(), QString::number(leg.duration, 'f', 2));
     QVERIFY(panel.findChild<QLabel*>("verdict")->text().contains("passed"));
 
     // the trajectory: from home to a usable IK solution of the goal, labelled, with the TCP path
@@ -86,7 +86,7 @@ class PlanningPanelTest : public QObject {
     QVERIFY(direct.ok());
     QCOMPARE(direct.waypoints.size(), leg.waypoints.size());
     for (std::size_t i = 0; i < direct.waypoints.size(); ++i) QVERIFY(direct.waypoints[i].isApprox(leg.waypoints[i], 1e-9));
-    QCOMPARE(direct.duration_s, leg.duration_s);
+    QCOMPARE(direct.duration, leg.duration);
   }
 
   void cancelStopsASequenceAndLeavesTheCell() {

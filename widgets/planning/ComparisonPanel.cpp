@@ -182,7 +182,7 @@ planning::ComparisonSpec ComparisonPanel::spec() const {
     if (auto r = project::planRequestFromCell(*m); r) s.base = *r;
   }
   s.base.objective = static_cast<planning::ObjectiveType>(objective_->currentData().toInt());
-  s.base.timeLimit_s = time_->value();
+  s.base.timeLimit = time_->value();
   s.base.seed = static_cast<std::uint32_t>(seed_->value());
   s.trials = trials_->value();
   return s;

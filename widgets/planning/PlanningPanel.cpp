@@ -165,7 +165,7 @@ void PlanningPanel::loadDefaults() {
   }
   planner_->setCurrentIndex(planner_->findData(static_cast<int>(r.planner)));
   objective_->setCurrentIndex(objective_->findData(static_cast<int>(r.objective)));
-  time_->setValue(r.timeLimit_s);
+  time_->setValue(r.timeLimit);
   seed_->setValue(static_cast<int>(r.seed));
 }
 
@@ -193,7 +193,7 @@ planning::PlanRequest PlanningPanel::request() const {
   }
   r.planner = static_cast<planning::PlannerType>(planner_->currentData().toInt());
   r.objective = static_cast<planning::ObjectiveType>(objective_->currentData().toInt());
-  r.timeLimit_s = time_->value();
+  r.timeLimit = time_->value();
   r.seed = static_cast<std::uint32_t>(seed_->value());
   return r;
 }
@@ -256,10 +256,10 @@ void PlanningPanel::showPath(std::shared_ptr<const PlannedPath> path) {
     status->setForeground(leg.ok() ? QColor(40, 150, 60) : QColor(200, 40, 40));
     table_->setItem(i, 0, cell(QString::fromStdString(r.names[static_cast<std::size_t>(i)]), Qt::AlignLeft | Qt::AlignVCenter));
     table_->setItem(i, 1, status);
-    table_->setItem(i, 2, cell(QString::number(leg.planning_time_s * 1e3, 'f', 1)));
-    table_->setItem(i, 3, cell(planned ? QString::number(leg.ic_pos, 'f', 4) : QStringLiteral("–")));
-    table_->setItem(i, 4, cell(planned ? QString::number(leg.ic_orient, 'f', 4) : QStringLiteral("–")));
-    table_->setItem(i, 5, cell(planned ? QString::number(leg.duration_s, 'f', 2) : QStringLiteral("–")));
+    table_->setItem(i, 2, cell(QString::number(leg.planningTime * 1e3, 'f', 1)));
+    table_->setItem(i, 3, cell(planned ? QString::number(leg.icPos, 'f', 4) : QStringLiteral("–")));
+    table_->setItem(i, 4, cell(planned ? QString::number(leg.icOrient, 'f', 4) : QStringLiteral("–")));
+    table_->setItem(i, 5, cell(planned ? QString::number(leg.duration, 'f', 2) : QStringLiteral("–")));
   }
   const QString verdict = checkVerdictText(*path_);
   if (path_->passed()) {

@@ -408,7 +408,7 @@ void RegistrationPanel::showResult() {
     QString text = tr("<b>%1</b> after %2 iterations, %3 s<br>fitness %4 mm², RMSE %5 mm, inliers %6 %<br>T_world_part: %7")
                        .arg(r.converged ? tr("Converged") : tr("Not converged"))
                        .arg(r.iterations)
-                       .arg(r.time_s, 0, 'f', 2)
+                       .arg(r.time, 0, 'f', 2)
                        .arg(r.fitness * 1e6, 0, 'f', 2)
                        .arg(r.rmse * 1e3, 0, 'f', 2)
                        .arg(r.inlierRatio * 100, 0, 'f', 1)

@@ -57,7 +57,7 @@ int runPlanning(const Options& o, const Context& ctx) {
   spec.goals = std::move(*goals);
   spec.seeds = o.seeds;
   spec.base = p->defaults;
-  spec.base.timeLimit_s = o.time;
+  spec.base.timeLimit = o.time;
   const auto results = planning::benchmarkTransitions(*p->world, p->model.tool.T_flange_tcp, spec);
   if (o.json) {
     auto j = nlohmann::ordered_json::array();

@@ -63,7 +63,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       if (!ob) return ctx.fail(ob.error().withContext("--objective"));
       spec.base.objective = *ob;
     }
-    spec.base.timeLimit_s = o->time;
+    spec.base.timeLimit = o->time;
     spec.base.seed = static_cast<std::uint32_t>(o->seed);
     spec.trials = o->trials;
     auto transitions = project::comparisonTransitions(p->model, *p->world, splitList(o->goals));

@@ -62,12 +62,12 @@ int run(const Options& o, const Context& ctx) {
                              {"error_deg", units::radToDeg(err.rotation)},
                              {"rmse_mm", reg.rmse * 1e3},
                              {"inlier_ratio", reg.inlierRatio},
-                             {"time_s", reg.time_s}};
+                             {"time_s", reg.time}};
   summary["program"] = programSummaryJson(result->plan);
   ordered_json files = ordered_json::array();
   for (const auto& f : result->written) files.push_back(f.string());
   summary["exported"] = files;
-  summary["total_time_s"] = result->registration_s + result->program_s + result->export_s;
+  summary["total_time_s"] = result->registrationTime + result->programTime + result->exportTime;
 
   if (o.json) {
     ctx.out << summary.dump(2) << '\n';
@@ -78,7 +78,7 @@ int run(const Options& o, const Context& ctx) {
             << o.offsetYaw << " deg in yaw\n"
             << "2. registration: " << reg.message << "\n"
             << "   pose error " << err.translation * 1e3 << " mm, " << units::radToDeg(err.rotation) << " deg; rmse "
-            << reg.rmse * 1e3 << " mm; " << reg.time_s << " s\n"
+            << reg.rmse * 1e3 << " mm; " << reg.time << " s\n"
             << "3. virtual workpiece and its goals moved to the found pose\n"
             << "4. weld program (" << result->plan.welds.size() << " weld paths, " << result->plan.transitions.size()
             << " transitions):\n";

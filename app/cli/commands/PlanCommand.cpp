@@ -48,7 +48,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       if (!ob) return ctx.fail(ob.error().withContext("--objective"));
       r.objective = *ob;
     }
-    if (o->time > 0) r.timeLimit_s = o->time;
+    if (o->time > 0) r.timeLimit = o->time;
     else if (o->time < 0) return ctx.fail(Error::invalid("--time must be positive"));
     if (o->seed >= 0) r.seed = static_cast<std::uint32_t>(o->seed);
     r.start = from->configurations.front();
@@ -76,12 +76,12 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
                                {"planner", planning::toString(r.planner)},
                                {"objective", planning::toString(r.objective)},
                                {"seed", r.seed},
-                               {"planning_time_s", res.planning_time_s},
-                               {"ic_pos", res.ic_pos},
-                               {"ic_orient", res.ic_orient},
-                               {"joint_path_length", res.joint_path_length},
-                               {"tcp_path_length", res.tcp_path_length},
-                               {"duration_s", res.duration_s},
+                               {"planning_time_s", res.planningTime},
+                               {"ic_pos", res.icPos},
+                               {"ic_orient", res.icOrient},
+                               {"joint_path_length", res.jointLength},
+                               {"tcp_path_length", res.tcpLength},
+                               {"duration_s", res.duration},
                                {"check", res.check.summary()},
                                {"waypoints", nlohmann::ordered_json::array()}};
       for (const auto& w : res.waypoints) j["waypoints"].push_back(degreesJson(w));
@@ -90,10 +90,10 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
       ctx.out << o->from << " -> " << o->to << ": " << planning::toString(res.status) << " (" << res.message << ")\n";
       if (res.ok() || res.status == planning::PlanStatus::CheckFailed) {
         ctx.out << "  planner " << planning::toString(r.planner) << ", seed " << r.seed << ", planning "
-                << res.planning_time_s * 1e3 << " ms\n"
-                << "  joint path " << res.joint_path_length << " rad, TCP path " << res.tcp_path_length << " m, "
-                << res.waypoints.size() << " waypoints, duration " << res.duration_s << " s\n"
-                << "  IC(c_pos) " << res.ic_pos << ", IC(c_orient) " << res.ic_orient << "\n"
+                << res.planningTime * 1e3 << " ms\n"
+                << "  joint path " << res.jointLength << " rad, TCP path " << res.tcpLength << " m, "
+                << res.waypoints.size() << " waypoints, duration " << res.duration << " s\n"
+                << "  IC(c_pos) " << res.icPos << ", IC(c_orient) " << res.icOrient << "\n"
                 << "  dense check: " << res.check.summary() << "\n";
       }
     }

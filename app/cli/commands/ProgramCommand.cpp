@@ -51,7 +51,7 @@ int run(const Options& o, const Context& ctx) {
     ordered_json files = ordered_json::array();
     for (const auto& f : result->written) files.push_back(f.string());
     j["written"] = files;
-    j["time_s"] = result->program_s + result->export_s;
+    j["time_s"] = result->programTime + result->exportTime;
     ctx.out << j.dump(2) << '\n';
   } else {
     ctx.out << "weld program of " << o.project << ":\n";

@@ -129,7 +129,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
     j["rmse"] = r->rmse;
     j["inlier_ratio"] = r->inlierRatio;
     j["iterations"] = r->iterations;
-    j["time_s"] = r->time_s;
+    j["time_s"] = r->time;
     j["scene_points"] = r->scenePoints;
     j["method"] = perception::toString(s.method);
     j["message"] = r->message;
@@ -143,7 +143,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
               << "  T_world_part translation [m]: " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n'
               << "  roll pitch yaw [deg]: " << rpy[0] << ' ' << rpy[1] << ' ' << rpy[2] << '\n'
               << "  fitness " << r->fitness * 1e6 << " mm^2, rmse " << r->rmse * 1000 << " mm, inliers "
-              << r->inlierRatio * 100 << " %, " << r->iterations << " iterations, " << r->time_s << " s\n";
+              << r->inlierRatio * 100 << " %, " << r->iterations << " iterations, " << r->time << " s\n";
     }
     if (!r->converged) {
       ctx.err << "weldcell-cli: error: registration did not converge: " << r->message << '\n';

@@ -102,7 +102,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
                      {"fitness", value(r.result.fitness)},
                      {"rmse", value(r.result.rmse)},
                      {"inlier_ratio", value(r.result.inlierRatio)},
-                     {"time_s", r.result.time_s},
+                     {"time_s", r.result.time},
                      {"message", r.result.message}});
       }
       return j;

@@ -27,7 +27,7 @@ TEST(JsonTrajectory, RoundTrips) {
   EXPECT_TRUE(back->trajectory.waypoints[1].approach);
   EXPECT_TRUE(back->tool.T_flange_tcp.isApprox(doc.tool.T_flange_tcp, 1e-9));
   EXPECT_EQ(back->tool.name, "tWeldTorch");
-  EXPECT_NEAR(back->costs.ic_pos, 0.456, 1e-12);
+  EXPECT_NEAR(back->costs.icPos, 0.456, 1e-12);
   EXPECT_TRUE(back->check.passed);
   EXPECT_TRUE(back->check.fromFile);
   EXPECT_FALSE(back->checkOverridden);

@@ -27,7 +27,7 @@ TEST(ComparisonStudy, RunsEveryTrialAndWritesReports) {
   spec.planners = {PlannerType::BiTRRT, PlannerType::RRTConnect, PlannerType::RRTstar};
   spec.transitions = {{"home->g1", test::home(), {test::goal1()}}, {"g1->home", test::goal1(), {test::home()}}};
   spec.trials = 3;
-  spec.base.timeLimit_s = 20;
+  spec.base.timeLimit = 20;
   spec.base.maxIterations = 100000;
   spec.base.stopAtFirstSolution = true;
   spec.base.settings.range = 1.5;

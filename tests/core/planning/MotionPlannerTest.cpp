@@ -29,7 +29,7 @@ PlanRequest request(PlannerType p, const JointVector& start, const JointVector& 
   r.planner = p;
   r.start = start;
   r.goals = {goal};
-  r.timeLimit_s = 300.0;  // far beyond any iteration bound here (even under ASan): the bound ends the search
+  r.timeLimit = 300.0;  // far beyond any iteration bound here (even under ASan): the bound ends the search
   r.maxIterations = 200000;
   if (p == PlannerType::RRTstar || p == PlannerType::LBTRRT) r.settings.range = 1.5;  // unidirectional: longer steps
   r.stopAtFirstSolution = true;
@@ -46,11 +46,11 @@ void expectGoodPlan(const collision::CollisionWorld& world, const PlanResult& r,
   EXPECT_EQ(r.goalIndex, 0);
   expectPathFree(world, r.waypoints);
   EXPECT_TRUE(r.check.passed) << r.check.summary();
-  EXPECT_GT(r.duration_s, 0.0);
-  EXPECT_GE(r.joint_path_length, (to - from).norm() - 1e-9);
-  EXPECT_GT(r.tcp_path_length, 0.0);
-  EXPECT_GT(r.ic_pos, 0.0);
-  EXPECT_GT(r.ic_orient, 0.0);
+  EXPECT_GT(r.duration, 0.0);
+  EXPECT_GE(r.jointLength, (to - from).norm() - 1e-9);
+  EXPECT_GT(r.tcpLength, 0.0);
+  EXPECT_GT(r.icPos, 0.0);
+  EXPECT_GT(r.icOrient, 0.0);
   EXPECT_NEAR(r.costCurve.back().cPos, 0.0, 1e-9);
 }
 
@@ -60,7 +60,7 @@ class EveryPlanner : public ::testing::TestWithParam<PlannerType> {};
 TEST_P(EveryPlanner, SolvesTheApproachToTheBrace) {
   const auto world = test::makeCell();
   auto r = request(GetParam(), test::home(), test::goal1());
-  if (GetParam() == PlannerType::LBTRRT) r.timeLimit_s = 2.0;  // LBTRRT has no first-solution stop
+  if (GetParam() == PlannerType::LBTRRT) r.timeLimit = 2.0;  // LBTRRT has no first-solution stop
   expectGoodPlan(world, plan(world, test::torchTcp(), r), test::home(), test::goal1());
 }
 
@@ -77,7 +77,7 @@ TEST_P(BidirectionalPlanner, SolvesTheClutteredTransitionAroundTheBrace) {
   const auto world = test::makeCell();
   const auto r = plan(world, test::torchTcp(), request(GetParam(), test::goal2(), test::goal3()));
   expectGoodPlan(world, r, test::goal2(), test::goal3());
-  EXPECT_GT(r.joint_path_length, (test::goal3() - test::goal2()).norm());  // the straight line hits the brace
+  EXPECT_GT(r.jointLength, (test::goal3() - test::goal2()).norm());  // the straight line hits the brace
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, BidirectionalPlanner,
@@ -224,10 +224,10 @@ TEST(MotionPlanner, WalledInGoalEndsWithinTheTimeLimit) {
   ASSERT_TRUE(caged.isValid(r.goals[0]));
   for (auto p : {PlannerType::BiTRRT, PlannerType::RRTConnect, PlannerType::PRMstar}) {
     r.planner = p;
-    r.timeLimit_s = 0.3;
+    r.timeLimit = 0.3;
     const auto res = plan(caged, geometry::Pose::Identity(), r);
     EXPECT_EQ(res.status, PlanStatus::NoSolution) << toString(p) << ": " << res.message;
-    EXPECT_LT(res.planning_time_s, 5.0) << "the time limit did not hold";
+    EXPECT_LT(res.planningTime, 5.0) << "the time limit did not hold";
     EXPECT_NE(res.message.find("no path"), std::string::npos);
   }
 }

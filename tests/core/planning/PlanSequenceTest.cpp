@@ -15,7 +15,7 @@ TEST(PlanSequence, HomeThroughEveryWeldSectionIsCheckedAndLabelled) {
   s.returnHome = true;
   s.base.planner = PlannerType::BiTRRT;
   s.base.maxIterations = 200000;
-  s.base.timeLimit_s = 20;
+  s.base.timeLimit = 20;
   s.base.seed = 5;
   const auto r = planSequence(world, test::torchTcp(), s);
   ASSERT_TRUE(r.ok) << r.message;
@@ -24,7 +24,7 @@ TEST(PlanSequence, HomeThroughEveryWeldSectionIsCheckedAndLabelled) {
   EXPECT_EQ(r.names[3], "g3 -> home");
   EXPECT_TRUE(r.check.passed);
   double sum = 0;
-  for (const auto& l : r.legs) sum += l.duration_s;
+  for (const auto& l : r.legs) sum += l.duration;
   EXPECT_NEAR(r.trajectory.duration(), sum, 1e-9);
   int approaches = 0;
   for (const auto& w : r.trajectory.waypoints) approaches += w.approach;
