@@ -36,8 +36,8 @@ PointCloud voxelGrid(const PointCloud& cloud, double leaf) {
     std::uint32_t count = 0;
   };
   // Cells in a flat open-addressing table (linear probing, at most half full, doubled as it
-  // fills): a node-based map allocated per cell and cost ~3x as much. Cells keep the order of
-  // their first point.
+  // fills), not a node-based map, which allocates per cell. Cells keep the order of their first
+  // point.
   constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   int bits = 4;
   while ((std::size_t{1} << bits) < cloud.size() / 2) ++bits;  // ~4 points per cell expected
@@ -146,8 +146,7 @@ std::vector<Eigen::Vector3f> normalsWith(const detail::KdTree& tree, const std::
 }
 
 /// The normal at scale r2 of the coarse support point nearest to each query: one fit per coarse
-/// point instead of one per query (it varies over r2, not over the leaf). Measured on
-/// bench_registration: 38k queries on 18k coarse points, the large-scale normals 75 -> 45 ms.
+/// point instead of one per query (it varies over r2, not over the leaf).
 std::vector<Eigen::Vector3f> largeScaleNormals(const std::vector<Eigen::Vector3f>& queries,
                                                const std::vector<Eigen::Vector3f>& coarse, double r2) {
   const detail::KdTree tree(coarse);

@@ -36,8 +36,8 @@ struct RegistrationSettings {
   double voxel = 0.004;                 ///< scene voxel leaf [m] (0: none)
   /// DoN of the pipeline; none: skip. The paper's r2 = 50 mm and threshold 0.1, but r1 = 12 mm:
   /// at Kinect noise (sigma_z 3-6 mm at 1.5-2 m) and pixel spacing (z / 365 = 5 mm at 2 m) a
-  /// 5 mm small scale is noise-dominated and its survivors mislead the global search
-  /// (measured: 10-14 mm pose errors with 5 mm, under 1 mm with 12 mm). DonSettings{} is the paper's.
+  /// 5 mm small scale is noise-dominated and its survivors mislead the global search (pose
+  /// errors of about a centimetre). DonSettings{} is the paper's.
   std::optional<DonSettings> don = DonSettings{0.012, 0.05, 0.1};
   std::size_t maxScenePoints = 2500;    ///< points handed to ICP (uniform subsample) (0: all)
   /// Final ICP on the DoN-filtered points (true) or on the whole cropped, voxelized scene

@@ -3,8 +3,7 @@
 /// @brief A model cloud made ready for registration once: its finite points with normals, their
 /// kd-tree, and the coarse copy (with its tree) the global search runs on. Registering many
 /// captures against one workpiece — the sweep, the GUI, a re-capture after moving the part —
-/// prepares the model once instead of on every call (on bench_registration's 224k-point model
-/// the preparation is ~65 ms of the pipeline's time).
+/// prepares the model once instead of on every call.
 
 #include <memory>
 

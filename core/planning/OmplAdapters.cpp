@@ -114,8 +114,7 @@ ob::PlannerPtr makePlanner(PlannerType type, const ob::SpaceInformationPtr& si, 
     case PlannerType::BiTRRT: {
       auto p = std::make_shared<og::BiTRRT>(si);
       // warm up faster after a refused climb (OMPL: 0.1). The goal tree must climb c_pos away
-      // from the goal; with 0.1, 8% of the test-cell transitions froze past 1 s, with 2.0 none
-      // (median 25 ms vs 52 ms, 90 plans, loaded machine)
+      // from the goal; with 0.1 some test-cell transitions froze for over a second, with 2.0 none
       p->setTempChangeFactor(kBiTrrtTempChangeFactor);
       if (range > 0) p->setRange(range);
       return p;

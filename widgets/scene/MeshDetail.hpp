@@ -3,7 +3,7 @@
 /// @brief Level of detail for big meshes in the view: while the camera moves, a mesh of more
 /// than kLowDetailTriangles is drawn from a decimated copy (quadric error decimation, made once
 /// per mesh and kept while the mesh is). Under Mesa's llvmpipe every triangle costs setup time
-/// whatever its size on screen: the demo cell's 71k-triangle K joint took 8 ms of each frame.
+/// whatever its size on screen, so a big mesh slows every frame of a camera move.
 
 #include <vtkSmartPointer.h>
 

@@ -39,7 +39,7 @@ vtkSmartPointer<vtkActor> makeLines(double half, double step, int every, bool ma
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   // opaque, in the colours the lines had at 90 % / 50 % opacity over the lower background: a
-  // translucent grid sends every frame through VTK's translucent pass (~10 ms of 30 under llvmpipe)
+  // translucent grid sends every frame through VTK's translucent pass (costly under llvmpipe)
   actor->GetProperty()->SetColor(major ? 0.34 : 0.58, major ? 0.36 : 0.61, major ? 0.40 : 0.66);
   actor->GetProperty()->SetLineWidth(major ? 1.5f : 1.0f);
   actor->GetProperty()->LightingOff();

@@ -4,11 +4,11 @@
 ///
 /// A QOpenGLWidget is composed into its top-level window by Qt: every frame redraws and swaps
 /// the whole main window (docks and all), which under Mesa's llvmpipe cost more than the 3D
-/// scene itself (21 ms for an empty 1400x1000 window against 1.5 ms for a native child). So the
-/// view is a native window (QWindow, OpenGL surface, its own context) embedded with
-/// QWidget::createWindowContainer, as VTK's QVTKOpenGLWindow and RViz's render panel do: a frame
-/// swaps only the view. Input events are handed to the owning widget unchanged (positions are
-/// the same: the window fills the widget); drag and drop to the nearest ancestor that accepts drops.
+/// scene itself. So the view is a native window (QWindow, OpenGL surface, its own context)
+/// embedded with QWidget::createWindowContainer, as VTK's QVTKOpenGLWindow and RViz's render
+/// panel do: a frame swaps only the view. Input events are handed to the owning widget unchanged
+/// (positions are the same: the window fills the widget); drag and drop to the nearest ancestor
+/// that accepts drops.
 
 #include <QWindow>
 #include <functional>

@@ -61,7 +61,7 @@ struct CollisionWorld::Impl {
   kinematics::LinkFrames frames;           ///< world frames of the links, precomputed per joint
   mutable std::vector<kinematics::Frame> linkFrames;
   /// libccd's GJK: with no contact asked for it answers yes/no by GJK alone, where FCL's own solver
-  /// (GST_INDEP) also runs EPA on every touching pair (~1.9x fewer checks per second on the demo cell).
+  /// (GST_INDEP) also runs EPA on every touching pair.
   mutable fcl::CollisionRequestd request{1, false, 1, false, true, fcl::GST_LIBCCD};
   mutable fcl::CollisionResultd result;
   mutable CollisionStats stats;

@@ -33,16 +33,14 @@ constexpr double kSameBasinAngle = units::degToRad(1.5);  ///< [rad]
 
 /// The coarse ICP runs accept neighbours up to three times as far as the nearest, and may find
 /// none for a point whose nearest lies beyond a third of the correspondence distance (a coarse
-/// alignment from a wrong yaw needs no exact ones, and far queries get much cheaper). Measured
-/// on bench_registration: the 48 coarse runs take ~100 instead of 255 ms; the answer moves by
-/// < 0.01 mm; the demo cell's sweeps over four seeds (x, y, z, yaw; 128 registrations) fail in
-/// 11 cases against 10 with exact neighbours, nearly all the same ones.
+/// alignment from a wrong yaw needs no exact ones, and far queries get much cheaper); the answer
+/// moves by < 0.01 mm, and the demo cell's sweeps fail in nearly the same cases as with exact
+/// neighbours.
 constexpr float kCoarseApproximation = 2.0f;
 
 /// The coarse ICP runs: every hypothesis this many iterations, then the best third (of those not
-/// yet settled) up to kCoarseIterations. Measured on bench_registration: 1004 -> 515 coarse
-/// iterations, the coarse stage 130 -> 69 ms, the pose unchanged; the demo cell's four-seed
-/// sweep (128 registrations) all found as before.
+/// yet settled) up to kCoarseIterations: about half the coarse iterations of running all to the
+/// limit, with the same pose.
 constexpr int kCoarseFirstIterations = 8;
 constexpr int kCoarseIterations = 25;
 
@@ -84,7 +82,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   const PointCloud coarseScene = voxelGrid(scene, coarseVoxel);
   // Two sets of hypotheses: driven by the given (DoN-filtered) points, whose edges pin the
   // braces, and by the whole visible surface, which the fixtures' corners do not distract. Both
-  // are ranked on the whole surface. Measured on the demo cell: either set alone lands in a
+  // are ranked on the whole surface. On the demo cell either set alone lands in a
   // wrong basin somewhere in the sweep (DoN alone: 23 mm off or turned by 180 deg with the part
   // 200 mm toward the robot or 600 mm up; the surface alone: 10 mm off at -600 mm in x).
   const PointCloud coarseSurface = voxelGrid(refineScene, coarseVoxel);
@@ -132,15 +130,14 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   if (progress.cancelled()) return Error::cancelled("global search: cancelled by the user");
   std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
   // A coarse ICP from a yaw far off can turn the part over (the chord's cylinder fits either
-  // way up); such a pose may even score best on the coarse copy (measured: 3 of 128 demo-cell
-  // sweep registrations ended turned by 180 deg about a horizontal axis, braces down into the
-  // bench, 74 % inliers against 91 %).
+  // way up); such a pose may even score best on the coarse copy (in the demo-cell sweep: turned
+  // by 180 deg about a horizontal axis, braces down into the bench).
   dropTilted(cands, o.uprightRotation, o.maxTilt);
 
   // Neighbouring yaw hypotheses often slide into the same basin; refining copies of one
-  // (possibly wrong) pose wastes the refinement. Keep the best of each basin only (measured:
-  // the demo cell with the part 200 mm toward the robot had its right basin at rank 8, behind
-  // four copies of a pose 23 mm / 2.3 deg off).
+  // (possibly wrong) pose wastes the refinement. Keep the best of each basin only (the demo
+  // cell with the part 200 mm toward the robot had its right basin behind four copies of a
+  // pose 23 mm / 2.3 deg off).
   std::vector<Candidate> distinct;
   for (const Candidate& c : cands) {
     const bool seen = std::any_of(distinct.begin(), distinct.end(),
@@ -167,8 +164,7 @@ Result<GlobalSearchResult> globalSearch(const PointCloud& scene, const PointClou
   std::sort(fine.begin(), fine.end(), [](const Candidate& a, const Candidate& b) { return better(a.score, b.score); });
   dropTilted(fine, o.uprightRotation, o.maxTilt);
   // Refinement often pulls two coarse basins into one pose; and a pose clearly worse than the
-  // best would only cost the caller a full ICP (measured on the bench scene: 2 of 4 refined
-  // poses were one basin, the other two cost 1.7x the best and took 40 final iterations each).
+  // best would only cost the caller a full ICP to the iteration limit.
   GlobalSearchResult r;
   for (const Candidate& c : fine) {
     if (c.score.truncatedCost > o.ambiguity * fine.front().score.truncatedCost) break;

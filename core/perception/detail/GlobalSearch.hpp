@@ -44,8 +44,8 @@ struct GlobalSearchResult {
 /// @brief Starts beside a refined pose `T_model_scene` for one more ICP each: the part turned by
 /// ±`angle` [rad] about its long (principal) axis through its top (the highest point when
 /// upright, `uprightRotation` as in the options). A tubular joint's long chord and its braces'
-/// tips hold ICP in a near basin ~20 mm / 2 deg off, a turn about such an axis away (measured:
-/// 8 of 128 demo-cell sweep registrations); from these starts ICP finds the true one.
+/// tips hold ICP in a near basin ~20 mm / 2 deg off, a turn about such an axis away (seen in the
+/// demo-cell sweep); from these starts ICP finds the true one.
 std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Eigen::Matrix3d& uprightRotation,
                                             const geometry::Pose& T_model_scene, double angle);
 
@@ -53,7 +53,7 @@ std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Ei
 /// vertical through its frame's origin (the chord's centre for a tubular joint), and set upright
 /// (`uprightRotation`) at that yaw. A K joint's two braces swap places under that turn and the
 /// chord fits either way: the coarse search can settle turned round and miss the true basin
-/// (measured: 1 of 128 demo-cell sweep registrations, 73 % inliers against 91 %). A coarse pose
+/// (with fewer inliers than the true pose, but enough to pass). A coarse pose
 /// turned round is often tilted too (the demo part 400 mm up, cut by the crop: 16-26 deg), and
 /// from that tilt the turned start settled tilted; upright, it finds the part.
 geometry::Pose halfTurnStart(const Eigen::Matrix3d& uprightRotation, const geometry::Pose& T_model_scene);

@@ -4,7 +4,7 @@
 
 namespace weldcell::perception::detail {
 namespace {
-constexpr std::uint32_t kLeafSize = 32;  // measured on bench_registration: 12 -> 32, the pipeline 8 % faster
+constexpr std::uint32_t kLeafSize = 32;  // points per leaf, tuned on bench_registration
 }
 
 KdTree::KdTree(const std::vector<Eigen::Vector3f>& points) : points_(&points) {
