@@ -5,7 +5,9 @@ weldcell_add_module(perception
   SOURCES
     PointCloud.cpp CloudIO.cpp VirtualSensor.cpp ModelCloud.cpp Preprocess.cpp
     Registration.cpp RegistrationModel.cpp PclIcp.cpp LiveCapture.cpp Sweep.cpp SweepPlot.cpp
-    detail/KdTree.cpp detail/Icp.cpp detail/GlobalSearch.cpp detail/PcdHeader.cpp
+    private/perception/detail/KdTree.cpp private/perception/detail/Icp.cpp private/perception/detail/GlobalSearch.cpp private/perception/detail/PcdHeader.cpp
   DEPENDS weldcell_common weldcell_geometry
   PRIVATE_LIBS
     weldcell::pcl embree TBB::tbb Threads::Threads)
+# Internals: "perception/detail/X.hpp" from private/, an include root of this target only.
+target_include_directories(weldcell_perception PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)

@@ -7,3 +7,5 @@ weldcell_add_gtest(weldcell_perception_slow_tests
   SOURCES RegistrationExtremesTest.cpp RealScanTest.cpp
   LABELS core slow
   LIBS weldcell_perception)
+# KdTreeTest and RegistrationModelTest test perception's internals (perception/detail/).
+target_include_directories(weldcell_perception_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/perception/private)
