@@ -3,21 +3,10 @@
 #include "export/SequenceDocument.hpp"
 #include "planning/MotionPlanner.hpp"
 #include "project/CellCollision.hpp"
+#include "project/StopConfigurations.hpp"
 
 namespace weldcell::widgets {
 namespace {
-
-/// "home" or a goal: its configurations (a goal's usable IK solutions, preferred first).
-Result<std::vector<kinematics::JointVector>> stopConfigurations(const project::CellModel& model,
-                                                                const collision::CollisionWorld& world,
-                                                                const std::string& name) {
-  if (name == "home") return std::vector<kinematics::JointVector>{model.home};
-  auto goals = project::planningGoals(model, world, {name});
-  if (!goals) return goals.error();
-  if (goals->front().configurations.empty())
-    return Error::failed("goal '" + name + "' has no IK solution within the limits and free of collisions");
-  return goals->front().configurations;
-}
 
 void finish(PlannedPath& path, const collision::CollisionWorld& world, const planning::CheckSettings& check,
             const Progress& progress) {
@@ -122,19 +111,19 @@ PlannedPath runPlanJob(const PlanJobSpec& spec, const Progress& progress) {
     path.result = std::move(*seq);
     path.checkPerformed = !path.result.legs.empty() && path.result.legs.back().ok();
   } else {
-    auto from = stopConfigurations(m, *world, spec.from);
+    auto from = project::stopConfigurations(m, *world, spec.from);
     if (!from) {
       path.result.message = from.error().message;
       return path;
     }
-    auto to = stopConfigurations(m, *world, spec.to);
+    auto to = project::stopConfigurations(m, *world, spec.to);
     if (!to) {
       path.result.message = to.error().message;
       return path;
     }
     planning::PlanRequest r = spec.request;
-    r.start = from->front();
-    r.goals = *to;
+    r.start = from->configurations.front();
+    r.goals = to->configurations;
     wrapLeg(path, planning::plan(*world, m.tool.T_flange_tcp, r, progress), spec.from, spec.to);
   }
   finish(path, *world, spec.request.settings.check, progress);

@@ -11,6 +11,7 @@
 
 #include "Command.hpp"
 #include "project/CellCollision.hpp"
+#include "project/StopConfigurations.hpp"
 
 namespace weldcell::cli {
 
@@ -34,15 +35,11 @@ inline Result<PlanningProject> loadPlanningProject(const std::string& path) {
   return p;
 }
 
-/// @brief "home" or a goal name -> its configurations (home: one; a goal: its usable IK solutions).
+/// @brief "home" or a goal name -> its configurations (project::stopConfigurations); a goal
+/// without a usable IK solution is named with the project file, as the CLI's errors are.
 inline Result<planning::NamedGoal> resolveStop(const PlanningProject& p, const std::string& name) {
-  if (name == "home") return planning::NamedGoal{"home", {p.model.home}};
-  auto goals = project::planningGoals(p.model, *p.world, {name});
-  if (!goals) return goals.error();
-  auto g = goals->front();
-  if (g.configurations.empty())
-    return Error::failed(p.model.cell.sourcePath.string() + ": goal '" + name +
-                         "' has no IK solution within the limits and free of collisions");
+  auto g = project::stopConfigurations(p.model, *p.world, name);
+  if (!g && g.error().code == Error::Code::Failed) return g.error().withContext(p.model.cell.sourcePath.string());
   return g;
 }
 
