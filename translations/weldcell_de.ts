@@ -161,7 +161,7 @@
         <translation>Über WeldCell</translation>
     </message>
     <message>
-        <location filename="../widgets/common/BlockingTask.cpp" line="+14"/>
+        <location filename="../widgets/tasks/BlockingTask.cpp" line="+14"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>

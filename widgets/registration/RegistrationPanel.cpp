@@ -17,9 +17,9 @@
 #include <QImageReader>
 #include <QTemporaryDir>
 #include <QVBoxLayout>
+#include <limits>
 #include <sstream>
 
-#include "common/BackgroundJob.hpp"
 #include "common/Units.hpp"
 #include "document/CellDocument.hpp"
 #include "perception/CloudIO.hpp"
@@ -28,6 +28,7 @@
 #include "project/WorkpiecePose.hpp"
 #include "registration/CropBoxEditor.hpp"
 #include "scene/CloudActor.hpp"
+#include "tasks/BackgroundTask.hpp"
 #include "viewport/Viewport.hpp"
 
 namespace weldcell::widgets {
@@ -55,7 +56,7 @@ QString poseText(const geometry::Pose& T) {
 }  // namespace
 
 RegistrationPanel::RegistrationPanel(CellDocument* doc, Viewport* viewport, QWidget* parent)
-    : QWidget(parent), doc_(doc), viewport_(viewport), job_(new BackgroundJob(this)) {
+    : QWidget(parent), doc_(doc), viewport_(viewport), task_(new BackgroundTask(this)) {
   setObjectName("RegistrationPanel");
   if (viewport_) {
     sceneActor_ = std::make_unique<CloudActor>(viewport_->renderer(), kSceneColour, 2.0);
@@ -92,12 +93,12 @@ RegistrationPanel::RegistrationPanel(CellDocument* doc, Viewport* viewport, QWid
   outer->addWidget(line);
   outer->addWidget(buildActions());
 
-  connect(job_, &BackgroundJob::progressed, this, [this](double f, const QString& stage) {
+  connect(task_, &BackgroundTask::progressed, this, [this](double f, const QString& stage) {
     progress_->setValue(static_cast<int>(f * 1000));
     progress_->setFormat(stage + "  %p%");
   });
   connect(doc_, &CellDocument::modelReset, this, [this] {
-    job_->cancel();
+    task_->cancel();
     scenes_.clear();
     result_.reset();
     truePose_.reset();
@@ -155,7 +156,7 @@ void RegistrationPanel::fail(const QString& message) {
 
 void RegistrationPanel::capture() {
   const auto model = doc_->model();
-  if (!model || job_->running()) return;
+  if (!model || task_->isRunning()) return;
   project::CellCaptureOptions o;
   o.T_world_part_real = project::offsetPartPose(
       model->cell.workpiece.T_world_part, Eigen::Vector3d(offset_[0]->value(), offset_[1]->value(), offset_[2]->value()) * 1e-3,
@@ -167,38 +168,36 @@ void RegistrationPanel::capture() {
 
 void RegistrationPanel::captureLive() {
   const auto model = doc_->model();
-  if (!model || job_->running()) return;
+  if (!model || task_->isRunning()) return;
   startCapture([model](const Progress& p) { return project::captureCellLive(*model, p); }, std::nullopt,
                tr("Grabbing"));
 }
 
 void RegistrationPanel::startCapture(std::function<Result<std::vector<perception::PointCloud>>(const Progress&)> grab,
                                      std::optional<geometry::Pose> truth, const QString& what) {
-  auto out = std::make_shared<Result<std::vector<perception::PointCloud>>>(Error::failed("not run"));
+  using Clouds = Result<std::vector<perception::PointCloud>>;
   error_->clear();
   setBusy(true, what);
-  job_->start([grab = std::move(grab), out](const Progress& p) { *out = grab(p); },
-              [this, out, truth] {
-                setBusy(false, {});
-                if (!*out) {
-                  fail(tr("Capture failed: %1").arg(QString::fromStdString(out->error().message)));
-                } else {
-                  scenes_ = std::move(**out);
-                  truePose_ = truth;
-                  result_.reset();
-                  std::size_t n = 0;
-                  for (const auto& c : scenes_) n += c.size();
-                  const QString captured =
-                      tr("%n cloud(s) captured, %1 points", "", static_cast<int>(scenes_.size())).arg(n);
-                  cloudsLabel_->setText(truth ? tr("%1; true pose %2").arg(captured, poseText(*truth))
-                                              : tr("%1 (live)").arg(captured));
-                  showResult();
-                  cropEditor_->setShown(true);
-                  setShowAfter(false);
-                }
-                setBusy(false, {});
-                emit jobFinished();
-              });
+  startTask<Clouds>(*task_, std::move(grab), [this, truth](Clouds out) {
+    setBusy(false, {});
+    if (!out) {
+      fail(tr("Capture failed: %1").arg(QString::fromStdString(out.error().message)));
+    } else {
+      scenes_ = std::move(*out);
+      truePose_ = truth;
+      result_.reset();
+      std::size_t n = 0;
+      for (const auto& c : scenes_) n += c.size();
+      const QString captured = tr("%n cloud(s) captured, %1 points", "", static_cast<int>(scenes_.size())).arg(n);
+      cloudsLabel_->setText(truth ? tr("%1; true pose %2").arg(captured, poseText(*truth))
+                                  : tr("%1 (live)").arg(captured));
+      showResult();
+      cropEditor_->setShown(true);
+      setShowAfter(false);
+    }
+    setBusy(false, {});
+    emit jobFinished();
+  });
 }
 
 bool RegistrationPanel::loadClouds(const QStringList& files) {
@@ -227,7 +226,7 @@ bool RegistrationPanel::loadClouds(const QStringList& files) {
 
 void RegistrationPanel::runRegistration() {
   const auto model = doc_->model();
-  if (!model || scenes_.empty() || job_->running()) return;
+  if (!model || scenes_.empty() || task_->isRunning()) return;
   const perception::RegistrationSettings s = settings();
   const auto scenes = std::make_shared<const std::vector<perception::PointCloud>>(scenes_);
   const std::string key = meshKey(model->workpiece);
@@ -236,39 +235,41 @@ void RegistrationPanel::runRegistration() {
     Result<perception::RegistrationResult> result = Error::failed("not run");
     std::shared_ptr<const perception::PointCloud> modelCloud;
   };
-  auto out = std::make_shared<Out>();
   T_before_ = model->cell.workpiece.T_world_part;
   error_->clear();
   setBusy(true, tr("Registering"));
-  job_->start(
-      [model, s, scenes, cached, out](const Progress& p) {
-        out->modelCloud = cached;
-        if (!out->modelCloud) {
+  startTask<Out>(
+      *task_,
+      [model, s, scenes, cached](const Progress& p) {
+        Out out;
+        out.modelCloud = cached;
+        if (!out.modelCloud) {
           p.report(0.0, "model cloud");
           auto m = perception::makeModelCloud(model->workpiece);
           if (!m) {
-            out->result = m.error();
-            return;
+            out.result = m.error();
+            return out;
           }
-          out->modelCloud = std::make_shared<const perception::PointCloud>(std::move(*m));
+          out.modelCloud = std::make_shared<const perception::PointCloud>(std::move(*m));
         }
         if (p.cancelled()) {
-          out->result = Error::cancelled();
-          return;
+          out.result = Error::cancelled();
+          return out;
         }
-        out->result = perception::registerModel(*out->modelCloud, *scenes, s, p);
+        out.result = perception::registerModel(*out.modelCloud, *scenes, s, p);
+        return out;
       },
-      [this, out, key] {
-        if (out->modelCloud) {
-          modelCloud_ = out->modelCloud;
+      [this, key](Out out) {
+        if (out.modelCloud) {
+          modelCloud_ = out.modelCloud;
           modelCloudKey_ = key;
         }
-        if (!out->result) {
-          fail(out->result.error().code == Error::Code::Cancelled
+        if (!out.result) {
+          fail(out.result.error().code == Error::Code::Cancelled
                    ? tr("Registration cancelled; the cell is unchanged.")
-                   : tr("Registration failed: %1").arg(QString::fromStdString(out->result.error().message)));
+                   : tr("Registration failed: %1").arg(QString::fromStdString(out.result.error().message)));
         } else {
-          result_ = *out->result;
+          result_ = *out.result;
           if (!result_->converged) fail(tr("Not converged: %1").arg(QString::fromStdString(result_->message)));
           emit statusMessage(result_->converged ? tr("Registered: RMSE %1 mm").arg(result_->rmse * 1e3, 0, 'f', 2)
                                                 : tr("Registration did not converge"));
@@ -280,7 +281,7 @@ void RegistrationPanel::runRegistration() {
       });
 }
 
-void RegistrationPanel::cancel() { job_->cancel(); }
+void RegistrationPanel::cancel() { task_->cancel(); }
 
 void RegistrationPanel::apply() {
   const auto model = doc_->model();
@@ -293,7 +294,7 @@ void RegistrationPanel::apply() {
 
 void RegistrationPanel::runSweep() {
   const auto model = doc_->model();
-  if (!model || job_->running()) return;
+  if (!model || task_->isRunning()) return;
   auto fixed = project::fixedSceneObjects(model->cell, model->fixtureMeshes);
   if (!fixed) {
     fail(QString::fromStdString(fixed.error().message));
@@ -313,31 +314,29 @@ void RegistrationPanel::runSweep() {
   ss.registration.initialGuess.reset();
   if (!yaw) ss.registration.crop = project::defaultCropBox(model->cell, model->workpiece, 0.3 + ss.maxOffset);
   const QString title = tr("Registration (%1) vs offset in %2").arg(method_->currentText(), sweepAxis_->currentText());
-  auto out = std::make_shared<Result<std::vector<perception::SweepRow>>>(Error::failed("not run"));
+  using Rows = Result<std::vector<perception::SweepRow>>;
   auto cached = modelCloudKey_ == meshKey(model->workpiece) ? modelCloud_ : nullptr;
   error_->clear();
   setBusy(true, tr("Sweep"));
-  job_->start(
-      [scene, ss, out, cached](const Progress& p) {
+  startTask<Rows>(
+      *task_,
+      [scene, ss, cached](const Progress& p) -> Rows {
         if (cached) {
           scene->modelCloud = *cached;
         } else {
           auto m = perception::makeModelCloud(scene->workpiece);
-          if (!m) {
-            *out = m.error();
-            return;
-          }
+          if (!m) return m.error();
           scene->modelCloud = std::move(*m);
         }
-        *out = perception::runSweep(*scene, ss, p);
+        return perception::runSweep(*scene, ss, p);
       },
-      [this, out, ss, title] {
+      [this, ss, title](Rows out) {
         setBusy(false, {});
-        if (!*out) {
-          fail(out->error().code == Error::Code::Cancelled ? tr("Sweep cancelled.")
-                                                            : tr("Sweep failed: %1").arg(QString::fromStdString(out->error().message)));
+        if (!out) {
+          fail(out.error().code == Error::Code::Cancelled ? tr("Sweep cancelled.")
+                                                           : tr("Sweep failed: %1").arg(QString::fromStdString(out.error().message)));
         } else {
-          sweepRows_ = std::move(**out);
+          sweepRows_ = std::move(*out);
           QTemporaryDir dir;
           const QString svg = dir.filePath("sweep.svg");
           const Status st = perception::writeSweepSvg(std::filesystem::path(svg.toStdString()), sweepRows_, ss.axis, title.toStdString());
@@ -359,7 +358,7 @@ void RegistrationPanel::runSweep() {
       });
 }
 
-void RegistrationPanel::waitForJob() { job_->waitForFinished(); }
+void RegistrationPanel::waitForJob() { task_->waitForFinished(std::numeric_limits<int>::max()); }
 
 void RegistrationPanel::showEvent(QShowEvent* e) {
   QWidget::showEvent(e);
@@ -419,8 +418,8 @@ void RegistrationPanel::showResult() {
     }
     resultLabel_->setText(text);
   }
-  applyButton_->setEnabled(result_ && result_->converged && !job_->running());
-  registerButton_->setEnabled(!scenes_.empty() && !job_->running());
+  applyButton_->setEnabled(result_ && result_->converged && !task_->isRunning());
+  registerButton_->setEnabled(!scenes_.empty() && !task_->isRunning());
   updateView();
 }
 

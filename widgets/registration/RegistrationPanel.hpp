@@ -32,7 +32,7 @@ class QSpinBox;
 
 namespace weldcell::widgets {
 
-class BackgroundJob;
+class BackgroundTask;
 class CellDocument;
 class CloudActor;
 class CropBoxEditor;
@@ -106,7 +106,7 @@ class RegistrationPanel : public QWidget {
 
   CellDocument* doc_;
   Viewport* viewport_;
-  BackgroundJob* job_;
+  BackgroundTask* task_;
   std::unique_ptr<CloudActor> sceneActor_;
   std::unique_ptr<CloudActor> modelActor_;
 

@@ -19,7 +19,6 @@
 #include <QUndoView>
 
 #include "clouds/CloudPanel.hpp"
-#include "common/BlockingTask.hpp"
 #include "document/CellDocument.hpp"
 #include "flow/FlowDocks.hpp"
 #include "goals/GoalsPanel.hpp"
@@ -33,6 +32,7 @@
 #include "shell/LogDock.hpp"
 #include "shell/ProjectOpener.hpp"
 #include "shell/SceneTreeDock.hpp"
+#include "tasks/BlockingTask.hpp"
 #include "viewport/Viewport.hpp"
 
 namespace weldcell::widgets {

@@ -1,4 +1,4 @@
-#include "common/BlockingTask.hpp"
+#include "tasks/BlockingTask.hpp"
 
 #include <QEventLoop>
 #include <QPointer>
