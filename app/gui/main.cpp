@@ -14,17 +14,17 @@
 #include <iostream>
 
 #include "common/Version.hpp"
-#include "flow/FlowDocks.hpp"
-#include "planning/PlanningPanel.hpp"
-#include "timeline/TimelinePanel.hpp"
-#include "clouds/CloudPanel.hpp"
-#include "registration/CropBoxEditor.hpp"
-#include "registration/RegistrationPanel.hpp"
-#include "shell/Appearance.hpp"
-#include "shell/MainWindow.hpp"
-#include "shell/Translations.hpp"
-#include "viewport/FpsBenchmark.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/clouds/CloudPanel.hpp"
+#include "widgets/flow/FlowDocks.hpp"
+#include "widgets/planning/PlanningPanel.hpp"
+#include "widgets/registration/CropBoxEditor.hpp"
+#include "widgets/registration/RegistrationPanel.hpp"
+#include "widgets/shell/Appearance.hpp"
+#include "widgets/shell/MainWindow.hpp"
+#include "widgets/shell/Translations.hpp"
+#include "widgets/timeline/TimelinePanel.hpp"
+#include "widgets/viewport/FpsBenchmark.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 namespace {
 

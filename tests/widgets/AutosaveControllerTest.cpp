@@ -6,7 +6,7 @@
 #include "QtTestMain.hpp"
 #include "project/ProjectFile.hpp"
 #include "project/Recovery.hpp"
-#include "shell/AutosaveController.hpp"
+#include "widgets/shell/AutosaveController.hpp"
 
 using weldcell::widgets::AutosaveController;
 namespace project = weldcell::project;

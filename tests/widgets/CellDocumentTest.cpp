@@ -6,8 +6,8 @@
 
 #include "QtTestMain.hpp"
 #include "TestData.hpp"
-#include "document/CellDocument.hpp"
 #include "project/CellModel.hpp"
+#include "widgets/document/CellDocument.hpp"
 
 using weldcell::widgets::CellDocument;
 namespace project = weldcell::project;

@@ -7,10 +7,10 @@
 
 #include "QtTestMain.hpp"
 #include "TestData.hpp"
-#include "scene/CellScene.hpp"
-#include "shell/MainWindow.hpp"
-#include "shell/SceneTreeDock.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/scene/CellScene.hpp"
+#include "widgets/shell/MainWindow.hpp"
+#include "widgets/shell/SceneTreeDock.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 using weldcell::widgets::MainWindow;
 

@@ -9,15 +9,15 @@
 
 #include "PanelTestSupport.hpp"
 #include "QtTestMain.hpp"
-#include "clouds/CloudPanel.hpp"
-#include "flow/FlowDocks.hpp"
-#include "scene/CellScene.hpp"
-#include "scene/CloudActor.hpp"
-#include "scene/CloudDetail.hpp"
-#include "scene/CloudLayer.hpp"
-#include "scene/MeshDetail.hpp"
-#include "shell/MainWindow.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/clouds/CloudPanel.hpp"
+#include "widgets/flow/FlowDocks.hpp"
+#include "widgets/scene/CellScene.hpp"
+#include "widgets/scene/CloudActor.hpp"
+#include "widgets/scene/CloudDetail.hpp"
+#include "widgets/scene/CloudLayer.hpp"
+#include "widgets/scene/MeshDetail.hpp"
+#include "widgets/shell/MainWindow.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 using namespace weldcell;
 using namespace weldcell::widgets;

@@ -4,10 +4,10 @@
 
 #include "FlowTestSupport.hpp"
 #include "QtTestMain.hpp"
-#include "document/CellDocument.hpp"
-#include "planning/ComparisonPanel.hpp"
-#include "plots/BoxPlotWidget.hpp"
-#include "tasks/BackgroundTask.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/planning/ComparisonPanel.hpp"
+#include "widgets/plots/BoxPlotWidget.hpp"
+#include "widgets/tasks/BackgroundTask.hpp"
 
 using namespace weldcell;
 using weldcell::widgets::CellDocument;

@@ -9,13 +9,13 @@
 
 #include "PanelTestSupport.hpp"
 #include "QtTestMain.hpp"
-#include "document/CellDocument.hpp"
-#include "registration/CropBoxEditor.hpp"
-#include "registration/CropBoxHandle.hpp"
-#include "registration/RegistrationPanel.hpp"
-#include "shell/MainWindow.hpp"
-#include "viewport/ViewRay.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/registration/CropBoxEditor.hpp"
+#include "widgets/registration/CropBoxHandle.hpp"
+#include "widgets/registration/RegistrationPanel.hpp"
+#include "widgets/shell/MainWindow.hpp"
+#include "widgets/viewport/ViewRay.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 using namespace weldcell;
 using namespace weldcell::widgets;

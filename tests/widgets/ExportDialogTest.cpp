@@ -9,10 +9,10 @@
 #include "TestData.hpp"
 #include "common/AtomicFile.hpp"
 #include "export/CsvWriter.hpp"
-#include "export/ExportDialog.hpp"
 #include "export/JsonTrajectory.hpp"
 #include "export/RapidWriter.hpp"
-#include "planning/PlanJob.hpp"
+#include "widgets/export/ExportDialog.hpp"
+#include "widgets/planning/PlanJob.hpp"
 
 using namespace weldcell;
 using weldcell::widgets::ExportDialog;

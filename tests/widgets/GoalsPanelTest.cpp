@@ -10,10 +10,10 @@
 
 #include "PanelTestSupport.hpp"
 #include "QtTestMain.hpp"
-#include "document/CellDocument.hpp"
-#include "goals/GoalsPanel.hpp"
-#include "goals/JogPanel.hpp"
 #include "project/CellEdits.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/goals/GoalsPanel.hpp"
+#include "widgets/goals/JogPanel.hpp"
 
 using namespace weldcell::widgets;
 using weldcell::test::demoCell;

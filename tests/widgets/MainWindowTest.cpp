@@ -15,13 +15,13 @@
 #include <QUndoStack>
 #include "QtTestMain.hpp"
 #include "TestData.hpp"
-#include "document/CellDocument.hpp"
-#include "registration/RegistrationPanel.hpp"
-#include "shell/DockTitles.hpp"
-#include "shell/AboutDialog.hpp"
-#include "shell/LogDock.hpp"
-#include "shell/MainWindow.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/registration/RegistrationPanel.hpp"
+#include "widgets/shell/AboutDialog.hpp"
+#include "widgets/shell/DockTitles.hpp"
+#include "widgets/shell/LogDock.hpp"
+#include "widgets/shell/MainWindow.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 using weldcell::widgets::MainWindow;
 

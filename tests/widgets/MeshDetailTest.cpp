@@ -9,7 +9,7 @@
 #include <vtkSphereSource.h>
 
 #include "QtTestMain.hpp"
-#include "scene/MeshDetail.hpp"
+#include "widgets/scene/MeshDetail.hpp"
 
 using namespace weldcell::widgets;
 

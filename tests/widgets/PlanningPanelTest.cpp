@@ -10,11 +10,11 @@
 
 #include "FlowTestSupport.hpp"
 #include "QtTestMain.hpp"
-#include "document/CellDocument.hpp"
 #include "planning/MotionPlanner.hpp"
-#include "planning/PlanningPanel.hpp"
 #include "project/CellCollision.hpp"
-#include "tasks/BackgroundTask.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/planning/PlanningPanel.hpp"
+#include "widgets/tasks/BackgroundTask.hpp"
 
 using namespace weldcell;
 using weldcell::widgets::CellDocument;

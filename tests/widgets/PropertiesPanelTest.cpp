@@ -6,9 +6,9 @@
 #include "PanelTestSupport.hpp"
 #include "QtTestMain.hpp"
 #include "common/Units.hpp"
-#include "document/CellDocument.hpp"
-#include "properties/FieldForm.hpp"
-#include "properties/PropertiesPanel.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/properties/FieldForm.hpp"
+#include "widgets/properties/PropertiesPanel.hpp"
 
 using namespace weldcell::widgets;
 using weldcell::test::demoCell;

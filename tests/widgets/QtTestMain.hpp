@@ -6,7 +6,7 @@
 #include <QSurfaceFormat>
 #include <QtTest>
 
-#include "viewport/Viewport.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 #define WELDCELL_QTEST_MAIN(TestObject)                                                 \
   int main(int argc, char** argv) {                                                     \

@@ -6,8 +6,8 @@
 
 #include "PanelTestSupport.hpp"
 #include "QtTestMain.hpp"
-#include "document/CellDocument.hpp"
-#include "registration/RegistrationPanel.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/registration/RegistrationPanel.hpp"
 
 using namespace weldcell::widgets;
 using weldcell::test::demoCell;

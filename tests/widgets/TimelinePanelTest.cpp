@@ -4,10 +4,10 @@
 
 #include "FlowTestSupport.hpp"
 #include "QtTestMain.hpp"
-#include "document/CellDocument.hpp"
-#include "planning/PlanJob.hpp"
-#include "timeline/TimelineBar.hpp"
-#include "timeline/TimelinePanel.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/planning/PlanJob.hpp"
+#include "widgets/timeline/TimelineBar.hpp"
+#include "widgets/timeline/TimelinePanel.hpp"
 
 using namespace weldcell;
 using weldcell::widgets::CellDocument;

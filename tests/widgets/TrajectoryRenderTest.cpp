@@ -8,15 +8,15 @@
 
 #include "FlowTestSupport.hpp"
 #include "QtTestMain.hpp"
-#include "document/CellDocument.hpp"
-#include "planning/PlanJob.hpp"
-#include "scene/CellScene.hpp"
-#include "scene/CloudLayer.hpp"
-#include "scene/RobotActors.hpp"
-#include "scene/TrailLayer.hpp"
-#include "timeline/TimelinePanel.hpp"
-#include "viewport/FpsBenchmark.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/planning/PlanJob.hpp"
+#include "widgets/scene/CellScene.hpp"
+#include "widgets/scene/CloudLayer.hpp"
+#include "widgets/scene/RobotActors.hpp"
+#include "widgets/scene/TrailLayer.hpp"
+#include "widgets/timeline/TimelinePanel.hpp"
+#include "widgets/viewport/FpsBenchmark.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 using namespace weldcell;
 using namespace weldcell::widgets;

@@ -9,12 +9,12 @@
 #include <QTableWidget>
 
 #include "QtTestMain.hpp"
-#include "flow/FlowDocks.hpp"
-#include "planning/PlanStatusText.hpp"
-#include "planning/PlanningPanel.hpp"
-#include "shell/MainWindow.hpp"
-#include "shell/Translations.hpp"
-#include "tasks/BackgroundTask.hpp"
+#include "widgets/flow/FlowDocks.hpp"
+#include "widgets/planning/PlanStatusText.hpp"
+#include "widgets/planning/PlanningPanel.hpp"
+#include "widgets/shell/MainWindow.hpp"
+#include "widgets/shell/Translations.hpp"
+#include "widgets/tasks/BackgroundTask.hpp"
 
 class TranslationsTest : public QObject {
   Q_OBJECT

@@ -1,4 +1,4 @@
-#include "clouds/CloudPanel.hpp"
+#include "widgets/clouds/CloudPanel.hpp"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -12,11 +12,11 @@
 #include <QSettings>
 #include <QVBoxLayout>
 
-#include "document/CellDocument.hpp"
 #include "perception/CloudIO.hpp"
 #include "project/CellPerception.hpp"
-#include "scene/CloudLayer.hpp"
-#include "tasks/BackgroundTask.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/scene/CloudLayer.hpp"
+#include "widgets/tasks/BackgroundTask.hpp"
 
 namespace weldcell::widgets {
 

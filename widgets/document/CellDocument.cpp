@@ -1,10 +1,10 @@
-#include "document/CellDocument.hpp"
+#include "widgets/document/CellDocument.hpp"
 
 #include <QFileInfo>
 #include <QUndoStack>
 
-#include "document/CellEditCommand.hpp"
 #include "project/ProjectFile.hpp"
+#include "widgets/document/CellEditCommand.hpp"
 
 namespace weldcell::widgets {
 

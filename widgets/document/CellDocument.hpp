@@ -11,9 +11,9 @@
 #include <QString>
 #include <memory>
 
-#include "document/CellSelection.hpp"
 #include "kinematics/RobotModel.hpp"
 #include "project/CellModel.hpp"
+#include "widgets/document/CellSelection.hpp"
 
 class QUndoStack;
 

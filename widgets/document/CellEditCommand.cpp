@@ -1,6 +1,6 @@
-#include "document/CellEditCommand.hpp"
+#include "widgets/document/CellEditCommand.hpp"
 
-#include "document/CellDocument.hpp"
+#include "widgets/document/CellDocument.hpp"
 
 namespace weldcell::widgets {
 

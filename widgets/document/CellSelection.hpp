@@ -5,7 +5,7 @@
 
 #include <QObject>
 
-#include "document/ObjectRef.hpp"
+#include "widgets/document/ObjectRef.hpp"
 
 namespace weldcell::widgets {
 

@@ -1,4 +1,4 @@
-#include "export/ExportDialog.hpp"
+#include "widgets/export/ExportDialog.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>

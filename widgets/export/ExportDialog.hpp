@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "common/Result.hpp"
-#include "planning/PlannedPath.hpp"
+#include "widgets/planning/PlannedPath.hpp"
 
 class QCheckBox;
 class QComboBox;

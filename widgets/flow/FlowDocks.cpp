@@ -1,4 +1,4 @@
-#include "flow/FlowDocks.hpp"
+#include "widgets/flow/FlowDocks.hpp"
 
 #include <QAction>
 #include <QDockWidget>
@@ -9,21 +9,21 @@
 #include <QSettings>
 #include <QStatusBar>
 
-#include "clouds/CloudPanel.hpp"
-#include "document/CellDocument.hpp"
-#include "export/ExportDialog.hpp"
-#include "planning/ComparisonPanel.hpp"
-#include "planning/PlanStatusText.hpp"
-#include "planning/PlanningPanel.hpp"
-#include "plots/TrajectoryPlotsPanel.hpp"
-#include "scene/CellScene.hpp"
-#include "scene/CloudLayer.hpp"
-#include "scene/RobotActors.hpp"
-#include "scene/TrailLayer.hpp"
-#include "shell/Appearance.hpp"
-#include "shell/DockTitles.hpp"
-#include "timeline/TimelinePanel.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/clouds/CloudPanel.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/export/ExportDialog.hpp"
+#include "widgets/planning/ComparisonPanel.hpp"
+#include "widgets/planning/PlanStatusText.hpp"
+#include "widgets/planning/PlanningPanel.hpp"
+#include "widgets/plots/TrajectoryPlotsPanel.hpp"
+#include "widgets/scene/CellScene.hpp"
+#include "widgets/scene/CloudLayer.hpp"
+#include "widgets/scene/RobotActors.hpp"
+#include "widgets/scene/TrailLayer.hpp"
+#include "widgets/shell/Appearance.hpp"
+#include "widgets/shell/DockTitles.hpp"
+#include "widgets/timeline/TimelinePanel.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 namespace weldcell::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "goals/CollisionCache.hpp"
+#include "widgets/goals/CollisionCache.hpp"
 
 #include <sstream>
 

@@ -1,4 +1,4 @@
-#include "goals/GoalHandle.hpp"
+#include "widgets/goals/GoalHandle.hpp"
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
@@ -16,10 +16,10 @@
 #include <QObject>
 #include <cmath>
 
-#include "document/CellDocument.hpp"
 #include "project/CellEdits.hpp"
-#include "scene/VtkConvert.hpp"
-#include "viewport/ViewRay.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/scene/VtkConvert.hpp"
+#include "widgets/viewport/ViewRay.hpp"
 
 namespace weldcell::widgets {
 namespace {

@@ -10,7 +10,7 @@
 #include <array>
 
 #include "geometry/Pose.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 class vtkActor;
 class vtkPropCollection;

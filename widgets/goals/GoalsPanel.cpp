@@ -1,4 +1,4 @@
-#include "goals/GoalsPanel.hpp"
+#include "widgets/goals/GoalsPanel.hpp"
 
 #include <QComboBox>
 #include <QGroupBox>
@@ -10,15 +10,15 @@
 #include <sstream>
 
 #include "common/Units.hpp"
-#include "document/CellDocument.hpp"
-#include "goals/CollisionCache.hpp"
-#include "goals/GoalHandle.hpp"
-#include "goals/JogPanel.hpp"
 #include "project/CellEdits.hpp"
 #include "project/SectionGoals.hpp"
-#include "scene/CellScene.hpp"
-#include "scene/RobotActors.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/goals/CollisionCache.hpp"
+#include "widgets/goals/GoalHandle.hpp"
+#include "widgets/goals/JogPanel.hpp"
+#include "widgets/scene/CellScene.hpp"
+#include "widgets/scene/RobotActors.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 namespace weldcell::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "goals/JogPanel.hpp"
+#include "widgets/goals/JogPanel.hpp"
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "common/Units.hpp"
-#include "document/CellDocument.hpp"
+#include "widgets/document/CellDocument.hpp"
 
 namespace weldcell::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "planning/ComparisonPanel.hpp"
+#include "widgets/planning/ComparisonPanel.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -15,10 +15,10 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "document/CellDocument.hpp"
-#include "plots/BoxPlotWidget.hpp"
 #include "project/CellComparison.hpp"
-#include "tasks/BackgroundTask.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/plots/BoxPlotWidget.hpp"
+#include "widgets/tasks/BackgroundTask.hpp"
 
 namespace weldcell::widgets {
 namespace {

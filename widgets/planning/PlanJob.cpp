@@ -1,4 +1,4 @@
-#include "planning/PlanJob.hpp"
+#include "widgets/planning/PlanJob.hpp"
 
 #include "export/SequenceDocument.hpp"
 #include "planning/MotionPlanner.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "common/Progress.hpp"
-#include "planning/PlannedPath.hpp"
+#include "widgets/planning/PlannedPath.hpp"
 
 namespace weldcell::widgets {
 

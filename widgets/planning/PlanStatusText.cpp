@@ -1,4 +1,4 @@
-#include "planning/PlanStatusText.hpp"
+#include "widgets/planning/PlanStatusText.hpp"
 
 #include <QCoreApplication>
 

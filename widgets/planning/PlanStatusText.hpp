@@ -6,8 +6,8 @@
 
 #include <QString>
 
-#include "planning/PlannedPath.hpp"
 #include "planning/PlanningTypes.hpp"
+#include "widgets/planning/PlannedPath.hpp"
 
 namespace weldcell::widgets {
 

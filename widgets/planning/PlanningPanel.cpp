@@ -1,4 +1,4 @@
-#include "planning/PlanningPanel.hpp"
+#include "widgets/planning/PlanningPanel.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -13,10 +13,10 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "document/CellDocument.hpp"
-#include "planning/PlanStatusText.hpp"
 #include "project/CellCollision.hpp"
-#include "tasks/BackgroundTask.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/planning/PlanStatusText.hpp"
+#include "widgets/tasks/BackgroundTask.hpp"
 
 namespace weldcell::widgets {
 namespace {

@@ -8,7 +8,7 @@
 #include <QWidget>
 #include <memory>
 
-#include "planning/PlanJob.hpp"
+#include "widgets/planning/PlanJob.hpp"
 
 class QCheckBox;
 class QComboBox;

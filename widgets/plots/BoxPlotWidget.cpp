@@ -1,4 +1,4 @@
-#include "plots/BoxPlotWidget.hpp"
+#include "widgets/plots/BoxPlotWidget.hpp"
 
 #include <QPainter>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "common/NiceTicks.hpp"
-#include "plots/PlotWidget.hpp"
+#include "widgets/plots/PlotWidget.hpp"
 
 namespace weldcell::widgets {
 

@@ -1,4 +1,4 @@
-#include "plots/PlotWidget.hpp"
+#include "widgets/plots/PlotWidget.hpp"
 
 #include <QPainter>
 #include <QPainterPath>

@@ -1,11 +1,11 @@
-#include "plots/TrajectoryPlotsPanel.hpp"
+#include "widgets/plots/TrajectoryPlotsPanel.hpp"
 
 #include <QTabWidget>
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
 #include "common/Units.hpp"
-#include "plots/PlotWidget.hpp"
+#include "widgets/plots/PlotWidget.hpp"
 
 namespace weldcell::widgets {
 

@@ -6,7 +6,7 @@
 #include <QWidget>
 #include <memory>
 
-#include "planning/PlannedPath.hpp"
+#include "widgets/planning/PlannedPath.hpp"
 
 class QTabWidget;
 

@@ -1,4 +1,4 @@
-#include "properties/FieldForm.hpp"
+#include "widgets/properties/FieldForm.hpp"
 
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "common/Units.hpp"
-#include "document/CellDocument.hpp"
+#include "widgets/document/CellDocument.hpp"
 
 namespace weldcell::widgets {
 

@@ -1,4 +1,4 @@
-#include "properties/PropertiesPanel.hpp"
+#include "widgets/properties/PropertiesPanel.hpp"
 
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -6,9 +6,9 @@
 #include <QVBoxLayout>
 
 #include "common/Units.hpp"
-#include "document/CellDocument.hpp"
 #include "project/WorkpiecePose.hpp"
-#include "properties/FieldForm.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/properties/FieldForm.hpp"
 
 namespace weldcell::widgets {
 namespace {

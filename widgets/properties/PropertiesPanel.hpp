@@ -6,7 +6,7 @@
 
 #include <QWidget>
 
-#include "document/ObjectRef.hpp"
+#include "widgets/document/ObjectRef.hpp"
 
 class QLabel;
 class QScrollArea;

@@ -1,4 +1,4 @@
-#include "registration/CropBoxActor.hpp"
+#include "widgets/registration/CropBoxActor.hpp"
 
 #include <vtkActor.h>
 #include <vtkCubeSource.h>
@@ -9,7 +9,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
-#include "scene/VtkConvert.hpp"
+#include "widgets/scene/VtkConvert.hpp"
 
 namespace weldcell::widgets {
 

@@ -1,4 +1,4 @@
-#include "registration/CropBoxEditor.hpp"
+#include "widgets/registration/CropBoxEditor.hpp"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -7,11 +7,11 @@
 #include <QLabel>
 #include <QPushButton>
 
-#include "document/CellDocument.hpp"
 #include "project/CellPerception.hpp"
-#include "registration/CropBoxActor.hpp"
-#include "registration/CropBoxHandle.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/registration/CropBoxActor.hpp"
+#include "widgets/registration/CropBoxHandle.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 namespace weldcell::widgets {
 

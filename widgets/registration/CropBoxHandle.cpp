@@ -1,4 +1,4 @@
-#include "registration/CropBoxHandle.hpp"
+#include "widgets/registration/CropBoxHandle.hpp"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -13,8 +13,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scene/VtkConvert.hpp"
-#include "viewport/ViewRay.hpp"
+#include "widgets/scene/VtkConvert.hpp"
+#include "widgets/viewport/ViewRay.hpp"
 
 namespace weldcell::widgets {
 namespace {

@@ -12,7 +12,7 @@
 #include <functional>
 
 #include "perception/Preprocess.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 class vtkActor;
 

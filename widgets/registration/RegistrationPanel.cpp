@@ -1,4 +1,4 @@
-#include "registration/RegistrationPanel.hpp"
+#include "widgets/registration/RegistrationPanel.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -21,15 +21,15 @@
 #include <sstream>
 
 #include "common/Units.hpp"
-#include "document/CellDocument.hpp"
 #include "perception/CloudIO.hpp"
 #include "perception/ModelCloud.hpp"
 #include "project/CellPerception.hpp"
 #include "project/WorkpiecePose.hpp"
-#include "registration/CropBoxEditor.hpp"
-#include "scene/CloudActor.hpp"
-#include "tasks/BackgroundTask.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/registration/CropBoxEditor.hpp"
+#include "widgets/scene/CloudActor.hpp"
+#include "widgets/tasks/BackgroundTask.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 namespace weldcell::widgets {
 namespace {

@@ -15,8 +15,8 @@
 #include <QVBoxLayout>
 
 #include "perception/LiveCapture.hpp"
-#include "registration/CropBoxEditor.hpp"
-#include "registration/RegistrationPanel.hpp"
+#include "widgets/registration/CropBoxEditor.hpp"
+#include "widgets/registration/RegistrationPanel.hpp"
 
 namespace weldcell::widgets {
 namespace {

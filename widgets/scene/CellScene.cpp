@@ -1,4 +1,4 @@
-#include "scene/CellScene.hpp"
+#include "widgets/scene/CellScene.hpp"
 
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
@@ -16,8 +16,8 @@
 #include <algorithm>
 
 #include "geometry/Seam.hpp"
-#include "scene/RobotActors.hpp"
-#include "scene/VtkConvert.hpp"
+#include "widgets/scene/RobotActors.hpp"
+#include "widgets/scene/VtkConvert.hpp"
 
 namespace weldcell::widgets {
 namespace {

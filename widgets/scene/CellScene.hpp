@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "document/ObjectRef.hpp"
 #include "project/CellModel.hpp"
-#include "scene/MeshDetail.hpp"
+#include "widgets/document/ObjectRef.hpp"
+#include "widgets/scene/MeshDetail.hpp"
 
 class vtkActor;
 class vtkProp3D;

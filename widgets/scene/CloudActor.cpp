@@ -1,4 +1,4 @@
-#include "scene/CloudActor.hpp"
+#include "widgets/scene/CloudActor.hpp"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -13,8 +13,8 @@
 #include <algorithm>
 #include <cstring>
 
-#include "scene/CloudDetail.hpp"
-#include "scene/VtkConvert.hpp"
+#include "widgets/scene/CloudDetail.hpp"
+#include "widgets/scene/VtkConvert.hpp"
 
 namespace weldcell::widgets {
 

@@ -1,4 +1,4 @@
-#include "scene/CloudDetail.hpp"
+#include "widgets/scene/CloudDetail.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "scene/CloudLayer.hpp"
+#include "widgets/scene/CloudLayer.hpp"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -15,7 +15,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "scene/CloudDetail.hpp"
+#include "widgets/scene/CloudDetail.hpp"
 
 namespace weldcell::widgets {
 namespace {

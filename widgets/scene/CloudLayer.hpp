@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "perception/PointCloud.hpp"
-#include "scene/CloudDetail.hpp"
+#include "widgets/scene/CloudDetail.hpp"
 
 class vtkActor;
 class vtkLookupTable;

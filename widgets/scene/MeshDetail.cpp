@@ -1,4 +1,4 @@
-#include "scene/MeshDetail.hpp"
+#include "widgets/scene/MeshDetail.hpp"
 
 #include <vtkActor.h>
 #include <vtkCleanPolyData.h>

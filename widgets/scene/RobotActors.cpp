@@ -1,4 +1,4 @@
-#include "scene/RobotActors.hpp"
+#include "widgets/scene/RobotActors.hpp"
 
 #include <vtkActor.h>
 
@@ -9,7 +9,7 @@
 #include <vtkRenderer.h>
 
 #include "kinematics/ForwardKinematics.hpp"
-#include "scene/VtkConvert.hpp"
+#include "widgets/scene/VtkConvert.hpp"
 
 namespace weldcell::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "scene/TrailLayer.hpp"
+#include "widgets/scene/TrailLayer.hpp"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>

@@ -1,4 +1,4 @@
-#include "scene/VtkConvert.hpp"
+#include "widgets/scene/VtkConvert.hpp"
 
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>

@@ -1,4 +1,4 @@
-#include "shell/AboutDialog.hpp"
+#include "widgets/shell/AboutDialog.hpp"
 
 #include <vtkVersion.h>
 

@@ -1,4 +1,4 @@
-#include "shell/Appearance.hpp"
+#include "widgets/shell/Appearance.hpp"
 
 #include <QApplication>
 #include <QPalette>

@@ -1,4 +1,4 @@
-#include "shell/AutosaveController.hpp"
+#include "widgets/shell/AutosaveController.hpp"
 
 #include <QFileInfo>
 #include <QMessageBox>

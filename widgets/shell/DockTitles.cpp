@@ -1,4 +1,4 @@
-#include "shell/DockTitles.hpp"
+#include "widgets/shell/DockTitles.hpp"
 
 #include <QDockWidget>
 #include <QMainWindow>

@@ -1,11 +1,11 @@
-#include "shell/FileImport.hpp"
+#include "widgets/shell/FileImport.hpp"
 
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QObject>
 
-#include "document/CellDocument.hpp"
 #include "project/CellEdits.hpp"
+#include "widgets/document/CellDocument.hpp"
 
 namespace weldcell::widgets {
 

@@ -1,4 +1,4 @@
-#include "shell/LogDock.hpp"
+#include "widgets/shell/LogDock.hpp"
 
 #include <QDateTime>
 #include <QMetaObject>

@@ -1,4 +1,4 @@
-#include "shell/MainWindow.hpp"
+#include "widgets/shell/MainWindow.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -18,22 +18,22 @@
 #include <QUndoStack>
 #include <QUndoView>
 
-#include "clouds/CloudPanel.hpp"
-#include "document/CellDocument.hpp"
-#include "flow/FlowDocks.hpp"
-#include "goals/GoalsPanel.hpp"
-#include "properties/PropertiesPanel.hpp"
-#include "registration/RegistrationPanel.hpp"
-#include "scene/CellScene.hpp"
-#include "shell/AboutDialog.hpp"
-#include "shell/AutosaveController.hpp"
-#include "shell/DockTitles.hpp"
-#include "shell/FileImport.hpp"
-#include "shell/LogDock.hpp"
-#include "shell/ProjectOpener.hpp"
-#include "shell/SceneTreeDock.hpp"
-#include "tasks/BlockingTask.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/clouds/CloudPanel.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/flow/FlowDocks.hpp"
+#include "widgets/goals/GoalsPanel.hpp"
+#include "widgets/properties/PropertiesPanel.hpp"
+#include "widgets/registration/RegistrationPanel.hpp"
+#include "widgets/scene/CellScene.hpp"
+#include "widgets/shell/AboutDialog.hpp"
+#include "widgets/shell/AutosaveController.hpp"
+#include "widgets/shell/DockTitles.hpp"
+#include "widgets/shell/FileImport.hpp"
+#include "widgets/shell/LogDock.hpp"
+#include "widgets/shell/ProjectOpener.hpp"
+#include "widgets/shell/SceneTreeDock.hpp"
+#include "widgets/tasks/BlockingTask.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 namespace weldcell::widgets {
 namespace {

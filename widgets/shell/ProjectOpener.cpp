@@ -1,4 +1,4 @@
-#include "shell/ProjectOpener.hpp"
+#include "widgets/shell/ProjectOpener.hpp"
 
 #include <QObject>
 

@@ -1,4 +1,4 @@
-#include "shell/SceneTreeDock.hpp"
+#include "widgets/shell/SceneTreeDock.hpp"
 
 #include <QHeaderView>
 #include <QScrollBar>

@@ -5,8 +5,8 @@
 #include <QDockWidget>
 #include <memory>
 
-#include "document/ObjectRef.hpp"
 #include "project/CellModel.hpp"
+#include "widgets/document/ObjectRef.hpp"
 
 class QTreeWidget;
 class QTreeWidgetItem;

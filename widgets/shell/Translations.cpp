@@ -1,4 +1,4 @@
-#include "shell/Translations.hpp"
+#include "widgets/shell/Translations.hpp"
 
 #include <QApplication>
 #include <QLibraryInfo>

@@ -1,4 +1,4 @@
-#include "tasks/BackgroundTask.hpp"
+#include "widgets/tasks/BackgroundTask.hpp"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

@@ -1,4 +1,4 @@
-#include "tasks/BlockingTask.hpp"
+#include "widgets/tasks/BlockingTask.hpp"
 
 #include <QEventLoop>
 #include <QPointer>

@@ -1,4 +1,4 @@
-#include "timeline/TimelineBar.hpp"
+#include "widgets/timeline/TimelineBar.hpp"
 
 #include <QHelpEvent>
 #include <QMouseEvent>

@@ -1,4 +1,4 @@
-#include "timeline/TimelinePanel.hpp"
+#include "widgets/timeline/TimelinePanel.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -10,8 +10,8 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "document/CellDocument.hpp"
-#include "timeline/TimelineBar.hpp"
+#include "widgets/document/CellDocument.hpp"
+#include "widgets/timeline/TimelineBar.hpp"
 
 namespace weldcell::widgets {
 namespace {

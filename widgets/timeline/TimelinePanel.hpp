@@ -7,7 +7,7 @@
 #include <QWidget>
 #include <memory>
 
-#include "planning/PlannedPath.hpp"
+#include "widgets/planning/PlannedPath.hpp"
 
 class QCheckBox;
 class QComboBox;

@@ -1,4 +1,4 @@
-#include "viewport/FpsBenchmark.hpp"
+#include "widgets/viewport/FpsBenchmark.hpp"
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
@@ -8,7 +8,7 @@
 #include <QMouseEvent>
 
 #include "project/CellPerception.hpp"
-#include "viewport/Viewport.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 namespace weldcell::widgets {
 

@@ -1,4 +1,4 @@
-#include "viewport/GroundGrid.hpp"
+#include "widgets/viewport/GroundGrid.hpp"
 
 #include <vtkActor.h>
 #include <vtkAxesActor.h>

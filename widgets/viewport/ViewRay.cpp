@@ -1,4 +1,4 @@
-#include "viewport/ViewRay.hpp"
+#include "widgets/viewport/ViewRay.hpp"
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>

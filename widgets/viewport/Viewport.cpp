@@ -1,4 +1,4 @@
-#include "viewport/Viewport.hpp"
+#include "widgets/viewport/Viewport.hpp"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -22,8 +22,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "viewport/GroundGrid.hpp"
-#include "viewport/ViewportWindow.hpp"
+#include "widgets/viewport/GroundGrid.hpp"
+#include "widgets/viewport/ViewportWindow.hpp"
 
 namespace weldcell::widgets {
 

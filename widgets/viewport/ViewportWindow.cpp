@@ -1,4 +1,4 @@
-#include "viewport/ViewportWindow.hpp"
+#include "widgets/viewport/ViewportWindow.hpp"
 
 #include <QCoreApplication>
 #include <QDropEvent>
