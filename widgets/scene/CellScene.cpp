@@ -57,13 +57,17 @@ vtkSmartPointer<vtkPolyData> lines(const std::vector<std::pair<Eigen::Vector3d, 
 
 }  // namespace
 
-CellScene::CellScene(vtkRenderer* renderer) : renderer_(renderer) {}
+struct CellScene::Props {
+  std::map<std::string, std::vector<vtkSmartPointer<vtkProp3D>>> byGroup;
+};
+
+CellScene::CellScene(vtkRenderer* renderer) : renderer_(renderer), props_(std::make_unique<Props>()) {}
 CellScene::~CellScene() { clear(); }
 
 void CellScene::clear() {
-  for (auto& [group, props] : props_)
+  for (auto& [group, props] : props_->byGroup)
     for (auto& p : props) renderer_->RemoveViewProp(p);
-  props_.clear();
+  props_->byGroup.clear();
   detail_.clear();
   tagged_.clear();
   flaggedGoals_.clear();
@@ -79,7 +83,7 @@ void CellScene::add(const std::string& group, vtkSmartPointer<vtkProp3D> prop, O
     const double* c = actor->GetProperty()->GetColor();
     tagged_.push_back({actor, ref, Eigen::Vector3d(c[0], c[1], c[2])});
   }
-  props_[group].push_back(std::move(prop));
+  props_->byGroup[group].push_back(std::move(prop));
 }
 
 void CellScene::show(std::shared_ptr<const project::CellModel> model) {
@@ -271,8 +275,8 @@ void CellScene::setLowDetail(bool low) {
 
 std::size_t CellScene::drawnTriangleCount(const std::string& group) const {
   std::size_t n = 0;
-  const auto it = props_.find(group);
-  if (it == props_.end()) return 0;
+  const auto it = props_->byGroup.find(group);
+  if (it == props_->byGroup.end()) return 0;
   for (const auto& prop : it->second) {
     auto* actor = vtkActor::SafeDownCast(prop);
     auto* poly = actor != nullptr && actor->GetMapper() != nullptr
@@ -285,8 +289,8 @@ std::size_t CellScene::drawnTriangleCount(const std::string& group) const {
 
 void CellScene::setGroupVisible(const std::string& group, bool visible) {
   if (group == "robot" && robot_) robot_->setVisible(visible);
-  auto it = props_.find(group);
-  if (it == props_.end()) return;
+  auto it = props_->byGroup.find(group);
+  if (it == props_->byGroup.end()) return;
   for (auto& p : it->second) p->SetVisibility(visible);
 }
 
@@ -295,9 +299,10 @@ std::vector<std::string> CellScene::groups() const {
 }
 
 std::size_t CellScene::propCount(const std::string& group) const {
-  if (group == "robot") return (robot_ ? robot_->actorCount() : 0) + (props_.count("robot") ? props_.at("robot").size() : 0);
-  auto it = props_.find(group);
-  return it == props_.end() ? 0 : it->second.size();
+  if (group == "robot")
+    return (robot_ ? robot_->actorCount() : 0) + (props_->byGroup.count("robot") ? props_->byGroup.at("robot").size() : 0);
+  auto it = props_->byGroup.find(group);
+  return it == props_->byGroup.end() ? 0 : it->second.size();
 }
 
 }  // namespace weldcell::widgets

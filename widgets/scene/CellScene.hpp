@@ -3,8 +3,6 @@
 /// @brief The cell in the 3D view: robot and torch posed by joints, workbench, workpiece,
 /// fixtures, sensors as camera frusta on tripods, goals as torch markers with axes, the seams.
 
-#include <vtkSmartPointer.h>
-
 #include <map>
 #include <memory>
 #include <string>
@@ -17,6 +15,8 @@
 class vtkActor;
 class vtkProp3D;
 class vtkRenderer;
+template <class T>
+class vtkSmartPointer;
 
 namespace weldcell::widgets {
 
@@ -72,7 +72,8 @@ class CellScene {
   vtkRenderer* renderer_;
   std::shared_ptr<const project::CellModel> model_;
   std::unique_ptr<RobotActors> robot_;
-  std::map<std::string, std::vector<vtkSmartPointer<vtkProp3D>>> props_;
+  struct Props;  ///< the props by group (VTK stays in the .cpp)
+  std::unique_ptr<Props> props_;
   struct Tagged {
     vtkActor* actor;  ///< owned through props_
     ObjectRef ref;

@@ -18,18 +18,24 @@
 
 namespace weldcell::widgets {
 
+struct CloudActor::Vtk {
+  vtkSmartPointer<vtkActor> actor = vtkSmartPointer<vtkActor>::New();
+  vtkSmartPointer<vtkPolyDataMapper> full = vtkSmartPointer<vtkPolyDataMapper>::New();
+  vtkSmartPointer<vtkPolyDataMapper> low;  ///< every k-th point; null for a small cloud
+};
+
 CloudActor::CloudActor(vtkRenderer* renderer, const Eigen::Vector3d& rgb, double pointSize)
-    : renderer_(renderer), actor_(vtkSmartPointer<vtkActor>::New()), full_(vtkSmartPointer<vtkPolyDataMapper>::New()) {
-  full_->SetInputData(vtkSmartPointer<vtkPolyData>::New());
-  actor_->SetMapper(full_);
-  actor_->PickableOff();
-  actor_->GetProperty()->SetPointSize(static_cast<float>(pointSize));
-  actor_->GetProperty()->LightingOff();
+    : renderer_(renderer), vtk_(std::make_unique<Vtk>()) {
+  vtk_->full->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  vtk_->actor->SetMapper(vtk_->full);
+  vtk_->actor->PickableOff();
+  vtk_->actor->GetProperty()->SetPointSize(static_cast<float>(pointSize));
+  vtk_->actor->GetProperty()->LightingOff();
   setColour(rgb);
-  renderer_->AddActor(actor_);
+  renderer_->AddActor(vtk_->actor);
 }
 
-CloudActor::~CloudActor() { renderer_->RemoveActor(actor_); }
+CloudActor::~CloudActor() { renderer_->RemoveActor(vtk_->actor); }
 
 namespace {
 
@@ -60,12 +66,12 @@ vtkSmartPointer<vtkPolyData> polyVertex(const perception::PointCloud& cloud) {
 }  // namespace
 
 void CloudActor::setCloud(const perception::PointCloud& cloud) {
-  full_->SetInputData(polyVertex(cloud));
+  vtk_->full->SetInputData(polyVertex(cloud));
   if (cloud.size() > kLowDetailPoints) {
-    if (!low_) low_ = vtkSmartPointer<vtkPolyDataMapper>::New();
-    low_->SetInputData(polyVertex(everyKthPoint(cloud)));
+    if (!vtk_->low) vtk_->low = vtkSmartPointer<vtkPolyDataMapper>::New();
+    vtk_->low->SetInputData(polyVertex(everyKthPoint(cloud)));
   } else {
-    low_ = nullptr;
+    vtk_->low = nullptr;
   }
   points_ = cloud.size();
   setLowDetail(lowDetail_);
@@ -73,20 +79,20 @@ void CloudActor::setCloud(const perception::PointCloud& cloud) {
 
 void CloudActor::setLowDetail(bool low) {
   lowDetail_ = low;
-  actor_->SetMapper(low && low_ ? low_.Get() : full_.Get());
+  vtk_->actor->SetMapper(low && vtk_->low ? vtk_->low.Get() : vtk_->full.Get());
 }
 
 std::size_t CloudActor::drawnPointCount() const {
-  auto* input = actor_->GetMapper()->GetInput();
+  auto* input = vtk_->actor->GetMapper()->GetInput();
   return input != nullptr ? static_cast<std::size_t>(input->GetNumberOfPoints()) : 0;
 }
 
-void CloudActor::setPose(const geometry::Pose& T_world_cloud) { actor_->SetUserMatrix(toVtkMatrix(T_world_cloud)); }
+void CloudActor::setPose(const geometry::Pose& T_world_cloud) { vtk_->actor->SetUserMatrix(toVtkMatrix(T_world_cloud)); }
 
-vtkActor* CloudActor::actor() const { return actor_; }
+vtkActor* CloudActor::actor() const { return vtk_->actor; }
 
-void CloudActor::setVisible(bool visible) { actor_->SetVisibility(visible); }
+void CloudActor::setVisible(bool visible) { vtk_->actor->SetVisibility(visible); }
 
-void CloudActor::setColour(const Eigen::Vector3d& rgb) { actor_->GetProperty()->SetColor(rgb.x(), rgb.y(), rgb.z()); }
+void CloudActor::setColour(const Eigen::Vector3d& rgb) { vtk_->actor->GetProperty()->SetColor(rgb.x(), rgb.y(), rgb.z()); }
 
 }  // namespace weldcell::widgets

@@ -5,9 +5,9 @@
 /// as the cloud layer's (CloudDetail.hpp): a big cloud also keeps every k-th point on a second
 /// mapper, drawn while setLowDetail(true).
 
-#include <vtkSmartPointer.h>
 
 #include <Eigen/Core>
+#include <memory>
 
 #include "geometry/Pose.hpp"
 #include "perception/PointCloud.hpp"
@@ -41,9 +41,8 @@ class CloudActor {
 
  private:
   vtkRenderer* renderer_;
-  vtkSmartPointer<vtkActor> actor_;
-  vtkSmartPointer<vtkPolyDataMapper> full_;
-  vtkSmartPointer<vtkPolyDataMapper> low_;  ///< every k-th point; null for a small cloud
+  struct Vtk;  ///< the actor and its mappers (VTK stays in the .cpp)
+  std::unique_ptr<Vtk> vtk_;
   bool lowDetail_ = false;
   std::size_t points_ = 0;
 };

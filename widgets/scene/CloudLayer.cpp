@@ -78,12 +78,27 @@ vtkSmartPointer<vtkPolyDataMapper> pointMapper(vtkPolyData* poly, vtkLookupTable
 
 }  // namespace
 
-CloudLayer::CloudLayer(vtkRenderer* renderer) : renderer_(renderer), lut_(vtkSmartPointer<vtkLookupTable>::New()) {
-  lut_->SetHueRange(0.667, 0.0);
-  lut_->SetSaturationRange(0.9, 0.9);
-  lut_->SetValueRange(0.95, 0.95);
-  lut_->SetNumberOfTableValues(256);
-  lut_->Build();
+struct CloudLayer::Entry {
+  std::string name;
+  std::size_t points = 0;
+  vtkSmartPointer<vtkPolyData> poly;
+  vtkSmartPointer<vtkPolyDataMapper> full;
+  vtkSmartPointer<vtkPolyDataMapper> low;  ///< every k-th point; null for small clouds
+  vtkSmartPointer<vtkActor> actor;
+  Eigen::Vector3d colour;
+  float zmin = 0, zmax = 0;
+};
+
+struct CloudLayer::Vtk {
+  vtkSmartPointer<vtkLookupTable> lut = vtkSmartPointer<vtkLookupTable>::New();
+};
+
+CloudLayer::CloudLayer(vtkRenderer* renderer) : renderer_(renderer), vtk_(std::make_unique<Vtk>()) {
+  vtk_->lut->SetHueRange(0.667, 0.0);
+  vtk_->lut->SetSaturationRange(0.9, 0.9);
+  vtk_->lut->SetValueRange(0.95, 0.95);
+  vtk_->lut->SetNumberOfTableValues(256);
+  vtk_->lut->Build();
 }
 
 CloudLayer::~CloudLayer() { clear(); }
@@ -94,10 +109,10 @@ int CloudLayer::add(const std::string& name, const perception::PointCloud& cloud
   e.points = cloud.size();
   e.poly = toPoints(cloud, e.zmin, e.zmax);
   e.colour = kSourceColours[static_cast<std::size_t>(added_++) % (sizeof(kSourceColours) / sizeof(kSourceColours[0]))];
-  e.full = pointMapper(e.poly, lut_);
+  e.full = pointMapper(e.poly, vtk_->lut);
   if (e.points > kLowDetailPoints) {
     float zmin = 0, zmax = 0;
-    e.low = pointMapper(toPoints(everyKthPoint(cloud, kLowDetailPoints), zmin, zmax), lut_);
+    e.low = pointMapper(toPoints(everyKthPoint(cloud, kLowDetailPoints), zmin, zmax), vtk_->lut);
   }
   e.actor = vtkSmartPointer<vtkActor>::New();
   e.actor->SetMapper(lowDetail_ && e.low ? e.low : e.full);
@@ -138,6 +153,8 @@ void CloudLayer::setPointSize(double pixels) {
   pointSize_ = std::clamp(pixels, 1.0, 20.0);
   for (auto& e : clouds_) apply(e);
 }
+
+int CloudLayer::count() const { return static_cast<int>(clouds_.size()); }
 
 const std::string& CloudLayer::name(int index) const { return clouds_.at(static_cast<std::size_t>(index)).name; }
 std::size_t CloudLayer::pointCount(int index) const { return clouds_.at(static_cast<std::size_t>(index)).points; }

@@ -7,19 +7,14 @@
 /// k-th point (made once, on its own mapper, so both stay on the GPU); setLowDetail(true)
 /// draws those while the camera moves, setLowDetail(false) the whole cloud again.
 
-#include <vtkSmartPointer.h>
-
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "perception/PointCloud.hpp"
 #include "widgets/scene/CloudDetail.hpp"
 
-class vtkActor;
-class vtkLookupTable;
-class vtkPolyData;
-class vtkPolyDataMapper;
 class vtkRenderer;
 
 namespace weldcell::widgets {
@@ -53,7 +48,7 @@ class CloudLayer {
   /// @brief The points cloud `index`'s actor draws now (its mapper's input).
   [[nodiscard]] std::size_t drawnPointCount(int index) const;
 
-  [[nodiscard]] int count() const { return static_cast<int>(clouds_.size()); }
+  [[nodiscard]] int count() const;
   [[nodiscard]] const std::string& name(int index) const;
   [[nodiscard]] std::size_t pointCount(int index) const;
   [[nodiscard]] std::size_t totalPoints() const;
@@ -63,22 +58,14 @@ class CloudLayer {
   [[nodiscard]] Eigen::Vector2d heightRange() const { return range_; }
 
  private:
-  struct Entry {
-    std::string name;
-    std::size_t points = 0;
-    vtkSmartPointer<vtkPolyData> poly;
-    vtkSmartPointer<vtkPolyDataMapper> full;
-    vtkSmartPointer<vtkPolyDataMapper> low;  ///< every k-th point; null for small clouds
-    vtkSmartPointer<vtkActor> actor;
-    Eigen::Vector3d colour;
-    float zmin = 0, zmax = 0;
-  };
+  struct Entry;  ///< one cloud: its points, mappers and actor (VTK stays in the .cpp)
+  struct Vtk;    ///< the height colour map
   void apply(Entry& e) const;
   void updateRange();
 
   vtkRenderer* renderer_;
   std::vector<Entry> clouds_;
-  vtkSmartPointer<vtkLookupTable> lut_;
+  std::unique_ptr<Vtk> vtk_;
   ColourMode mode_ = ColourMode::BySource;
   double pointSize_ = 2.0;
   bool lowDetail_ = false;

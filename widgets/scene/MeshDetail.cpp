@@ -44,6 +44,16 @@ vtkSmartPointer<vtkPolyData> lowDetailMesh(vtkPolyData* full) {
   return low;
 }
 
+struct MeshDetailSwitch::Entry {
+  vtkSmartPointer<vtkActor> actor;
+  vtkSmartPointer<vtkMapper> full, low;
+};
+
+MeshDetailSwitch::MeshDetailSwitch() = default;
+MeshDetailSwitch::~MeshDetailSwitch() = default;
+
+std::size_t MeshDetailSwitch::trackedCount() const { return entries_.size(); }
+
 bool MeshDetailSwitch::track(vtkActor* actor) {
   auto* full = actor != nullptr ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
   if (full == nullptr) return false;

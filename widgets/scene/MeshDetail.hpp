@@ -5,14 +5,13 @@
 /// per mesh and kept while the mesh is). Under Mesa's llvmpipe every triangle costs setup time
 /// whatever its size on screen: the demo cell's 71k-triangle K joint took 8 ms of each frame.
 
-#include <vtkSmartPointer.h>
-
 #include <cstddef>
 #include <vector>
 
 class vtkActor;
-class vtkMapper;
 class vtkPolyData;
+template <class T>
+class vtkSmartPointer;
 
 namespace weldcell::widgets {
 
@@ -26,19 +25,21 @@ inline constexpr std::size_t kLowDetailTriangles = 20'000;
 /// @brief Swaps the big meshes of a set of actors to their low-detail copies and back.
 class MeshDetailSwitch {
  public:
+  MeshDetailSwitch();
+  ~MeshDetailSwitch();
+  MeshDetailSwitch(const MeshDetailSwitch&) = delete;
+  MeshDetailSwitch& operator=(const MeshDetailSwitch&) = delete;
+
   /// @brief Takes `actor` in when its mesh is big (its low-detail copy made now); true if so.
   bool track(vtkActor* actor);
   /// @brief Draws the tracked actors from their low-detail copies (true) or in full (false).
   void setLowDetail(bool low);
   [[nodiscard]] bool lowDetail() const { return low_; }
-  [[nodiscard]] std::size_t trackedCount() const { return entries_.size(); }
+  [[nodiscard]] std::size_t trackedCount() const;
   void clear();
 
  private:
-  struct Entry {
-    vtkSmartPointer<vtkActor> actor;
-    vtkSmartPointer<vtkMapper> full, low;
-  };
+  struct Entry;  ///< an actor with its full and low-detail mappers (VTK stays in the .cpp)
   std::vector<Entry> entries_;
   bool low_ = false;
 };

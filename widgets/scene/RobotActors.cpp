@@ -1,12 +1,12 @@
 #include "widgets/scene/RobotActors.hpp"
 
 #include <vtkActor.h>
-
-#include <algorithm>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+
+#include <algorithm>
 
 #include "kinematics/ForwardKinematics.hpp"
 #include "widgets/scene/VtkConvert.hpp"
@@ -28,6 +28,13 @@ vtkSmartPointer<vtkActor> shapeActor(const kinematics::Shape& shape, const Eigen
 
 }  // namespace
 
+struct RobotActors::Part {
+  vtkSmartPointer<vtkActor> actor;
+  int link = -1;  ///< -1: the tool (on the tip link)
+  geometry::Pose T_link_shape;
+  Eigen::Vector4d rgba;
+};
+
 RobotActors::RobotActors(const kinematics::RobotModel& robot, const kinematics::Tool& tool,
                          const geometry::Pose& T_world_base)
     : robot_(robot), T_world_base_(T_world_base), T_flange_tcp_(tool.T_flange_tcp) {
@@ -38,6 +45,10 @@ RobotActors::RobotActors(const kinematics::RobotModel& robot, const kinematics::
   for (const auto& s : tool.visuals) actors_.push_back({shapeActor(s, torchColour), -1, s.T_link_shape, torchColour});
   setConfiguration(kinematics::JointVector::Zero(robot.dof()));
 }
+
+RobotActors::~RobotActors() = default;
+
+std::size_t RobotActors::actorCount() const { return actors_.size(); }
 
 void RobotActors::addTo(vtkRenderer* renderer) const {
   for (const auto& p : actors_) renderer->AddActor(p.actor);

@@ -2,8 +2,6 @@
 /// @file
 /// @brief The robot (visual shapes of every link) and its tool in the 3D view, posed by joints.
 
-#include <vtkSmartPointer.h>
-
 #include <string>
 #include <vector>
 
@@ -18,6 +16,9 @@ namespace weldcell::widgets {
 class RobotActors {
  public:
   RobotActors(const kinematics::RobotModel& robot, const kinematics::Tool& tool, const geometry::Pose& T_world_base);
+  ~RobotActors();
+  RobotActors(const RobotActors&) = delete;
+  RobotActors& operator=(const RobotActors&) = delete;
   void addTo(vtkRenderer* renderer) const;
   void removeFrom(vtkRenderer* renderer) const;
   /// @brief Poses every link and the tool at q (q.size() == robot.dof()).
@@ -31,15 +32,10 @@ class RobotActors {
   /// @brief Every actor of the robot and tool (for picking).
   [[nodiscard]] std::vector<vtkActor*> actors() const;
   void setVisible(bool visible);
-  [[nodiscard]] std::size_t actorCount() const { return actors_.size(); }
+  [[nodiscard]] std::size_t actorCount() const;
 
  private:
-  struct Part {
-    vtkSmartPointer<vtkActor> actor;
-    int link = -1;  ///< -1: the tool (on the tip link)
-    geometry::Pose T_link_shape;
-    Eigen::Vector4d rgba;
-  };
+  struct Part;  ///< one visual shape's actor (VTK stays in the .cpp)
   const kinematics::RobotModel& robot_;
   geometry::Pose T_world_base_;
   geometry::Pose T_flange_tcp_;

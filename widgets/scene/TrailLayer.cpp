@@ -54,31 +54,36 @@ void fill(vtkPolyData* poly, const std::vector<Eigen::Vector3d>& pts, std::size_
 
 }  // namespace
 
-TrailLayer::TrailLayer(vtkRenderer* renderer)
-    : renderer_(renderer),
-      full_(vtkSmartPointer<vtkPolyData>::New()),
-      travelled_(vtkSmartPointer<vtkPolyData>::New()),
-      sphere_(vtkSmartPointer<vtkSphereSource>::New()) {
-  fullActor_ = lineActor(full_, 2.0f);
-  fullActor_->GetProperty()->SetOpacity(0.55);
-  travelledActor_ = lineActor(travelled_, 4.0f);
-  sphere_->SetRadius(0.012);
-  sphere_->SetThetaResolution(20);
-  sphere_->SetPhiResolution(14);
+struct TrailLayer::Vtk {
+  vtkSmartPointer<vtkPolyData> full = vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkPolyData> travelled = vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkActor> fullActor;
+  vtkSmartPointer<vtkActor> travelledActor;
+  vtkSmartPointer<vtkSphereSource> sphere = vtkSmartPointer<vtkSphereSource>::New();
+  vtkSmartPointer<vtkActor> markerActor;
+};
+
+TrailLayer::TrailLayer(vtkRenderer* renderer) : renderer_(renderer), vtk_(std::make_unique<Vtk>()) {
+  vtk_->fullActor = lineActor(vtk_->full, 2.0f);
+  vtk_->fullActor->GetProperty()->SetOpacity(0.55);
+  vtk_->travelledActor = lineActor(vtk_->travelled, 4.0f);
+  vtk_->sphere->SetRadius(0.012);
+  vtk_->sphere->SetThetaResolution(20);
+  vtk_->sphere->SetPhiResolution(14);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(sphere_->GetOutputPort());
-  markerActor_ = vtkSmartPointer<vtkActor>::New();
-  markerActor_->SetMapper(mapper);
-  markerActor_->GetProperty()->SetColor(1.0, 0.85, 0.1);
-  markerActor_->PickableOff();
-  for (vtkActor* a : {fullActor_.Get(), travelledActor_.Get(), markerActor_.Get()}) {
+  mapper->SetInputConnection(vtk_->sphere->GetOutputPort());
+  vtk_->markerActor = vtkSmartPointer<vtkActor>::New();
+  vtk_->markerActor->SetMapper(mapper);
+  vtk_->markerActor->GetProperty()->SetColor(1.0, 0.85, 0.1);
+  vtk_->markerActor->PickableOff();
+  for (vtkActor* a : {vtk_->fullActor.Get(), vtk_->travelledActor.Get(), vtk_->markerActor.Get()}) {
     a->SetVisibility(false);
     renderer_->AddActor(a);
   }
 }
 
 TrailLayer::~TrailLayer() {
-  for (vtkActor* a : {fullActor_.Get(), travelledActor_.Get(), markerActor_.Get()}) renderer_->RemoveActor(a);
+  for (vtkActor* a : {vtk_->fullActor.Get(), vtk_->travelledActor.Get(), vtk_->markerActor.Get()}) renderer_->RemoveActor(a);
 }
 
 void TrailLayer::setPath(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& t,
@@ -87,8 +92,8 @@ void TrailLayer::setPath(const std::vector<Eigen::Vector3d>& points, const std::
   t_ = t;
   failing_ = failing;
   static const unsigned char pale[3] = {40, 200, 230};
-  fill(full_, points_, points_.size(), failing, pale);
-  fill(travelled_, points_, 0, failing, pale);
+  fill(vtk_->full, points_, points_.size(), failing, pale);
+  fill(vtk_->travelled, points_, 0, failing, pale);
   if (!points_.empty()) marker_ = points_.front();
   setVisible(visible_);
   setTime(0.0);
@@ -109,16 +114,16 @@ void TrailLayer::setTime(double t) {
   std::vector<Eigen::Vector3d> done(points_.begin(), points_.begin() + static_cast<std::ptrdiff_t>(std::min(k, points_.size())));
   done.push_back(marker_);
   static const unsigned char bright[3] = {20, 120, 255};
-  fill(travelled_, done, done.size(), failing_, bright);
-  sphere_->SetCenter(marker_.data());
+  fill(vtk_->travelled, done, done.size(), failing_, bright);
+  vtk_->sphere->SetCenter(marker_.data());
 }
 
 void TrailLayer::setVisible(bool visible) {
   visible_ = visible;
   const bool has = !points_.empty();
-  fullActor_->SetVisibility(visible && has);
-  travelledActor_->SetVisibility(visible && has);
-  markerActor_->SetVisibility(visible && has);
+  vtk_->fullActor->SetVisibility(visible && has);
+  vtk_->travelledActor->SetVisibility(visible && has);
+  vtk_->markerActor->SetVisibility(visible && has);
 }
 
 }  // namespace weldcell::widgets

@@ -3,15 +3,11 @@
 /// @brief The TCP trail in the 3D view: the planned TCP path as a polyline (red where the
 /// dense check fails), the part already travelled drawn thicker, and a marker at the TCP.
 
-#include <vtkSmartPointer.h>
-
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
-class vtkActor;
 class vtkRenderer;
-class vtkPolyData;
-class vtkSphereSource;
 
 namespace weldcell::widgets {
 
@@ -38,12 +34,8 @@ class TrailLayer {
   std::vector<Eigen::Vector3d> points_;
   std::vector<double> t_;
   std::vector<bool> failing_;
-  vtkSmartPointer<vtkPolyData> full_;
-  vtkSmartPointer<vtkPolyData> travelled_;
-  vtkSmartPointer<vtkActor> fullActor_;
-  vtkSmartPointer<vtkActor> travelledActor_;
-  vtkSmartPointer<vtkSphereSource> sphere_;
-  vtkSmartPointer<vtkActor> markerActor_;
+  struct Vtk;  ///< the polylines, the marker and their actors (VTK stays in the .cpp)
+  std::unique_ptr<Vtk> vtk_;
   Eigen::Vector3d marker_ = Eigen::Vector3d::Zero();
   bool visible_ = true;
 };
