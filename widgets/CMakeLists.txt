@@ -2,6 +2,7 @@
 # our own native-window bridge (never VTK::GUISupportQt, which Debian builds for Qt5).
 set(CMAKE_AUTOMOC ON)
 add_library(weldcell_widgets STATIC
+  QtWidgetsFwd.hpp
   clouds/CloudPanel.hpp clouds/CloudPanel.cpp
   document/CellDocument.hpp document/CellDocument.cpp document/CellEditCommand.hpp
   document/CellEditCommand.cpp document/CellSelection.hpp document/ObjectRef.hpp

@@ -8,12 +8,7 @@
 #include <string>
 
 #include "perception/PointCloud.hpp"
-
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
-class QListWidget;
-class QPushButton;
+#include "widgets/QtWidgetsFwd.hpp"
 
 namespace weldcell::widgets {
 

@@ -9,15 +9,8 @@
 #include <memory>
 
 #include "common/Result.hpp"
+#include "widgets/QtWidgetsFwd.hpp"
 #include "widgets/planning/PlannedPath.hpp"
-
-class QCheckBox;
-class QComboBox;
-class QLabel;
-class QLineEdit;
-class QPlainTextEdit;
-class QPushButton;
-class QSpinBox;
 
 namespace weldcell::widgets {
 

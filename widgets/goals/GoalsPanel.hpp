@@ -11,11 +11,7 @@
 #include <string>
 
 #include "project/GoalReach.hpp"
-
-class QComboBox;
-class QLabel;
-class QListWidget;
-class QPushButton;
+#include "widgets/QtWidgetsFwd.hpp"
 
 namespace weldcell::widgets {
 

@@ -6,10 +6,9 @@
 #include <QWidget>
 #include <vector>
 
-class QDoubleSpinBox;
+#include "widgets/QtWidgetsFwd.hpp"
+
 class QGridLayout;
-class QLabel;
-class QSlider;
 
 namespace weldcell::widgets {
 

@@ -9,15 +9,7 @@
 
 #include "planning/ComparisonStudy.hpp"
 #include "project/CellModel.hpp"
-
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
-class QProgressBar;
-class QPushButton;
-class QSpinBox;
-class QTableWidget;
+#include "widgets/QtWidgetsFwd.hpp"
 
 namespace weldcell::widgets {
 

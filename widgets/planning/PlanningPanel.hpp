@@ -8,16 +8,8 @@
 #include <QWidget>
 #include <memory>
 
+#include "widgets/QtWidgetsFwd.hpp"
 #include "widgets/planning/PlanJob.hpp"
-
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
-class QProgressBar;
-class QPushButton;
-class QSpinBox;
-class QTableWidget;
 
 namespace weldcell::widgets {
 

@@ -20,15 +20,7 @@
 #include "perception/PointCloud.hpp"
 #include "perception/Registration.hpp"
 #include "perception/Sweep.hpp"
-
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
-class QProgressBar;
-class QPushButton;
-class QRadioButton;
-class QSpinBox;
+#include "widgets/QtWidgetsFwd.hpp"
 
 namespace weldcell::widgets {
 

@@ -7,13 +7,10 @@
 #include <QWidget>
 #include <memory>
 
+#include "widgets/QtWidgetsFwd.hpp"
 #include "widgets/planning/PlannedPath.hpp"
 
-class QCheckBox;
-class QComboBox;
-class QLabel;
 class QTimer;
-class QToolButton;
 
 namespace weldcell::widgets {
 
