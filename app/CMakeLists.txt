@@ -1,6 +1,7 @@
 # Thin composition roots: weldcell-cli (headless) and weldcell (GUI).
+# One file per subcommand in cli/commands/ (each registers itself); the helpers they share in cli/.
 file(GLOB WELDCELL_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands/*.cpp)
-add_executable(weldcell-cli cli/main.cpp cli/CliOptions.cpp cli/ProgramSummary.cpp ${WELDCELL_CLI_COMMANDS})
+add_executable(weldcell-cli cli/main.cpp cli/CliOptions.cpp cli/PerceptionCell.cpp cli/ProgramSummary.cpp ${WELDCELL_CLI_COMMANDS})
 weldcell_configure_target(weldcell-cli)
 target_include_directories(weldcell-cli PRIVATE cli)
 target_link_libraries(weldcell-cli PRIVATE weldcell_core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -29,4 +29,12 @@ Result<std::vector<double>> parseNumberList(const std::string& text, const std::
   return values;
 }
 
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 }  // namespace weldcell::cli

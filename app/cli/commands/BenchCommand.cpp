@@ -5,8 +5,8 @@
 #include <chrono>
 #include <iomanip>
 #include <random>
-#include <sstream>
 
+#include "CliOptions.hpp"
 #include "PlanningCli.hpp"
 #include "planning/TransitionBenchmark.hpp"
 
@@ -15,20 +15,13 @@ namespace bench_command {  // file-local (named: the CLI is a unity build)
 
 using Clock = std::chrono::steady_clock;
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 struct Options {
   std::string project, planners = "BiTRRT,RRTConnect", goals;
   int seeds = 50;
   double time = 1.0;
   long long states = 200000;
   bool json = false;
+  bool planningBench = false;  ///< `bench planning` was given (else `bench collision`)
 };
 
 nlohmann::ordered_json timesJson(const planning::TimeStats& t) {
@@ -41,12 +34,9 @@ int runPlanning(const Options& o, const Context& ctx) {
   auto p = loadPlanningProject(o.project);
   if (!p) return ctx.fail(p.error());
   planning::TransitionBenchmarkSpec spec;
-  spec.planners.clear();
-  for (const auto& n : splitList(o.planners)) {
-    auto pl = planning::parsePlanner(n);
-    if (!pl) return ctx.fail(pl.error().withContext("--planners"));
-    spec.planners.push_back(*pl);
-  }
+  auto planners = parsePlannerList(o.planners);
+  if (!planners) return ctx.fail(planners.error());
+  spec.planners = std::move(*planners);
   auto goals = project::planningGoals(p->model, *p->world, splitList(o.goals));
   if (!goals) return ctx.fail(goals.error());
   for (const auto& g : *goals)
@@ -176,6 +166,10 @@ int runCollision(const Options& o, const Context& ctx) {
   return kExitOk;
 }
 
+int run(const Options& o, const Context& ctx) {
+  return o.planningBench ? runPlanning(o, ctx) : runCollision(o, ctx);
+}
+
 std::function<int(const Context&)> setup(CLI::App& sub) {
   auto o = std::make_shared<Options>();
   sub.require_subcommand(1);
@@ -190,7 +184,10 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
   collision->add_option("PROJECT", o->project, "The project file (.wcell)")->required();
   collision->add_option("--states", o->states, "At least this many checks per state set")->capture_default_str();
   collision->add_flag("--json", o->json, "Print the figures as JSON");
-  return [o, planning](const Context& ctx) { return planning->parsed() ? runPlanning(*o, ctx) : runCollision(*o, ctx); };
+  return [o, planning](const Context& ctx) {
+    o->planningBench = planning->parsed();
+    return run(*o, ctx);
+  };
 }
 
 const Registrar registrar{{"bench", "Benchmarks on a cell: planning time over seeds, validity checks per second", setup}};

@@ -170,21 +170,24 @@ void printText(std::ostream& out, const project::CellModel& m) {
       << c.planner.timeLimit << " s, seed " << c.planner.seed << '\n';
 }
 
+struct Options {
+  std::string project;
+  bool json = false;
+};
+
+int run(const Options& o, const Context& ctx) {
+  auto model = project::loadCellModel(o.project);
+  if (!model) return ctx.fail(model.error());
+  if (o.json) ctx.out << infoJson(*model).dump(2) << '\n';
+  else printText(ctx.out, *model);
+  return kExitOk;
+}
+
 std::function<int(const Context&)> setup(CLI::App& sub) {
-  struct Options {
-    std::string project;
-    bool json = false;
-  };
   auto opt = std::make_shared<Options>();
   sub.add_option("PROJECT", opt->project, "The project file (.wcell)")->required();
   sub.add_flag("--json", opt->json, "Print JSON (lengths in metres, angles in degrees)");
-  return [opt](const Context& ctx) {
-    auto model = project::loadCellModel(opt->project);
-    if (!model) return ctx.fail(model.error());
-    if (opt->json) ctx.out << infoJson(*model).dump(2) << '\n';
-    else printText(ctx.out, *model);
-    return kExitOk;
-  };
+  return [opt](const Context& ctx) { return run(*opt, ctx); };
 }
 
 const Registrar registrar{{"info", "Show a cell: robot and joint limits, tool, workpiece, fixtures, sensors, goals", setup}};

@@ -10,95 +10,92 @@
 namespace weldcell::cli {
 namespace plan_command {  // file-local (named: the CLI is a unity build)
 
+struct Options {
+  std::string project, from = "home", to, planner, objective, out;
+  double time = 0;
+  long long seed = -1;
+  bool json = false, force = false;
+};
+
+int run(const Options& o, const Context& ctx) {
+  auto p = loadPlanningProject(o.project);
+  if (!p) return ctx.fail(p.error());
+  auto from = resolveStop(*p, o.from);
+  if (!from) return ctx.fail(from.error());
+  auto to = resolveStop(*p, o.to);
+  if (!to) return ctx.fail(to.error());
+  planning::PlanRequest r = p->defaults;
+  if (!o.planner.empty()) {
+    auto pl = planning::parsePlanner(o.planner);
+    if (!pl) return ctx.fail(pl.error().withContext("--planner"));
+    r.planner = *pl;
+  }
+  if (auto st = parseObjectiveOption(o.objective, r.objective); !st) return ctx.fail(st.error());
+  if (o.time > 0) r.timeLimit_s = o.time;
+  else if (o.time < 0) return ctx.fail(Error::invalid("--time must be positive"));
+  if (o.seed >= 0) r.seed = static_cast<std::uint32_t>(o.seed);
+  r.start = from->configurations.front();
+  r.goals = to->configurations;
+  const auto res = planning::plan(*p->world, p->model.tool.T_flange_tcp, r);
+
+  if (!o.out.empty() && (res.ok() || res.status == planning::PlanStatus::CheckFailed)) {
+    exporting::ToolInfo tool;
+    tool.T_flange_tcp = p->model.tool.T_flange_tcp;
+    auto result = res;
+    if (!result.trajectory.waypoints.empty()) {
+      result.trajectory.waypoints.front().label = o.from;
+      result.trajectory.waypoints.back().label = o.to;
+      result.trajectory.waypoints.back().approach = o.to != "home";
+    }
+    auto doc = exporting::makeDocument(p->model.robot, tool, result, planning::toString(r.planner),
+                                       planning::toString(r.objective));
+    auto text = exporting::writeJsonTrajectory(doc, o.force);
+    if (!text) return ctx.fail(text.error().withContext(o.out));
+    if (auto st = writeFileAtomically(o.out, *text); !st) return ctx.fail(st.error());
+  }
+  if (o.json) {
+    nlohmann::ordered_json j{{"status", planning::toString(res.status)},
+                             {"message", res.message},
+                             {"planner", planning::toString(r.planner)},
+                             {"objective", planning::toString(r.objective)},
+                             {"seed", r.seed},
+                             {"planning_time_s", res.planning_time_s},
+                             {"ic_pos", res.ic_pos},
+                             {"ic_orient", res.ic_orient},
+                             {"joint_path_length", res.joint_path_length},
+                             {"tcp_path_length", res.tcp_path_length},
+                             {"duration_s", res.duration_s},
+                             {"check", res.check.summary()},
+                             {"waypoints", nlohmann::ordered_json::array()}};
+    for (const auto& w : res.waypoints) j["waypoints"].push_back(degreesJson(w));
+    ctx.out << j.dump(2) << '\n';
+  } else {
+    ctx.out << o.from << " -> " << o.to << ": " << planning::toString(res.status) << " (" << res.message << ")\n";
+    if (res.ok() || res.status == planning::PlanStatus::CheckFailed) {
+      ctx.out << "  planner " << planning::toString(r.planner) << ", seed " << r.seed << ", planning "
+              << res.planning_time_s * 1e3 << " ms\n"
+              << "  joint path " << res.joint_path_length << " rad, TCP path " << res.tcp_path_length << " m, "
+              << res.waypoints.size() << " waypoints, duration " << res.duration_s << " s\n"
+              << "  IC(c_pos) " << res.ic_pos << ", IC(c_orient) " << res.ic_orient << "\n"
+              << "  dense check: " << res.check.summary() << "\n";
+    }
+  }
+  return res.ok() ? kExitOk : kExitUserError;
+}
+
 std::function<int(const Context&)> setup(CLI::App& sub) {
-  struct Options {
-    std::string project, from = "home", to, planner, objective, out;
-    double time = 0;
-    long long seed = -1;
-    bool json = false, force = false;
-  };
   auto o = std::make_shared<Options>();
   sub.add_option("PROJECT", o->project, "The project file (.wcell)")->required();
   sub.add_option("--from", o->from, "Start: 'home' or a goal name")->capture_default_str();
   sub.add_option("--to", o->to, "Goal name")->required();
   sub.add_option("--planner", o->planner, "BiTRRT (default), PRMstar, LBTRRT, RRTConnect, RRTstar");
-  sub.add_option("--objective", o->objective,
-                 "c_pos, c_orient, length or weighted: w_pos c_pos + w_orient c_orient with the cell's weights "
-                 "(default: the cell's objective; integral_cost is weighted)");
+  sub.add_option("--objective", o->objective, kObjectiveHelp);
   sub.add_option("--time", o->time, "Planner time limit [s] (default: the cell's)");
   sub.add_option("--seed", o->seed, "RNG seed (default: the cell's)");
   sub.add_option("--out", o->out, "Write the trajectory as JSON (weldcell-trajectory)");
   sub.add_flag("--force", o->force, "Write --out even when the dense check failed (recorded in the file)");
   sub.add_flag("--json", o->json, "Print the result as JSON");
-  return [o](const Context& ctx) {
-    auto p = loadPlanningProject(o->project);
-    if (!p) return ctx.fail(p.error());
-    auto from = resolveStop(*p, o->from);
-    if (!from) return ctx.fail(from.error());
-    auto to = resolveStop(*p, o->to);
-    if (!to) return ctx.fail(to.error());
-    planning::PlanRequest r = p->defaults;
-    if (!o->planner.empty()) {
-      auto pl = planning::parsePlanner(o->planner);
-      if (!pl) return ctx.fail(pl.error().withContext("--planner"));
-      r.planner = *pl;
-    }
-    if (!o->objective.empty()) {
-      auto ob = planning::parseObjective(o->objective);
-      if (!ob) return ctx.fail(ob.error().withContext("--objective"));
-      r.objective = *ob;
-    }
-    if (o->time > 0) r.timeLimit_s = o->time;
-    else if (o->time < 0) return ctx.fail(Error::invalid("--time must be positive"));
-    if (o->seed >= 0) r.seed = static_cast<std::uint32_t>(o->seed);
-    r.start = from->configurations.front();
-    r.goals = to->configurations;
-    const auto res = planning::plan(*p->world, p->model.tool.T_flange_tcp, r);
-
-    if (!o->out.empty() && (res.ok() || res.status == planning::PlanStatus::CheckFailed)) {
-      exporting::ToolInfo tool;
-      tool.T_flange_tcp = p->model.tool.T_flange_tcp;
-      auto result = res;
-      if (!result.trajectory.waypoints.empty()) {
-        result.trajectory.waypoints.front().label = o->from;
-        result.trajectory.waypoints.back().label = o->to;
-        result.trajectory.waypoints.back().approach = o->to != "home";
-      }
-      auto doc = exporting::makeDocument(p->model.robot, tool, result, planning::toString(r.planner),
-                                         planning::toString(r.objective));
-      auto text = exporting::writeJsonTrajectory(doc, o->force);
-      if (!text) return ctx.fail(text.error().withContext(o->out));
-      if (auto st = writeFileAtomically(o->out, *text); !st) return ctx.fail(st.error());
-    }
-    if (o->json) {
-      nlohmann::ordered_json j{{"status", planning::toString(res.status)},
-                               {"message", res.message},
-                               {"planner", planning::toString(r.planner)},
-                               {"objective", planning::toString(r.objective)},
-                               {"seed", r.seed},
-                               {"planning_time_s", res.planning_time_s},
-                               {"ic_pos", res.ic_pos},
-                               {"ic_orient", res.ic_orient},
-                               {"joint_path_length", res.joint_path_length},
-                               {"tcp_path_length", res.tcp_path_length},
-                               {"duration_s", res.duration_s},
-                               {"check", res.check.summary()},
-                               {"waypoints", nlohmann::ordered_json::array()}};
-      for (const auto& w : res.waypoints) j["waypoints"].push_back(degreesJson(w));
-      ctx.out << j.dump(2) << '\n';
-    } else {
-      ctx.out << o->from << " -> " << o->to << ": " << planning::toString(res.status) << " (" << res.message << ")\n";
-      if (res.ok() || res.status == planning::PlanStatus::CheckFailed) {
-        ctx.out << "  planner " << planning::toString(r.planner) << ", seed " << r.seed << ", planning "
-                << res.planning_time_s * 1e3 << " ms\n"
-                << "  joint path " << res.joint_path_length << " rad, TCP path " << res.tcp_path_length << " m, "
-                << res.waypoints.size() << " waypoints, duration " << res.duration_s << " s\n"
-                << "  IC(c_pos) " << res.ic_pos << ", IC(c_orient) " << res.ic_orient << "\n"
-                << "  dense check: " << res.check.summary() << "\n";
-      }
-    }
-    return res.ok() ? kExitOk : kExitUserError;
-  };
+  return [o](const Context& ctx) { return run(*o, ctx); };
 }
 
 const Registrar registrar{{"plan", "Plan one transition (home or goal -> goal) of a cell", setup}};

@@ -12,18 +12,123 @@
 namespace weldcell::cli {
 namespace register_command {  // file-local (named: the CLI is a unity build)
 
+struct Options {
+  std::string project, model, crop, init, method = "global-icp", don, save, upright;
+  double maxTiltDeg = units::radToDeg(perception::kRestingMaxTilt);
+  bool maxTiltGiven = false;  ///< --max-tilt was on the command line
+  std::vector<std::string> scenes;
+  int maxIterations = 40;
+  double maxDistance = 0.05;
+  double voxel = 0.004;
+  double modelVoxel = 0.003;
+  double margin = 0.3;
+  bool json = false;
+};
+
+int run(const Options& o, const Context& ctx) {
+  if (o.project.empty() == o.model.empty())
+    return ctx.fail(Error::invalid("register: give either PROJECT or --model MESH_OR_CLOUD"));
+  if (!o.save.empty() && o.project.empty()) return ctx.fail(Error::invalid("register: --save needs a PROJECT"));
+  perception::RegistrationSettings s;
+  auto method = parseRegistrationMethod(o.method, "--method");
+  if (!method) return ctx.fail(method.error());
+  s.method = *method;
+  s.maxIterations = o.maxIterations;
+  s.maxCorrespondenceDistance = o.maxDistance;
+  s.voxel = o.voxel;
+  if (!o.don.empty()) {
+    auto d = parseDon(o.don);
+    if (!d) return ctx.fail(d.error());
+    s.don = *d;
+  }
+  if (!o.init.empty()) {
+    auto T = parsePose6(o.init, "--init");
+    if (!T) return ctx.fail(T.error());
+    s.initialGuess = *T;
+  }
+  perception::ModelCloudSettings ms;
+  ms.voxel = o.modelVoxel;
+  perception::PointCloud model;
+  std::optional<PerceptionCell> pc;
+  if (!o.project.empty()) {
+    auto loaded = loadPerceptionCell(o.project);
+    if (!loaded) return ctx.fail(loaded.error());
+    pc = std::move(*loaded);
+    auto m = perception::makeModelCloud(pc->workpiece, ms);
+    if (!m) return ctx.fail(m.error().withContext(o.project));
+    model = std::move(*m);
+    s.uprightRotation = pc->cell.workpiece.T_world_part.linear();
+    s.crop = defaultCrop(*pc, o.margin);
+  } else {
+    auto m = loadModel(o.model, ms);
+    if (!m) return ctx.fail(m.error());
+    model = std::move(*m);
+  }
+  if (!o.upright.empty()) {
+    if (pc)
+      return ctx.fail(
+          Error::invalid("register: --upright is for --model; a PROJECT's part rests as the virtual one"));
+    auto v = parseNumberList(o.upright, "--upright", 3);
+    if (!v) return ctx.fail(v.error());
+    s.uprightRotation =
+        geometry::poseFromXyzRpy(Eigen::Vector3d::Zero(),
+                                 {units::degToRad((*v)[0]), units::degToRad((*v)[1]), units::degToRad((*v)[2])})
+            .linear();
+  }
+  if (pc || !o.upright.empty() || o.maxTiltGiven) {
+    if (!(o.maxTiltDeg > 0.0 && o.maxTiltDeg <= 180.0))
+      return ctx.fail(Error::invalid("--max-tilt: " + std::to_string(o.maxTiltDeg) + " is not in (0, 180] deg"));
+    s.maxTilt = units::degToRad(o.maxTiltDeg);
+  }
+  if (!o.crop.empty()) {
+    auto box = parseCrop(o.crop);
+    if (!box) return ctx.fail(box.error());
+    s.crop = perception::CropBox{*box, pc ? pc->cell.T_world_work : geometry::Pose::Identity()};
+  }
+  std::vector<perception::PointCloud> scenes;
+  for (const auto& f : o.scenes) {
+    auto c = perception::loadCloud(f, "world");
+    if (!c) return ctx.fail(c.error());
+    scenes.push_back(std::move(*c));
+  }
+  auto r = perception::registerModel(model, scenes, s);
+  if (!r) return ctx.fail(r.error());
+  if (pc && !o.save.empty()) {
+    if (!r->converged) return ctx.fail(Error::failed("register: not converged, project not saved: " + r->message));
+    project::Cell cell = pc->cell;
+    project::setWorkpiecePose(cell, r->T_scene_model);  // the seam goals move with the part
+    if (auto st = project::saveProject(cell, o.save); !st) return ctx.fail(st.error());
+  }
+  nlohmann::json j = poseJson(r->T_scene_model);
+  j["converged"] = r->converged;
+  j["fitness"] = r->fitness;
+  j["rmse"] = r->rmse;
+  j["inlier_ratio"] = r->inlierRatio;
+  j["iterations"] = r->iterations;
+  j["time_s"] = r->time_s;
+  j["scene_points"] = r->scenePoints;
+  j["method"] = perception::toString(s.method);
+  j["message"] = r->message;
+  if (!o.save.empty()) j["saved"] = o.save;
+  if (o.json) {
+    ctx.out << j.dump(2) << '\n';
+  } else {
+    const auto& t = j["translation"];
+    const auto& rpy = j["rpy_deg"];
+    ctx.out << (r->converged ? "converged" : "NOT converged") << ": " << r->message << '\n'
+            << "  T_world_part translation [m]: " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n'
+            << "  roll pitch yaw [deg]: " << rpy[0] << ' ' << rpy[1] << ' ' << rpy[2] << '\n'
+            << "  fitness " << r->fitness * 1e6 << " mm^2, rmse " << r->rmse * 1000 << " mm, inliers "
+            << r->inlierRatio * 100 << " %, " << r->iterations << " iterations, " << r->time_s << " s\n";
+  }
+  if (!r->converged) {
+    ctx.err << "weldcell-cli: error: registration did not converge: " << r->message << '\n';
+    return kExitUserError;
+  }
+  return kExitOk;
+}
+
 std::function<int(const Context&)> setup(CLI::App& sub) {
-  struct Options {
-    std::string project, model, crop, init, method = "global-icp", don, save, upright;
-    double maxTiltDeg = units::radToDeg(perception::kRestingMaxTilt);
-    std::vector<std::string> scenes;
-    int maxIterations = 40;
-    double maxDistance = 0.05;
-    double voxel = 0.004;
-    double modelVoxel = 0.003;
-    double margin = 0.3;
-    bool json = false;
-  };
   auto opt = std::make_shared<Options>();
   sub.add_option("PROJECT", opt->project, "Project file (.wcell): the model is its workpiece");
   sub.add_option("--model", opt->model, "Model: a mesh (made into a model cloud) or a cloud (.pcd/.ply), part frame");
@@ -50,106 +155,8 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
   sub.add_option("--save", opt->save, "With PROJECT: write the project with the found T_world_part here");
   sub.add_flag("--json", opt->json, "Print the result as JSON");
   return [opt, maxTilt](const Context& ctx) {
-    if (opt->project.empty() == opt->model.empty())
-      return ctx.fail(Error::invalid("register: give either PROJECT or --model MESH_OR_CLOUD"));
-    if (!opt->save.empty() && opt->project.empty()) return ctx.fail(Error::invalid("register: --save needs a PROJECT"));
-    perception::RegistrationSettings s;
-    auto method = perception::registrationMethodFromString(opt->method);
-    if (!method) return ctx.fail(Error::invalid("--method: '" + opt->method + "' is not icp, icp-plane or global-icp"));
-    s.method = *method;
-    s.maxIterations = opt->maxIterations;
-    s.maxCorrespondenceDistance = opt->maxDistance;
-    s.voxel = opt->voxel;
-    if (!opt->don.empty()) {
-      auto d = parseDon(opt->don);
-      if (!d) return ctx.fail(d.error());
-      s.don = *d;
-    }
-    if (!opt->init.empty()) {
-      auto T = parsePose6(opt->init, "--init");
-      if (!T) return ctx.fail(T.error());
-      s.initialGuess = *T;
-    }
-    perception::ModelCloudSettings ms;
-    ms.voxel = opt->modelVoxel;
-    perception::PointCloud model;
-    std::optional<PerceptionCell> pc;
-    if (!opt->project.empty()) {
-      auto loaded = loadPerceptionCell(opt->project);
-      if (!loaded) return ctx.fail(loaded.error());
-      pc = std::move(*loaded);
-      auto m = perception::makeModelCloud(pc->workpiece, ms);
-      if (!m) return ctx.fail(m.error().withContext(opt->project));
-      model = std::move(*m);
-      s.uprightRotation = pc->cell.workpiece.T_world_part.linear();
-      s.crop = defaultCrop(*pc, opt->margin);
-    } else {
-      auto m = loadModel(opt->model, ms);
-      if (!m) return ctx.fail(m.error());
-      model = std::move(*m);
-    }
-    if (!opt->upright.empty()) {
-      if (pc)
-        return ctx.fail(
-            Error::invalid("register: --upright is for --model; a PROJECT's part rests as the virtual one"));
-      auto v = parseNumberList(opt->upright, "--upright", 3);
-      if (!v) return ctx.fail(v.error());
-      s.uprightRotation =
-          geometry::poseFromXyzRpy(Eigen::Vector3d::Zero(),
-                                   {units::degToRad((*v)[0]), units::degToRad((*v)[1]), units::degToRad((*v)[2])})
-              .linear();
-    }
-    if (pc || !opt->upright.empty() || maxTilt->count() > 0) {
-      if (!(opt->maxTiltDeg > 0.0 && opt->maxTiltDeg <= 180.0))
-        return ctx.fail(Error::invalid("--max-tilt: " + std::to_string(opt->maxTiltDeg) + " is not in (0, 180] deg"));
-      s.maxTilt = units::degToRad(opt->maxTiltDeg);
-    }
-    if (!opt->crop.empty()) {
-      auto box = parseCrop(opt->crop);
-      if (!box) return ctx.fail(box.error());
-      s.crop = perception::CropBox{*box, pc ? pc->cell.T_world_work : geometry::Pose::Identity()};
-    }
-    std::vector<perception::PointCloud> scenes;
-    for (const auto& f : opt->scenes) {
-      auto c = perception::loadCloud(f, "world");
-      if (!c) return ctx.fail(c.error());
-      scenes.push_back(std::move(*c));
-    }
-    auto r = perception::registerModel(model, scenes, s);
-    if (!r) return ctx.fail(r.error());
-    if (pc && !opt->save.empty()) {
-      if (!r->converged) return ctx.fail(Error::failed("register: not converged, project not saved: " + r->message));
-      project::Cell cell = pc->cell;
-      project::setWorkpiecePose(cell, r->T_scene_model);  // the seam goals move with the part
-      if (auto st = project::saveProject(cell, opt->save); !st) return ctx.fail(st.error());
-    }
-    nlohmann::json j = poseJson(r->T_scene_model);
-    j["converged"] = r->converged;
-    j["fitness"] = r->fitness;
-    j["rmse"] = r->rmse;
-    j["inlier_ratio"] = r->inlierRatio;
-    j["iterations"] = r->iterations;
-    j["time_s"] = r->time_s;
-    j["scene_points"] = r->scenePoints;
-    j["method"] = perception::toString(s.method);
-    j["message"] = r->message;
-    if (!opt->save.empty()) j["saved"] = opt->save;
-    if (opt->json) {
-      ctx.out << j.dump(2) << '\n';
-    } else {
-      const auto& t = j["translation"];
-      const auto& rpy = j["rpy_deg"];
-      ctx.out << (r->converged ? "converged" : "NOT converged") << ": " << r->message << '\n'
-              << "  T_world_part translation [m]: " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n'
-              << "  roll pitch yaw [deg]: " << rpy[0] << ' ' << rpy[1] << ' ' << rpy[2] << '\n'
-              << "  fitness " << r->fitness * 1e6 << " mm^2, rmse " << r->rmse * 1000 << " mm, inliers "
-              << r->inlierRatio * 100 << " %, " << r->iterations << " iterations, " << r->time_s << " s\n";
-    }
-    if (!r->converged) {
-      ctx.err << "weldcell-cli: error: registration did not converge: " << r->message << '\n';
-      return kExitUserError;
-    }
-    return kExitOk;
+    opt->maxTiltGiven = maxTilt->count() > 0;
+    return run(*opt, ctx);
   };
 }
 

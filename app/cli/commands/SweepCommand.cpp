@@ -10,15 +10,112 @@ namespace sweep_command {  // file-local (named: the CLI is a unity build)
 
 constexpr double kDeg = M_PI / 180.0;
 
-std::function<int(const Context&)> setup(CLI::App& sub) {
-  struct Options {
-    std::string project, axis = "x", method = "global-icp", compare, csv, plot;
-    double max = 0.6;
-    int steps = 7;
-    std::uint64_t seed = 1;
-    double modelVoxel = 0.003;
-    bool json = false;
+struct Options {
+  std::string project, axis = "x", method = "global-icp", compare, csv, plot;
+  double max = 0.6;
+  int steps = 7;
+  std::uint64_t seed = 1;
+  double modelVoxel = 0.003;
+  bool json = false;
+};
+
+int run(const Options& o, const Context& ctx) {
+  auto axis = perception::sweepAxisFromString(o.axis);
+  if (!axis) return ctx.fail(Error::invalid("--axis: '" + o.axis + "' is not x, y, z or yaw"));
+  auto method = parseRegistrationMethod(o.method, "--method");
+  if (!method) return ctx.fail(method.error());
+  std::optional<perception::RegistrationMethod> compare;
+  if (!o.compare.empty()) {
+    auto c = parseRegistrationMethod(o.compare, "--compare");
+    if (!c) return ctx.fail(c.error());
+    compare = *c;
+    if (*compare == *method)
+      return ctx.fail(Error::invalid("--compare: '" + o.compare + "' is the --method already swept; name another"));
+  }
+  if (!o.plot.empty() && std::filesystem::path(o.plot).extension() != ".svg")
+    return ctx.fail(Error::unsupported("--plot: '" + o.plot +
+                                       "': the plot is written as SVG, give a file name ending in .svg"));
+  auto pc = loadPerceptionCell(o.project);
+  if (!pc) return ctx.fail(pc.error());
+  perception::SweepScene scene;
+  scene.workpiece = pc->workpiece;
+  scene.T_world_part = pc->cell.workpiece.T_world_part;
+  scene.fixed = pc->fixed;
+  scene.sensors = pc->sensors;
+  perception::ModelCloudSettings ms;
+  ms.voxel = o.modelVoxel;
+  auto model = perception::makeModelCloud(pc->workpiece, ms);
+  if (!model) return ctx.fail(model.error().withContext(o.project));
+  scene.modelCloud = std::move(*model);
+  perception::SweepSettings s;
+  s.axis = *axis;
+  s.maxOffset = *axis == perception::SweepAxis::Yaw ? o.max * kDeg : o.max;
+  s.steps = o.steps;
+  s.seed = o.seed;
+  s.registration.method = *method;
+  s.registration.uprightRotation = scene.T_world_part.linear();
+  s.registration.maxTilt = perception::kRestingMaxTilt;
+  const double reach = *axis == perception::SweepAxis::Yaw ? 0.0 : std::abs(o.max);
+  s.registration.crop = defaultCrop(*pc, 0.3 + reach);
+  std::vector<perception::SweepMethod> methods{{o.method, s.registration}};
+  if (compare) {
+    methods.push_back({o.compare, s.registration});
+    methods.back().registration.method = *compare;
+  }
+  auto series = perception::runSweepComparison(scene, s, methods);
+  if (!series) return ctx.fail(series.error());
+  const auto& rows = series->front().rows;  // --method's
+  const Status csv = compare ? perception::writeSweepCsv(o.csv, *series, s.axis)
+                             : perception::writeSweepCsv(o.csv, rows, s.axis);
+  if (!csv) return ctx.fail(csv.error());
+  if (!o.plot.empty()) {
+    const std::string title = compare ? "Registration (" + o.method + " and " + o.compare + ") vs offset in " + o.axis
+                                      : "Registration (" + o.method + ") vs offset in " + o.axis;
+    const Status st = compare ? perception::writeSweepSvg(o.plot, *series, s.axis, title)
+                              : perception::writeSweepSvg(o.plot, rows, s.axis, title);
+    if (!st) return ctx.fail(st.error());
+  }
+  const bool yaw = s.axis == perception::SweepAxis::Yaw;
+  const auto rowsJson = [&](const std::vector<perception::SweepRow>& rs) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& r : rs) {
+      const bool refused = !r.error.empty();  // no pose: no errors to report
+      const auto value = [&](double v) { return refused ? nlohmann::json(nullptr) : nlohmann::json(v); };
+      j.push_back({{"offset", yaw ? r.offset / kDeg : r.offset},
+                   {"converged", r.result.converged},
+                   {"translation_error", value(r.translationError)},
+                   {"rotation_error_deg", value(r.rotationError / kDeg)},
+                   {"fitness", value(r.result.fitness)},
+                   {"rmse", value(r.result.rmse)},
+                   {"inlier_ratio", value(r.result.inlierRatio)},
+                   {"time_s", r.result.time_s},
+                   {"message", r.result.message}});
+    }
+    return j;
   };
+  if (o.json) {
+    nlohmann::json out{{"axis", o.axis}, {"method", o.method}, {"rows", rowsJson(rows)}, {"csv", o.csv}};
+    if (compare) out["compare"] = {{"method", o.compare}, {"rows", rowsJson(series->back().rows)}};
+    ctx.out << out.dump(2) << '\n';
+  } else {
+    for (const auto& se : *series) {
+      if (compare) ctx.out << se.method << ":\n";
+      for (const auto& r : se.rows)
+        if (!r.error.empty()) {
+          ctx.out << (yaw ? r.offset / kDeg : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": refused: " << r.error
+                  << '\n';
+        } else {
+          ctx.out << (yaw ? r.offset / kDeg : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": "
+                  << (r.result.converged ? "converged" : "NOT converged") << ", error " << r.translationError * 1000.0
+                  << " mm / " << r.rotationError / kDeg << " deg, rmse " << r.result.rmse * 1000.0 << " mm\n";
+        }
+    }
+    ctx.out << "-> " << o.csv << (o.plot.empty() ? "" : ", " + o.plot) << '\n';
+  }
+  return kExitOk;
+}
+
+std::function<int(const Context&)> setup(CLI::App& sub) {
   auto opt = std::make_shared<Options>();
   sub.add_option("PROJECT", opt->project, "Project file (.wcell)")->required();
   sub.add_option("--axis", opt->axis, "x | y | z | yaw");
@@ -33,101 +130,7 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
   sub.add_option("--csv", opt->csv, "CSV to write")->required();
   sub.add_option("--plot", opt->plot, "SVG plot to write");
   sub.add_flag("--json", opt->json, "Print the rows as JSON");
-  return [opt](const Context& ctx) {
-    auto axis = perception::sweepAxisFromString(opt->axis);
-    if (!axis) return ctx.fail(Error::invalid("--axis: '" + opt->axis + "' is not x, y, z or yaw"));
-    auto method = perception::registrationMethodFromString(opt->method);
-    if (!method) return ctx.fail(Error::invalid("--method: '" + opt->method + "' is not icp, icp-plane or global-icp"));
-    std::optional<perception::RegistrationMethod> compare;
-    if (!opt->compare.empty()) {
-      compare = perception::registrationMethodFromString(opt->compare);
-      if (!compare)
-        return ctx.fail(Error::invalid("--compare: '" + opt->compare + "' is not icp, icp-plane or global-icp"));
-      if (*compare == *method)
-        return ctx.fail(Error::invalid("--compare: '" + opt->compare + "' is the --method already swept; name another"));
-    }
-    if (!opt->plot.empty() && std::filesystem::path(opt->plot).extension() != ".svg")
-      return ctx.fail(Error::unsupported("--plot: '" + opt->plot +
-                                         "': the plot is written as SVG, give a file name ending in .svg"));
-    auto pc = loadPerceptionCell(opt->project);
-    if (!pc) return ctx.fail(pc.error());
-    perception::SweepScene scene;
-    scene.workpiece = pc->workpiece;
-    scene.T_world_part = pc->cell.workpiece.T_world_part;
-    scene.fixed = pc->fixed;
-    scene.sensors = pc->sensors;
-    perception::ModelCloudSettings ms;
-    ms.voxel = opt->modelVoxel;
-    auto model = perception::makeModelCloud(pc->workpiece, ms);
-    if (!model) return ctx.fail(model.error().withContext(opt->project));
-    scene.modelCloud = std::move(*model);
-    perception::SweepSettings s;
-    s.axis = *axis;
-    s.maxOffset = *axis == perception::SweepAxis::Yaw ? opt->max * kDeg : opt->max;
-    s.steps = opt->steps;
-    s.seed = opt->seed;
-    s.registration.method = *method;
-    s.registration.uprightRotation = scene.T_world_part.linear();
-    s.registration.maxTilt = perception::kRestingMaxTilt;
-    const double reach = *axis == perception::SweepAxis::Yaw ? 0.0 : std::abs(opt->max);
-    s.registration.crop = defaultCrop(*pc, 0.3 + reach);
-    std::vector<perception::SweepMethod> methods{{opt->method, s.registration}};
-    if (compare) {
-      methods.push_back({opt->compare, s.registration});
-      methods.back().registration.method = *compare;
-    }
-    auto series = perception::runSweepComparison(scene, s, methods);
-    if (!series) return ctx.fail(series.error());
-    const auto& rows = series->front().rows;  // --method's
-    const Status csv = compare ? perception::writeSweepCsv(opt->csv, *series, s.axis)
-                               : perception::writeSweepCsv(opt->csv, rows, s.axis);
-    if (!csv) return ctx.fail(csv.error());
-    if (!opt->plot.empty()) {
-      const std::string title = compare ? "Registration (" + opt->method + " and " + opt->compare + ") vs offset in " + opt->axis
-                                        : "Registration (" + opt->method + ") vs offset in " + opt->axis;
-      const Status st = compare ? perception::writeSweepSvg(opt->plot, *series, s.axis, title)
-                                : perception::writeSweepSvg(opt->plot, rows, s.axis, title);
-      if (!st) return ctx.fail(st.error());
-    }
-    const bool yaw = s.axis == perception::SweepAxis::Yaw;
-    const auto rowsJson = [&](const std::vector<perception::SweepRow>& rs) {
-      nlohmann::json j = nlohmann::json::array();
-      for (const auto& r : rs) {
-        const bool refused = !r.error.empty();  // no pose: no errors to report
-        const auto value = [&](double v) { return refused ? nlohmann::json(nullptr) : nlohmann::json(v); };
-        j.push_back({{"offset", yaw ? r.offset / kDeg : r.offset},
-                     {"converged", r.result.converged},
-                     {"translation_error", value(r.translationError)},
-                     {"rotation_error_deg", value(r.rotationError / kDeg)},
-                     {"fitness", value(r.result.fitness)},
-                     {"rmse", value(r.result.rmse)},
-                     {"inlier_ratio", value(r.result.inlierRatio)},
-                     {"time_s", r.result.time_s},
-                     {"message", r.result.message}});
-      }
-      return j;
-    };
-    if (opt->json) {
-      nlohmann::json out{{"axis", opt->axis}, {"method", opt->method}, {"rows", rowsJson(rows)}, {"csv", opt->csv}};
-      if (compare) out["compare"] = {{"method", opt->compare}, {"rows", rowsJson(series->back().rows)}};
-      ctx.out << out.dump(2) << '\n';
-    } else {
-      for (const auto& se : *series) {
-        if (compare) ctx.out << se.method << ":\n";
-        for (const auto& r : se.rows)
-          if (!r.error.empty()) {
-            ctx.out << (yaw ? r.offset / kDeg : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": refused: " << r.error
-                    << '\n';
-          } else {
-            ctx.out << (yaw ? r.offset / kDeg : r.offset * 1000.0) << (yaw ? " deg" : " mm") << ": "
-                    << (r.result.converged ? "converged" : "NOT converged") << ", error " << r.translationError * 1000.0
-                    << " mm / " << r.rotationError / kDeg << " deg, rmse " << r.result.rmse * 1000.0 << " mm\n";
-          }
-      }
-      ctx.out << "-> " << opt->csv << (opt->plot.empty() ? "" : ", " + opt->plot) << '\n';
-    }
-    return kExitOk;
-  };
+  return [opt](const Context& ctx) { return run(*opt, ctx); };
 }
 
 const Registrar registrar{{"sweep", "Registration robustness vs workpiece offset (paper Fig. 4): CSV and SVG", setup}};

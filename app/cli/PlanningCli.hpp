@@ -1,14 +1,17 @@
 #pragma once
 /// @file
-/// @brief Shared by the plan, check, compare and export subcommands: a loaded project with its
-/// collision world and goal configurations, and JSON helpers (degrees at the CLI).
+/// @brief Shared by the plan, check, compare, bench, export and weld-path subcommands: a loaded
+/// project with its collision world and goal configurations, the planner options, and JSON
+/// helpers (degrees at the CLI).
 
 #include <nlohmann/json.hpp>
 
 #include <numbers>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "CliOptions.hpp"
 #include "Command.hpp"
 #include "project/CellCollision.hpp"
 #include "project/StopConfigurations.hpp"
@@ -41,6 +44,31 @@ inline Result<planning::NamedGoal> resolveStop(const PlanningProject& p, const s
   auto g = project::stopConfigurations(p.model, *p.world, name);
   if (!g && g.error().code == Error::Code::Failed) return g.error().withContext(p.model.cell.sourcePath.string());
   return g;
+}
+
+/// @brief The --objective help of the commands that take one.
+inline constexpr const char* kObjectiveHelp =
+    "c_pos, c_orient, length or weighted: w_pos c_pos + w_orient c_orient with the cell's weights "
+    "(default: the cell's objective; integral_cost is weighted)";
+
+/// @brief --objective: `text` empty keeps `objective` (the cell's).
+inline Status parseObjectiveOption(const std::string& text, planning::ObjectiveType& objective) {
+  if (text.empty()) return {};
+  auto ob = planning::parseObjective(text);
+  if (!ob) return ob.error().withContext("--objective");
+  objective = *ob;
+  return {};
+}
+
+/// @brief --planners: a comma list of planner names.
+inline Result<std::vector<planning::PlannerType>> parsePlannerList(const std::string& text) {
+  std::vector<planning::PlannerType> planners;
+  for (const auto& n : splitList(text)) {
+    auto pl = planning::parsePlanner(n);
+    if (!pl) return pl.error().withContext("--planners");
+    planners.push_back(*pl);
+  }
+  return planners;
 }
 
 inline nlohmann::ordered_json degreesJson(const kinematics::JointVector& q) {

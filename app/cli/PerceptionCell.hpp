@@ -44,6 +44,8 @@ Result<Eigen::AlignedBox3d> parseCrop(const std::string& text);
 Result<geometry::Pose> parsePose6(const std::string& text, const std::string& flag);
 /// @brief "r1,r2,threshold" [m, m, -], or "off".
 Result<std::optional<perception::DonSettings>> parseDon(const std::string& text);
+/// @brief "icp" | "icp-plane" | "global-icp"; the error names `flag` ("--method").
+Result<perception::RegistrationMethod> parseRegistrationMethod(const std::string& text, const std::string& flag);
 
 /// @brief {"matrix", "translation", "rpy_deg"} of a pose.
 [[nodiscard]] nlohmann::json poseJson(const geometry::Pose& T);

@@ -11,7 +11,7 @@
 #include "project/ProjectFile.hpp"
 
 namespace weldcell::cli {
-namespace {
+namespace perception_cell {  // file-local (named: the CLI is a unity build)
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -20,7 +20,7 @@ std::string lower(std::string s) {
   return s;
 }
 
-}  // namespace
+}  // namespace perception_cell
 
 Result<PerceptionCell> loadPerceptionCell(const std::filesystem::path& path) {
   auto cell = project::loadProject(path);
@@ -52,7 +52,7 @@ perception::CropBox defaultCrop(const PerceptionCell& pc, double margin) {
 }
 
 Result<perception::PointCloud> loadModel(const std::filesystem::path& path, const perception::ModelCloudSettings& s) {
-  const std::string ext = lower(path.extension().string());
+  const std::string ext = perception_cell::lower(path.extension().string());
   if (ext == ".pcd") return perception::loadCloud(path, "model");
   if (ext == ".ply") {
     auto mesh = geometry::loadMesh(path);
@@ -79,7 +79,8 @@ Result<geometry::Pose> parsePose6(const std::string& text, const std::string& fl
   auto v = parseNumberList(text, flag, 6);
   if (!v) return v.error();
   const auto& a = *v;
-  return geometry::poseFromXyzRpy({a[0], a[1], a[2]}, {a[3] * kDeg, a[4] * kDeg, a[5] * kDeg});
+  constexpr double deg = perception_cell::kDeg;
+  return geometry::poseFromXyzRpy({a[0], a[1], a[2]}, {a[3] * deg, a[4] * deg, a[5] * deg});
 }
 
 Result<std::optional<perception::DonSettings>> parseDon(const std::string& text) {
@@ -95,9 +96,15 @@ Result<std::optional<perception::DonSettings>> parseDon(const std::string& text)
   return std::optional<perception::DonSettings>{d};
 }
 
+Result<perception::RegistrationMethod> parseRegistrationMethod(const std::string& text, const std::string& flag) {
+  auto method = perception::registrationMethodFromString(text);
+  if (!method) return Error::invalid(flag + ": '" + text + "' is not icp, icp-plane or global-icp");
+  return *method;
+}
+
 nlohmann::json poseJson(const geometry::Pose& T) {
   const auto m = geometry::toRowMajor(T);
-  const Eigen::Vector3d rpy = geometry::rpyFromRotation(T.linear()) / kDeg;
+  const Eigen::Vector3d rpy = geometry::rpyFromRotation(T.linear()) / perception_cell::kDeg;
   return {{"matrix", std::vector<double>(m.begin(), m.end())},
           {"translation", {T.translation().x(), T.translation().y(), T.translation().z()}},
           {"rpy_deg", {rpy.x(), rpy.y(), rpy.z()}}};
