@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QImage>
 #include <QTreeWidget>
+#include <fstream>
 
 #include "QtTestMain.hpp"
 #include "TestData.hpp"
