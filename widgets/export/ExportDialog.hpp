@@ -9,15 +9,8 @@
 #include <memory>
 
 #include "common/Result.hpp"
-#include "planning/PlannedPath.hpp"
-
-class QCheckBox;
-class QComboBox;
-class QLabel;
-class QLineEdit;
-class QPlainTextEdit;
-class QPushButton;
-class QSpinBox;
+#include "widgets/QtWidgetsFwd.hpp"
+#include "widgets/planning/PlannedPath.hpp"
 
 namespace weldcell::widgets {
 

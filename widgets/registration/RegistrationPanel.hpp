@@ -20,19 +20,11 @@
 #include "perception/PointCloud.hpp"
 #include "perception/Registration.hpp"
 #include "perception/Sweep.hpp"
-
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
-class QProgressBar;
-class QPushButton;
-class QRadioButton;
-class QSpinBox;
+#include "widgets/QtWidgetsFwd.hpp"
 
 namespace weldcell::widgets {
 
-class BackgroundJob;
+class BackgroundTask;
 class CellDocument;
 class CloudActor;
 class CropBoxEditor;
@@ -106,7 +98,7 @@ class RegistrationPanel : public QWidget {
 
   CellDocument* doc_;
   Viewport* viewport_;
-  BackgroundJob* job_;
+  BackgroundTask* task_;
   std::unique_ptr<CloudActor> sceneActor_;
   std::unique_ptr<CloudActor> modelActor_;
 

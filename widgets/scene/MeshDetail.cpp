@@ -1,4 +1,4 @@
-#include "scene/MeshDetail.hpp"
+#include "widgets/scene/MeshDetail.hpp"
 
 #include <vtkActor.h>
 #include <vtkCleanPolyData.h>
@@ -43,6 +43,16 @@ vtkSmartPointer<vtkPolyData> lowDetailMesh(vtkPolyData* full) {
   if (cache.size() > kKeep) cache.pop_back();
   return low;
 }
+
+struct MeshDetailSwitch::Entry {
+  vtkSmartPointer<vtkActor> actor;
+  vtkSmartPointer<vtkMapper> full, low;
+};
+
+MeshDetailSwitch::MeshDetailSwitch() = default;
+MeshDetailSwitch::~MeshDetailSwitch() = default;
+
+std::size_t MeshDetailSwitch::trackedCount() const { return entries_.size(); }
 
 bool MeshDetailSwitch::track(vtkActor* actor) {
   auto* full = actor != nullptr ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;

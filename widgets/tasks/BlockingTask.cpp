@@ -1,4 +1,4 @@
-#include "common/BlockingTask.hpp"
+#include "widgets/tasks/BlockingTask.hpp"
 
 #include <QEventLoop>
 #include <QPointer>

@@ -12,15 +12,14 @@
 #include "project/ProjectFile.hpp"
 
 namespace weldcell::cli {
-namespace {
-
+namespace perception_cell {  // file-local (named: the CLI is a unity build)
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
-}  // namespace
+}  // namespace perception_cell
 
 Result<PerceptionCell> loadPerceptionCell(const std::filesystem::path& path) {
   auto cell = project::loadProject(path);
@@ -52,7 +51,7 @@ perception::CropBox defaultCrop(const PerceptionCell& pc, double margin) {
 }
 
 Result<perception::PointCloud> loadModel(const std::filesystem::path& path, const perception::ModelCloudSettings& s) {
-  const std::string ext = lower(path.extension().string());
+  const std::string ext = perception_cell::lower(path.extension().string());
   if (ext == ".pcd") return perception::loadCloud(path, "model");
   if (ext == ".ply") {
     auto mesh = geometry::loadMesh(path);
@@ -93,6 +92,12 @@ Result<std::optional<perception::DonSettings>> parseDon(const std::string& text)
   if (!(d.r1 > 0) || !(d.r2 > d.r1) || d.threshold < 0 || d.threshold > 1)
     return Error::invalid("--don: expected r1,r2,threshold with 0 < r1 < r2 [m] and threshold in [0, 1], got '" + text + "'");
   return std::optional<perception::DonSettings>{d};
+}
+
+Result<perception::RegistrationMethod> parseRegistrationMethod(const std::string& text, const std::string& flag) {
+  auto method = perception::registrationMethodFromString(text);
+  if (!method) return Error::invalid(flag + ": '" + text + "' is not icp, icp-plane or global-icp");
+  return *method;
 }
 
 nlohmann::json poseJson(const geometry::Pose& T) {
