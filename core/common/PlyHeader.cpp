@@ -4,7 +4,7 @@
 #include <map>
 #include <sstream>
 
-#include "common/detail/HeaderLines.hpp"
+#include "common/HeaderLines.hpp"
 
 namespace weldcell {
 
@@ -37,7 +37,7 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
   auto bad = [&file](const std::string& why) { return Error::parse(file + ": malformed PLY header: " + why); };
   if (head.substr(0, 3) != "ply") return Error::parse(file + ": not a PLY file (no 'ply' magic line)");
   PlyHeader h;
-  detail::HeaderLines lines(head);
+  header_text::HeaderLines lines(head);
   bool formatSeen = false;
   int commentLine = 0;  // a comment or obj_info since the last element line
   while (true) {
@@ -46,7 +46,7 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
     const std::string& line = *next;
     const int lineNo = lines.lineNo();
     if (line.find('\0') != std::string::npos) return bad("NUL byte in line " + std::to_string(lineNo));
-    const auto w = detail::words(line);
+    const auto w = header_text::words(line);
     const std::string where = "line " + std::to_string(lineNo) + " '" + line.substr(0, 60) + "'";
     if (lineNo == 1) {
       if (w.size() != 1 || w[0] != "ply") return bad(where + ": the first line must be 'ply'");
@@ -70,7 +70,7 @@ Result<PlyHeader> parsePlyHeader(std::string_view head, std::uint64_t fileBytes,
     if (w[0] == "element") {
       if (w.size() != 3) return bad(where + ": expected 'element <name> <count>'");
       std::uint64_t n = 0;
-      if (!detail::parseCount(w[2], n)) return bad(where + ": the count is not a non-negative integer");
+      if (!header_text::parseCount(w[2], n)) return bad(where + ": the count is not a non-negative integer");
       if (n > maxCount)
         return Error::invalid(file + ": PLY element '" + w[1] + "' has " + w[2] + " items, more than the limit of " +
                               std::to_string(maxCount));

@@ -4,12 +4,12 @@
 #include <cstring>
 #include <vector>
 
-#include "common/detail/HeaderLines.hpp"
+#include "common/HeaderLines.hpp"
 
 namespace weldcell::perception::detail {
 namespace {
 
-using weldcell::detail::parseCount;
+using header_text::parseCount;
 
 }  // namespace
 
@@ -20,7 +20,7 @@ Result<PcdHeader> parsePcdHeader(std::string_view head, std::uint64_t fileBytes,
   std::vector<std::string> fields, types;
   std::vector<std::uint64_t> sizes, counts;
   bool widthSeen = false, pointsSeen = false, dataSeen = false;
-  weldcell::detail::HeaderLines lines(head);
+  header_text::HeaderLines lines(head);
   while (!dataSeen) {
     const auto next = lines.next();
     if (!next)
@@ -28,7 +28,7 @@ Result<PcdHeader> parsePcdHeader(std::string_view head, std::uint64_t fileBytes,
     const std::string& line = *next;
     const int lineNo = lines.lineNo();
     if (line.find('\0') != std::string::npos) return bad("binary data in header line " + std::to_string(lineNo));
-    const auto w = weldcell::detail::words(line);
+    const auto w = header_text::words(line);
     if (w.empty() || w[0][0] == '#') continue;
     const std::string where = "line " + std::to_string(lineNo) + " (" + w[0] + ")";
     const std::vector<std::string> rest(w.begin() + 1, w.end());

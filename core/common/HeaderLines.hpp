@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// @brief Internal: what the strict readers of text file headers (PLY, PCD) share: the header
+/// @brief What the strict readers of text file headers (PLY, PCD) share: the header
 /// read line by line, its words and its counts.
 
 #include <charconv>
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace weldcell::detail {
+namespace weldcell::header_text {
 
 /// @brief The whitespace-separated words of a line.
 [[nodiscard]] inline std::vector<std::string> words(const std::string& line) {
@@ -53,4 +53,4 @@ class HeaderLines {
   int lineNo_ = 0;
 };
 
-}  // namespace weldcell::detail
+}  // namespace weldcell::header_text
