@@ -23,7 +23,10 @@ endfunction()
 
 # Precompiled headers (WELDCELL_PCH; on in the ci and asan presets, which build from scratch):
 # the std and Eigen headers nearly every file includes, whose parsing is about a third of a core
-# file's compile time, plus a target's own heavy ones (GoogleTest, CLI11, nlohmann/json).
+# file's compile time, plus a target's own heavy ones (CLI11, nlohmann/json, Qt). Only for
+# targets of many translation units (the core modules, the CLI, the widgets): a test binary is
+# one or two unity batches and a widget test one file, so a PCH of its own costs more than it
+# saves (measured: 9 s per gtest binary, 14 s per widget test, on the ci preset).
 # Off by default: ccache caches a compile that uses a PCH only with
 # sloppiness=pch_defines,time_macros, and a developer's rebuilds live on ccache.
 set(WELDCELL_PCH_COMMON <algorithm> <cmath> <filesystem> <functional> <map> <memory> <optional>

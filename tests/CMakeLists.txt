@@ -9,7 +9,6 @@ function(weldcell_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   weldcell_configure_target(${name})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-  weldcell_precompile_headers(${name} <gtest/gtest.h>)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     WELDCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

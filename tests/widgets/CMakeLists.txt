@@ -4,7 +4,6 @@ function(weldcell_add_qtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} QtTestMain.hpp)
   weldcell_configure_target(${name})
-  weldcell_precompile_headers(${name} <QObject> <QString> <QTest> <QWidget>)
   target_link_libraries(${name} PRIVATE weldcell_widgets Qt6::Test ${VTK_LIBRARIES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE WELDCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
