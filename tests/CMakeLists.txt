@@ -6,6 +6,12 @@
 # tests/support/ or the module's fixture header.
 function(weldcell_add_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LABELS;LIBS" ${ARGN})
+  list(LENGTH ARG_LABELS _nlabels)
+  if(NOT _nlabels EQUAL 1)
+    # gtest_discover_tests (CMake 3.25) flattens a list in PROPERTIES: "LABELS core slow"
+    # would label the tests "core" and set a property named "slow".
+    message(FATAL_ERROR "weldcell_add_gtest(${name}): give exactly one label (core or slow)")
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   weldcell_configure_target(${name})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

@@ -8,7 +8,7 @@ weldcell_add_gtest(weldcell_cli_tests
 set(_cli_slow_tests SweepDemoCellCommandTest.cpp RegisterDemoCellCommandTest.cpp)
 weldcell_add_gtest(weldcell_cli_slow_tests
   SOURCES ${_cli_slow_tests}
-  LABELS core slow
+  LABELS slow
   TIMEOUT 600
   LIBS weldcell_core nlohmann_json::nlohmann_json)
 file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*CommandTest.cpp)

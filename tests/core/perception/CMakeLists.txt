@@ -5,7 +5,8 @@ weldcell_add_gtest(weldcell_perception_tests
   LIBS weldcell_perception)
 weldcell_add_gtest(weldcell_perception_slow_tests
   SOURCES RegistrationExtremesTest.cpp RealScanTest.cpp
-  LABELS core slow
+  LABELS slow
+  TIMEOUT 600
   LIBS weldcell_perception)
 # KdTreeTest and RegistrationModelTest test perception's internals (perception/detail/).
 target_include_directories(weldcell_perception_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/perception/private)
