@@ -10,7 +10,7 @@ function(weldcell_add_gtest name)
   if(NOT _nlabels EQUAL 1)
     # gtest_discover_tests (CMake 3.25) flattens a list in PROPERTIES: "LABELS core slow"
     # would label the tests "core" and set a property named "slow".
-    message(FATAL_ERROR "weldcell_add_gtest(${name}): give exactly one label (core or slow)")
+    message(FATAL_ERROR "weldcell_add_gtest(${name}): give exactly one label (core, slow or widgets)")
   endif()
   add_executable(${name} ${ARG_SOURCES})
   weldcell_configure_target(${name})
