@@ -21,7 +21,7 @@
 namespace weldcell::project {
 
 struct WeldProgramOptions {
-  /// Section ids ("b0_crown_heel") to weld, in this order; empty: every section, the cell's order.
+  /// Section ids ("b0_crown_heel") to weld, in this order; empty: programSections(model).
   std::vector<std::string> sections;
   /// Reorder the sections (nearest next approach first, from home) to shorten the transitions.
   bool reorder = false;
@@ -67,6 +67,11 @@ struct WeldProgramPlan {
                                                   int sectionIndex, int pass, const WeldProgramOptions& options = {},
                                                   const std::optional<kinematics::JointVector>& near = std::nullopt,
                                                   const Progress& progress = Progress::none());
+
+/// @brief The ids of the sections the program welds, in the workpiece's program order
+/// (Workpiece::programOrder, then the sections it does not name in their own order), the
+/// skipped ones left out; ids naming no section are ignored.
+[[nodiscard]] std::vector<std::string> programSections(const CellModel& model);
 
 /// @brief The index of the section with this id, or an error listing the ids.
 [[nodiscard]] Result<int> findSection(const CellModel& model, const std::string& id);

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "geometry/Pose.hpp"
 #include "geometry/TubularJoint.hpp"
 #include "geometry/WeldSection.hpp"
+#include "weld/RotationCurve.hpp"
 #include "weld/WeldProcedure.hpp"
 
 namespace weldcell::project {
@@ -28,6 +30,14 @@ struct Workpiece {
   weld::WeldProcedure procedure;
   /// Per-section overrides, keyed by the section's id ("b0_crown_heel", see sectionId()).
   std::map<std::string, weld::WeldProcedure> sectionProcedures;
+  /// The operator's rotation curves (weld/RotationCurve.hpp), keyed by section id, followed by
+  /// every pass of that section instead of the optimiser's choice; absent: optimised.
+  std::map<std::string, weld::RotationCurve> rotationCurves;
+  /// The weld program's section order (ids); empty: the sections' own order. Sections it does
+  /// not name follow in their own order (project::programSections).
+  std::vector<std::string> programOrder;
+  /// Sections left out of the weld program (ids).
+  std::set<std::string> skippedSections;
   geometry::Pose T_world_part = geometry::Pose::Identity();
 
   [[nodiscard]] bool isParametric() const { return joint.has_value(); }
