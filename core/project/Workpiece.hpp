@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "geometry/Pose.hpp"
 #include "geometry/TubularJoint.hpp"
