@@ -8,81 +8,19 @@
 
 #include "common/Units.hpp"
 #include "kinematics/InverseKinematics.hpp"
+#include "weld/detail/JointTable.hpp"
 
 namespace weldcell::weld {
 namespace {
+
+using detail::JointTable;
+using detail::unwrapPiece;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kBranches = 8;            // OPW configurations, indexed by ABB's cfx
 constexpr double kSplitCost = 50.0;     // [rad] arc off, retract, re-orient, re-approach
 constexpr double kNearWeight = 0.05;    // tie-break towards the configuration the section starts near
 constexpr int kRunStart = -1;           // a node that starts a piece after a gap (or at the path start)
-
-double wrapToPi(double a) {
-  // the differences of two angles in (-pi, pi] (the DP's inner loop): one turn at most
-  if (a > units::kPi && a <= 3.0 * units::kPi) return a - 2.0 * units::kPi;
-  if (a <= -units::kPi && a > -3.0 * units::kPi) return a + 2.0 * units::kPi;
-  if (a > -units::kPi && a <= units::kPi) return a;
-  const double w = std::remainder(a, 2.0 * units::kPi);
-  return w <= -units::kPi ? w + 2.0 * units::kPi : w;
-}
-
-/// The robot's joints as the optimiser sees them: limits, weights, which joints turn (range > 2 pi).
-struct JointTable {
-  int dof = 0;
-  Eigen::VectorXd lower, upper, weights;
-  std::vector<bool> turns;
-
-  JointTable(const kinematics::RobotModel& robot, const OptimiserSettings& s) : dof(robot.dof()) {
-    const int n = dof;
-    lower = Eigen::VectorXd::Constant(n, -kInf);
-    upper = Eigen::VectorXd::Constant(n, kInf);
-    weights = Eigen::VectorXd::Ones(n);
-    turns.assign(static_cast<std::size_t>(n), false);
-    for (int k = 0; k < n; ++k) {
-      if (k < static_cast<int>(s.jointWeights.size())) weights[k] = s.jointWeights[static_cast<std::size_t>(k)];
-      lower[k] = robot.limits(k).lower;
-      upper[k] = robot.limits(k).upper;
-      turns[static_cast<std::size_t>(k)] = upper[k] - lower[k] > 2.0 * units::kPi + 1e-9;
-    }
-  }
-
-  /// q1 - q0, turning joints by their shortest way (the turn is chosen when unwrapping).
-  [[nodiscard]] Eigen::VectorXd step(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {
-    Eigen::VectorXd d = q1 - q0;
-    for (int k = 0; k < dof; ++k)
-      if (turns[static_cast<std::size_t>(k)]) d[k] = wrapToPi(d[k]);
-    return d;
-  }
-
-  /// The weighted motion from q0 to q1 when no joint steps more than `maxStep`, else infinity
-  /// (no allocation: the DP's inner loop).
-  [[nodiscard]] double stepCost(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double maxStep) const {
-    double sum = 0.0;
-    for (int k = 0; k < dof; ++k) {
-      double d = q1[k] - q0[k];
-      if (turns[static_cast<std::size_t>(k)]) d = wrapToPi(d);
-      if (std::abs(d) > maxStep) return kInf;
-      sum += weights[k] * d * d;
-    }
-    return std::sqrt(sum);
-  }
-
-  [[nodiscard]] double penalty(const Eigen::VectorXd& q, const OptimiserSettings& s) const {
-    double p = 0.0;
-    for (int k = 0; k < dof; ++k) {
-      if (turns[static_cast<std::size_t>(k)] || !std::isfinite(lower[k])) continue;
-      const double margin = std::min(q[k] - lower[k], upper[k] - q[k]);
-      const double x = std::max(0.0, 1.0 - margin / s.limitMargin);
-      p += s.limitWeight * x * x;
-    }
-    if (dof >= 5) {
-      const double x = std::max(0.0, 1.0 - std::abs(q[4]) / s.singularityMargin);
-      p += s.singularityWeight * x * x;
-    }
-    return p;
-  }
-};
 
 /// The usable solution of each branch in each cell: node (point i, rotation j, branch b).
 struct Nodes {
@@ -148,33 +86,6 @@ std::string gapReason(const RotationMap& map, int first, int last) {
     first_ = false;
   }
   return o.str();
-}
-
-/// Picks the whole turns of the turning joints so that the piece stays within the limits with
-/// the largest margin (ties: nearest `near`). False when no choice fits.
-bool unwrapPiece(WeldPiece& piece, const JointTable& joints, const std::optional<kinematics::JointVector>& near) {
-  for (int k = 0; k < joints.dof; ++k) {
-    if (!joints.turns[static_cast<std::size_t>(k)]) continue;
-    std::vector<double> u(piece.q.size());
-    u[0] = piece.q[0][k];
-    for (std::size_t p = 1; p < piece.q.size(); ++p) u[p] = u[p - 1] + wrapToPi(piece.q[p][k] - piece.q[p - 1][k]);
-    const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
-    const double tMin = std::ceil((joints.lower[k] - *lo) / (2.0 * units::kPi));
-    const double tMax = std::floor((joints.upper[k] - *hi) / (2.0 * units::kPi));
-    if (tMin > tMax) return false;
-    double best = tMin, bestScore = -kInf;
-    for (double t = tMin; t <= tMax; t += 1.0) {
-      const double margin = std::min(*lo + 2.0 * units::kPi * t - joints.lower[k], joints.upper[k] - (*hi + 2.0 * units::kPi * t));
-      const double nearness = near ? -std::abs(u[0] + 2.0 * units::kPi * t - (*near)[k]) : 0.0;
-      const double score = std::min(margin, units::kPi) + 1e-3 * nearness;
-      if (score > bestScore) {
-        bestScore = score;
-        best = t;
-      }
-    }
-    for (std::size_t p = 0; p < piece.q.size(); ++p) piece.q[p][k] = u[p] + 2.0 * units::kPi * best;
-  }
-  return true;
 }
 
 struct Layer {
@@ -310,12 +221,7 @@ void optimiseRun(const WeldPath& path, const RotationMap& map, const Nodes& node
     --i;
   }
   std::reverse(pieces.begin(), pieces.end());
-  for (auto& p : pieces) {
-    double cost = 0.0;
-    for (std::size_t k = 1; k < p.q.size(); ++k) cost += std::sqrt((joints.weights.array() * joints.step(p.q[k - 1], p.q[k]).array().square()).sum());
-    for (const auto& q : p.q) cost += joints.penalty(q, settings);
-    p.cost = cost;
-  }
+  for (auto& p : pieces) p.cost = detail::pieceCost(p, joints, settings);
   for (auto& p : pieces) out.pieces.push_back(std::move(p));
   for (auto it = breaks.rbegin(); it != breaks.rend(); ++it) {
     UnweldedSpan g;
