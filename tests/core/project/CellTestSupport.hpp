@@ -125,6 +125,18 @@ inline void expectCellsEqual(const project::Cell& a, const project::Cell& b) {
     }
   }
   expectPoseNear(a.workpiece.T_world_part, b.workpiece.T_world_part, "workpiece.pose");
+  ASSERT_EQ(a.workpiece.rotationCurves.size(), b.workpiece.rotationCurves.size());
+  for (const auto& [id, curve] : a.workpiece.rotationCurves) {
+    ASSERT_EQ(b.workpiece.rotationCurves.count(id), 1u) << id;
+    const auto& other = b.workpiece.rotationCurves.at(id).points;
+    ASSERT_EQ(curve.points.size(), other.size()) << id;
+    for (std::size_t i = 0; i < other.size(); ++i) {
+      EXPECT_EQ(curve.points[i].arcLength, other[i].arcLength) << id << " point " << i;
+      EXPECT_NEAR(curve.points[i].rotation, other[i].rotation, 1e-10) << id << " point " << i;  // through degrees
+    }
+  }
+  EXPECT_EQ(a.workpiece.programOrder, b.workpiece.programOrder);
+  EXPECT_EQ(a.workpiece.skippedSections, b.workpiece.skippedSections);
   EXPECT_EQ(a.workpiece.sections.sectionsPerBrace, b.workpiece.sections.sectionsPerBrace);
   EXPECT_EQ(a.workpiece.sections.standoff, b.workpiece.sections.standoff);
   EXPECT_NEAR(a.workpiece.sections.workAngle, b.workpiece.sections.workAngle, 1e-10);

@@ -1,4 +1,4 @@
-// The weld procedure in the project file (version 3): round trips, partial section overrides,
+// The weld procedure in the project file (version 3 on): round trips, partial section overrides,
 // migration of version 2, and bad values named by file and field.
 #include <gtest/gtest.h>
 
@@ -76,7 +76,7 @@ TEST(WeldProcedureFileTest, DefaultProcedureIsWrittenInFullInTheFileUnits) {
   const auto file = dir / "cell.wcell";
   ASSERT_TRUE(project::saveProject(makeFullCell(dir.path()), file).ok());
   const ordered_json j = readJson(file);
-  EXPECT_EQ(j["version"], 3);
+  EXPECT_EQ(j["version"], project::currentProjectVersion());
   const ordered_json expected = ordered_json::parse(R"({"travel_speed": 0.005, "standoff": 0.015,
      "work_angle_rule": "bisector", "work_angle_offset_deg": 0.0, "travel_angle_deg": 10.0,
      "weave": {"shape": "none", "width": 0.0, "frequency_hz": 0.0, "dwell_s": 0.0},
@@ -172,7 +172,7 @@ TEST(WeldProcedureFileTest, UnknownMembersOfTheProcedureSurviveASave) {
   EXPECT_EQ(j["section_procedures"]["b0_saddle"]["travel_speed"], 0.003);
 }
 
-TEST(WeldProcedureFileTest, BundledDemoIsVersion3WithTheDefaultProcedure) {
+TEST(WeldProcedureFileTest, BundledDemoIsTheCurrentVersionWithTheDefaultProcedure) {
   const ordered_json j = readJson(demoCellFile());
   EXPECT_EQ(j["version"], project::currentProjectVersion());
   EXPECT_TRUE(j["workpiece"].contains("weld_procedure"));
@@ -192,7 +192,7 @@ TEST(WeldProcedureFileTest, Version2FileTakesItsStandoffFromWeldSections) {
   EXPECT_EQ(v2->workpiece.sections.standoff, 0.021);  // the goals keep theirs
   EXPECT_TRUE(v2->workpiece.sectionProcedures.empty());
 
-  // The migrated cell is the demo but for the stand-off, and saves as version 3.
+  // The migrated cell is the demo but for the stand-off, and saves as the current version.
   auto demo = project::loadProject(demoCellFile());
   ASSERT_TRUE(demo.ok()) << demo.error().message;
   demo->workpiece.sections.standoff = 0.021;
@@ -201,7 +201,7 @@ TEST(WeldProcedureFileTest, Version2FileTakesItsStandoffFromWeldSections) {
   const auto saved = dir / "v3.wcell";
   ASSERT_TRUE(project::saveProject(*v2, saved).ok());
   const ordered_json j = readJson(saved);
-  EXPECT_EQ(j["version"], 3);
+  EXPECT_EQ(j["version"], project::currentProjectVersion());
   EXPECT_EQ(j["workpiece"]["weld_procedure"]["standoff"], 0.021);
   EXPECT_EQ(j["workpiece"]["weld_sections"]["standoff"], 0.021);
 }

@@ -10,7 +10,7 @@
 
 namespace weldcell::project::detail {
 
-inline constexpr int kCurrentVersion = 3;
+inline constexpr int kCurrentVersion = 4;
 inline constexpr const char* kFormatName = "weldcell-project";
 
 /// @brief Reads a current-version document; relative paths resolve against `baseDir`.
@@ -29,6 +29,12 @@ void migrateV1ToV2(Json& doc);
 /// becomes the weld procedure's stand-off when it is a valid one (documented in PROJECT_FORMAT.md).
 /// Never throws: what is wrong in the document is left for cellFromJson to report.
 void migrateV2ToV3(Json& doc);
+
+/// @brief Rewrites a version-3 document into version 4 in place: version 4 adds the workpiece's
+/// optional `rotation_curves`, `program_order` and `skipped_sections`, absent meaning what
+/// version 3 did (the optimiser's rotation, every section in its own order), so only the
+/// version number changes. Never throws.
+void migrateV3ToV4(Json& doc);
 
 /// @brief A weld procedure ("weld_procedure", or a section override): members absent take
 /// `base`'s values; unknown members are kept in `r`'s overlay. Not validated (see below).

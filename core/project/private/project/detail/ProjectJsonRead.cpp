@@ -71,6 +71,57 @@ Workbench readWorkbench(JsonObjectReader& r) {
   return bench;
 }
 
+/// A list of section ids: each non-empty, none twice.
+std::vector<std::string> sectionIds(JsonObjectReader& r, const std::string& key) {
+  std::vector<std::string> ids = r.strings(key);
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const std::string at = r.field(key) + "[" + std::to_string(i) + "]";
+    if (ids[i].empty()) fail(at, "a section id must not be empty (e.g. \"b0_crown_heel\")");
+    if (!seen.insert(ids[i]).second) fail(at, "\"" + ids[i] + "\" is listed twice");
+  }
+  return ids;
+}
+
+/// The operator's program: rotation curves, the section order, the skipped sections (version 4).
+void readProgram(JsonObjectReader& r, Workpiece& w) {
+  if (const Json* curves = r.get("rotation_curves")) {
+    r.object("rotation_curves", [&](JsonObjectReader& c) {  // an object: the reader checked it
+      for (auto it = curves->begin(); it != curves->end(); ++it) {
+        const std::string& id = it.key();
+        if (id.empty()) fail(c.path(), "a section id must not be empty (e.g. \"b0_crown_heel\")");
+        if (!it.value().is_array())
+          fail(c.field(id), "expected an array of points {\"s\", \"rotation_deg\"}, found " + typeName(it.value()));
+        if (it.value().empty()) fail(c.field(id), "needs at least one point {\"s\", \"rotation_deg\"}");
+        weld::RotationCurve curve;
+        c.objects(
+            id,
+            [&](JsonObjectReader& o, std::size_t i) {
+              weld::CurvePoint p;
+              p.arcLength = o.requiredNumber("s");
+              if (p.arcLength < 0.0) fail(o.field("s"), "must not be negative (metres along the section's seam)");
+              if (i > 0 && !(p.arcLength > curve.points.back().arcLength))
+                fail(o.field("s"), "must be greater than the previous point's (" + Json(curve.points.back().arcLength).dump() + ")");
+              const double deg = o.requiredNumber("rotation_deg");
+              requireIn(o.field("rotation_deg"), deg, -360.0, 360.0);
+              p.rotation = units::degToRad(deg);
+              curve.points.push_back(p);
+            },
+            /*keepOverlays=*/true);
+        if (const Status valid = weld::validate(curve, c.field(id)); !valid) {  // a backstop: checked above
+          const std::string prefix = c.field(id) + ": ";
+          const std::string& m = valid.error().message;
+          fail(c.field(id), m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m);
+        }
+        w.rotationCurves[id] = std::move(curve);
+      }
+    });
+  }
+  w.programOrder = sectionIds(r, "program_order");
+  const std::vector<std::string> skipped = sectionIds(r, "skipped_sections");
+  w.skippedSections.insert(skipped.begin(), skipped.end());
+}
+
 Workpiece readWorkpiece(JsonObjectReader& r, const path& base) {
   Workpiece w;
   w.name = r.string("name", w.name);
@@ -107,6 +158,7 @@ Workpiece readWorkpiece(JsonObjectReader& r, const path& base) {
       }
     });
   }
+  readProgram(r, w);
   w.T_world_part = r.pose("pose");
   return w;
 }

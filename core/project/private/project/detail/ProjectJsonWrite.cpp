@@ -95,6 +95,17 @@ Json cellToJson(const Cell& cell, const std::filesystem::path& base) {
       overrides[id] = weldProcedureOverrideToJson(procedure, cell.workpiece.procedure);
     wp["section_procedures"] = std::move(overrides);
   }
+  if (!cell.workpiece.rotationCurves.empty()) {
+    Json curves = Json::object();
+    for (const auto& [id, curve] : cell.workpiece.rotationCurves) {
+      Json points = Json::array();
+      for (const auto& p : curve.points) points.push_back(Json{{"s", p.arcLength}, {"rotation_deg", tidy(units::radToDeg(p.rotation))}});
+      curves[id] = std::move(points);
+    }
+    wp["rotation_curves"] = std::move(curves);
+  }
+  if (!cell.workpiece.programOrder.empty()) wp["program_order"] = cell.workpiece.programOrder;
+  if (!cell.workpiece.skippedSections.empty()) wp["skipped_sections"] = cell.workpiece.skippedSections;
   wp["pose"] = poseToJson(cell.workpiece.T_world_part);
   j["workpiece"] = std::move(wp);
 

@@ -9,6 +9,10 @@
 // Version 2 had no weld procedure; version 3 adds `workpiece.weld_procedure` and
 // `workpiece.section_procedures`. The migration gives the procedure the stand-off of
 // `workpiece.weld_sections` (which stays: it places the goals); the rest takes its defaults.
+//
+// Version 4 adds the operator's program to the workpiece: `rotation_curves`, `program_order`
+// and `skipped_sections`, each optional and absent in version 3, where absent means what
+// version 3 did. The migration changes nothing but the version.
 #include <cmath>
 
 #include "project/detail/ProjectJson.hpp"
@@ -156,5 +160,7 @@ void migrateV2ToV3(Json& doc) {
   }
   doc["version"] = 3;
 }
+
+void migrateV3ToV4(Json& doc) { doc["version"] = 4; }
 
 }  // namespace weldcell::project::detail
