@@ -1,6 +1,9 @@
 #include "project/CellEdits.hpp"
 
 #include <algorithm>
+#include <set>
+
+#include "geometry/WeldSection.hpp"
 
 namespace weldcell::project {
 namespace {
@@ -22,6 +25,16 @@ Status checkGoalName(const Cell& cell, const std::string& name, int except) {
 }
 
 std::size_t at(int index) { return static_cast<std::size_t>(index); }
+
+/// The id must name one of the workpiece's sections; the error lists them.
+Status checkSectionId(const Cell& cell, const std::string& id) {
+  auto ids = weldSectionIds(cell);
+  if (!ids) return ids.error();
+  if (std::find(ids->begin(), ids->end(), id) != ids->end()) return Status::success();
+  std::string list;
+  for (const auto& known : *ids) list += (list.empty() ? "" : ", ") + known;
+  return Error::invalid(cellName(cell) + ": no weld section '" + id + "' (sections: " + list + ")");
+}
 
 }  // namespace
 
@@ -102,6 +115,69 @@ Result<Cell> setWorkpieceMesh(const Cell& cell, const std::filesystem::path& mes
   out.workpiece.mesh = std::filesystem::absolute(mesh);
   if (!mesh.stem().empty()) out.workpiece.name = mesh.stem().string();
   for (auto& g : out.goals) g.source.reset();
+  return out;
+}
+
+Result<std::vector<std::string>> weldSectionIds(const Cell& cell) {
+  if (!cell.workpiece.joint)
+    return Error::invalid(cellName(cell) + ": workpiece '" + cell.workpiece.name +
+                          "' has no weld sections (a mesh workpiece has no seam yet: give tubular_joint parameters)");
+  auto sections = geometry::makeWeldSections(*cell.workpiece.joint, cell.workpiece.sections);
+  if (!sections) return sections.error().withContext(cellName(cell) + ": workpiece.weld_sections");
+  std::vector<std::string> ids;
+  for (const auto& section : *sections) ids.push_back(sectionId(section));
+  if (ids.empty()) return Error::invalid(cellName(cell) + ": workpiece '" + cell.workpiece.name + "' has no weld sections");
+  return ids;
+}
+
+Result<Cell> setWorkpieceProcedure(const Cell& cell, const weld::WeldProcedure& procedure) {
+  if (auto s = weld::validate(procedure, cellName(cell) + ": workpiece.weld_procedure"); !s) return s.error();
+  Cell out = cell;
+  out.workpiece.procedure = procedure;
+  return out;
+}
+
+Result<Cell> setSectionProcedure(const Cell& cell, const std::string& id, const std::optional<weld::WeldProcedure>& procedure) {
+  if (auto s = checkSectionId(cell, id); !s) return s.error();
+  Cell out = cell;
+  if (!procedure) {
+    out.workpiece.sectionProcedures.erase(id);
+    return out;
+  }
+  if (auto s = weld::validate(*procedure, cellName(cell) + ": workpiece.section_procedures." + id); !s) return s.error();
+  out.workpiece.sectionProcedures[id] = *procedure;
+  return out;
+}
+
+Result<Cell> setRotationCurve(const Cell& cell, const std::string& id, const std::optional<weld::RotationCurve>& curve) {
+  if (auto s = checkSectionId(cell, id); !s) return s.error();
+  Cell out = cell;
+  if (!curve) {
+    out.workpiece.rotationCurves.erase(id);
+    return out;
+  }
+  if (auto s = weld::validate(*curve, cellName(cell) + ": workpiece.rotation_curves." + id); !s) return s.error();
+  out.workpiece.rotationCurves[id] = *curve;
+  return out;
+}
+
+Result<Cell> setProgramOrder(const Cell& cell, const std::vector<std::string>& ids) {
+  std::set<std::string> seen;
+  for (const auto& id : ids) {
+    if (auto s = checkSectionId(cell, id); !s) return s.error();
+    if (!seen.insert(id).second)
+      return Error::invalid(cellName(cell) + ": workpiece.program_order: section '" + id + "' is listed twice");
+  }
+  Cell out = cell;
+  out.workpiece.programOrder = ids;
+  return out;
+}
+
+Result<Cell> setSectionSkipped(const Cell& cell, const std::string& id, bool skipped) {
+  if (auto s = checkSectionId(cell, id); !s) return s.error();
+  Cell out = cell;
+  if (skipped) out.workpiece.skippedSections.insert(id);
+  else out.workpiece.skippedSections.erase(id);
   return out;
 }
 

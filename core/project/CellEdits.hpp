@@ -1,14 +1,19 @@
 #pragma once
 /// @file
 /// @brief The edits the GUI makes to a cell, as Qt-free functions Cell -> Cell: goals added,
-/// renamed, reordered, moved and deleted; meshes imported as a fixture or as the workpiece.
+/// renamed, reordered, moved and deleted; meshes imported as a fixture or as the workpiece; the
+/// weld program's procedures, rotation curves, section order and skipped sections.
 /// Each checks its arguments and names the problem; the GUI wraps each in one undo step.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "common/Result.hpp"
 #include "project/Cell.hpp"
+#include "weld/RotationCurve.hpp"
+#include "weld/WeldProcedure.hpp"
 
 namespace weldcell::project {
 
@@ -34,5 +39,30 @@ namespace weldcell::project {
 /// @brief Makes `mesh` the workpiece (no longer parametric): goals computed from its weld
 /// sections lose their source (they stay where they are), the part pose is kept.
 [[nodiscard]] Result<Cell> setWorkpieceMesh(const Cell& cell, const std::filesystem::path& mesh);
+
+/// @brief The ids of the workpiece's weld sections ("b0_crown_heel", ...), brace by brace, as
+/// CellModel::sections makes them (sectionId()). Error for a mesh workpiece (no sections) or
+/// joint parameters that give none.
+[[nodiscard]] Result<std::vector<std::string>> weldSectionIds(const Cell& cell);
+
+// The weld program's edits below take section ids (weldSectionIds); an id naming no section is
+// refused with the list of ids, as is a mesh workpiece.
+
+/// @brief Sets the weld procedure of every section without an override (weld::validate; the
+/// error names workpiece.weld_procedure and the member). Overrides keep their own values.
+[[nodiscard]] Result<Cell> setWorkpieceProcedure(const Cell& cell, const weld::WeldProcedure& procedure);
+/// @brief Sets section `id`'s procedure override (validated, the error naming
+/// workpiece.section_procedures.<id>); nullopt removes it: the section follows the workpiece's.
+[[nodiscard]] Result<Cell> setSectionProcedure(const Cell& cell, const std::string& id,
+                                               const std::optional<weld::WeldProcedure>& procedure);
+/// @brief Sets the operator's rotation curve of section `id` (weld::validate, the error naming
+/// workpiece.rotation_curves.<id>); nullopt removes it: the rotation is optimised again.
+[[nodiscard]] Result<Cell> setRotationCurve(const Cell& cell, const std::string& id,
+                                            const std::optional<weld::RotationCurve>& curve);
+/// @brief Sets the weld program's section order: known ids, none twice; sections it leaves out
+/// follow in their own order (programSections). Empty: the sections' own order.
+[[nodiscard]] Result<Cell> setProgramOrder(const Cell& cell, const std::vector<std::string>& ids);
+/// @brief Leaves section `id` out of the weld program (true) or puts it back (false).
+[[nodiscard]] Result<Cell> setSectionSkipped(const Cell& cell, const std::string& id, bool skipped);
 
 }  // namespace weldcell::project
