@@ -1,5 +1,5 @@
 weldcell_add_module(weld
-  SOURCES WeldProcedure.cpp WeldPath.cpp RotationMap.cpp RotationOptimiser.cpp RotationCurve.cpp RotationMapReport.cpp
+  SOURCES WeldProcedure.cpp WeldPath.cpp RotationMap.cpp RotationOptimiser.cpp RotationCurve.cpp CurveFollowing.cpp RotationMapReport.cpp
           CartesianTiming.cpp WeldProgram.cpp private/weld/detail/JointTable.cpp
   DEPENDS weldcell_planning weldcell_collision weldcell_kinematics weldcell_geometry
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -11,7 +11,7 @@
 
 #include "TestCell.hpp"
 #include "common/Units.hpp"
-#include "weld/RotationCurve.hpp"
+#include "weld/CurveFollowing.hpp"
 
 namespace weldcell::weld {
 namespace {
