@@ -7,7 +7,7 @@ add_library(weldcell_widgets STATIC
   document/CellDocument.hpp document/CellDocument.cpp document/CellEditCommand.hpp
   document/CellEditCommand.cpp document/CellSelection.hpp document/ObjectRef.hpp
   export/ExportDialog.hpp export/ExportDialog.cpp
-  flow/FlowDocks.hpp flow/FlowDocks.cpp
+  flow/FlowDocks.hpp flow/FlowDocks.cpp flow/WeldDocks.hpp flow/WeldDocks.cpp
   goals/CollisionCache.hpp goals/CollisionCache.cpp goals/GoalHandle.hpp goals/GoalHandle.cpp
   goals/GoalsPanel.hpp goals/GoalsPanel.cpp goals/JogPanel.hpp goals/JogPanel.cpp
   planning/ComparisonPanel.hpp planning/ComparisonPanel.cpp planning/PlanJob.hpp planning/PlanJob.cpp
@@ -16,7 +16,7 @@ add_library(weldcell_widgets STATIC
   plots/BoxPlotWidget.hpp plots/BoxPlotWidget.cpp plots/PlotWidget.hpp plots/PlotWidget.cpp
   plots/TrajectoryPlotsPanel.hpp plots/TrajectoryPlotsPanel.cpp
   properties/FieldForm.hpp properties/FieldForm.cpp properties/PropertiesPanel.hpp
-  properties/PropertiesPanel.cpp
+  properties/PropertiesPanel.cpp properties/ProcedureFields.hpp properties/ProcedureFields.cpp
   registration/CropBoxActor.hpp registration/CropBoxActor.cpp registration/CropBoxEditor.hpp
   registration/CropBoxEditor.cpp registration/CropBoxHandle.hpp registration/CropBoxHandle.cpp
   registration/RegistrationPanel.hpp registration/RegistrationPanel.cpp
@@ -24,7 +24,7 @@ add_library(weldcell_widgets STATIC
   scene/CellScene.hpp scene/CellScene.cpp scene/CloudActor.hpp scene/CloudActor.cpp scene/CloudDetail.hpp
   scene/CloudDetail.cpp scene/CloudLayer.hpp scene/CloudLayer.cpp scene/MeshDetail.hpp scene/MeshDetail.cpp
   scene/RobotActors.hpp scene/RobotActors.cpp scene/TrailLayer.hpp scene/TrailLayer.cpp scene/VtkConvert.hpp
-  scene/VtkConvert.cpp
+  scene/VtkConvert.cpp scene/WeldPathLayer.hpp scene/WeldPathLayer.cpp
   shell/AboutDialog.hpp shell/AboutDialog.cpp shell/Appearance.hpp shell/Appearance.cpp
   shell/AutosaveController.hpp shell/AutosaveController.cpp shell/DockTitles.hpp shell/DockTitles.cpp
   shell/FileImport.hpp shell/FileImport.cpp shell/LogDock.hpp shell/LogDock.cpp shell/MainWindow.hpp
@@ -34,7 +34,10 @@ add_library(weldcell_widgets STATIC
   timeline/TimelineBar.hpp timeline/TimelineBar.cpp timeline/TimelinePanel.hpp timeline/TimelinePanel.cpp
   viewport/FpsBenchmark.hpp viewport/FpsBenchmark.cpp viewport/GroundGrid.hpp viewport/GroundGrid.cpp
   viewport/ViewRay.hpp viewport/ViewRay.cpp viewport/Viewport.hpp viewport/Viewport.cpp
-  viewport/ViewportWindow.hpp viewport/ViewportWindow.cpp)
+  viewport/ViewportWindow.hpp viewport/ViewportWindow.cpp
+  weld/ProgramPanel.hpp weld/ProgramPanel.cpp weld/RotationMapPanel.hpp weld/RotationMapPanel.cpp
+  weld/RotationMapWidget.hpp weld/RotationMapWidget.cpp weld/WeldJobs.hpp weld/WeldJobs.cpp
+  weld/WeldWorkbench.hpp weld/WeldWorkbench.cpp)
 add_library(weldcell::widgets ALIAS weldcell_widgets)
 weldcell_configure_target(weldcell_widgets)
 weldcell_precompile_headers(weldcell_widgets <QObject> <QString> <QWidget>)

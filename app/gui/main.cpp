@@ -16,6 +16,7 @@
 #include "common/Version.hpp"
 #include "widgets/clouds/CloudPanel.hpp"
 #include "widgets/flow/FlowDocks.hpp"
+#include "widgets/flow/WeldDocks.hpp"
 #include "widgets/planning/PlanningPanel.hpp"
 #include "widgets/registration/CropBoxEditor.hpp"
 #include "widgets/registration/RegistrationPanel.hpp"
@@ -25,6 +26,7 @@
 #include "widgets/timeline/TimelinePanel.hpp"
 #include "widgets/viewport/FpsBenchmark.hpp"
 #include "widgets/viewport/Viewport.hpp"
+#include "widgets/weld/WeldWorkbench.hpp"
 
 namespace {
 
@@ -41,6 +43,9 @@ struct GuiOptions {
   QCommandLineOption screenshotWindow{"screenshot-window", "With --screenshot: save the whole window, not only the view"};
   QCommandLineOption registration{"registration", "Open on the registration dock, the crop box and its 3D handles shown"};
   QCommandLineOption planAtStart{"plan", "Plan the whole sequence (home -> goal 1 -> ... -> home) once the project is open"};
+  QCommandLineOption programAtStart{"program",
+                                    "Plan the weld program once the project is open (a --screenshot waits for it)"};
+  QCommandLineOption sectionAtStart{"section", "Show weld section ID: its procedure and its optimisation map", "ID"};
 
   void addTo(QCommandLineParser& parser) const {
     parser.setApplicationDescription("WeldCell: offline programming for robotic welding of tubular joints");
@@ -48,7 +53,7 @@ struct GuiOptions {
     parser.addVersionOption();
     parser.addPositionalArgument("project", "A .wcell project file to open");
     for (const auto* o : {&screenshot, &screenshotWindow, &registration, &language, &benchmark, &benchmarkPoints,
-                          &planAtStart})
+                          &planAtStart, &programAtStart, &sectionAtStart})
       parser.addOption(*o);
   }
 };
@@ -104,7 +109,8 @@ int main(int argc, char** argv) {
   QCommandLineParser parser;
   options.addTo(parser);
   parser.process(app);
-  const auto& [screenshot, language, benchmark, benchmarkPoints, screenshotWindow, registration, planAtStart] = options;
+  const auto& [screenshot, language, benchmark, benchmarkPoints, screenshotWindow, registration, planAtStart,
+               programAtStart, sectionAtStart] = options;
 
   installTranslations(app, parser.value(language));
   applyDarkPalette(darkPaletteSetting());
@@ -129,6 +135,27 @@ int main(int argc, char** argv) {
                        if (path && path->hasTrajectory()) window.flowDocks()->timeline()->setTime(0.4 * path->trajectory().duration());
                      });
     window.flowDocks()->planning()->planSequence();
+  }
+  if (parser.isSet(sectionAtStart) && window.cellModel()) {
+    auto* workbench = window.weldDocks()->workbench();
+    if (workbench->sectionIndex(parser.value(sectionAtStart).toStdString()) < 0) {
+      std::cerr << "weldcell: --section: no weld section '" << parser.value(sectionAtStart).toStdString() << "'\n";
+      return 2;
+    }
+    workbench->setSection(parser.value(sectionAtStart).toStdString());
+  }
+  bool waitForProgram = false;
+  if (parser.isSet(programAtStart) && window.cellModel()) {
+    auto* workbench = window.weldDocks()->workbench();
+    QObject::connect(workbench, &WeldWorkbench::programPlanned, &window,
+                     [&window](const std::shared_ptr<const PlannedPath>& path) {
+                       if (path && path->hasTrajectory()) {  // mid-weld of the first section
+                         const auto& a = path->arcSpans;
+                         window.flowDocks()->timeline()->setTime(a.empty() ? 0.4 * path->trajectory().duration()
+                                                                           : 0.5 * (a.front().t0 + a.front().t1));
+                       }
+                     });
+    waitForProgram = workbench->planProgram();
   }
   if (parser.isSet(benchmark)) {
     const int frames = parser.value(benchmark).toInt();
@@ -159,10 +186,16 @@ int main(int argc, char** argv) {
   if (parser.isSet(screenshot)) {
     const QString out = parser.value(screenshot);
     const bool whole = parser.isSet(screenshotWindow);
-    QTimer::singleShot(1500, &window, [&window, out, whole] {
-      if (!whole) QApplication::exit(window.saveScreenshot(out) ? 0 : 1);
-      else QApplication::exit(window.grabWindow().save(out, "PNG") ? 0 : 1);
-    });
+    const auto shoot = [&window, out, whole] {
+      QTimer::singleShot(1500, &window, [&window, out, whole] {
+        if (!whole) QApplication::exit(window.saveScreenshot(out) ? 0 : 1);
+        else QApplication::exit(window.grabWindow().save(out, "PNG") ? 0 : 1);
+      });
+    };
+    if (waitForProgram)
+      QObject::connect(window.weldDocks()->workbench(), &WeldWorkbench::programPlanned, &window, shoot);
+    else
+      shoot();
   }
   return QApplication::exec();
 }

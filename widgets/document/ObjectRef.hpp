@@ -2,6 +2,7 @@
 /// @file
 /// @brief ObjectRef: which object of the cell is meant (selected, picked, edited).
 
+#include <algorithm>
 #include <string>
 
 #include "project/Cell.hpp"
@@ -9,9 +10,9 @@
 namespace weldcell::widgets {
 
 struct ObjectRef {
-  enum class Kind { None, Robot, Workbench, Workpiece, Fixture, Sensor, Goal };
+  enum class Kind { None, Robot, Workbench, Workpiece, Fixture, Sensor, Goal, Section };
   Kind kind = Kind::None;
-  int index = -1;  ///< Fixture, Sensor, Goal: index into the cell's list; else -1
+  int index = -1;  ///< Fixture, Sensor, Goal: index into the cell's list; Section: into CellModel::sections; else -1
 
   [[nodiscard]] bool isNone() const { return kind == Kind::None; }
   bool operator==(const ObjectRef&) const = default;
@@ -23,6 +24,9 @@ struct ObjectRef {
       case Kind::Fixture: return in(cell.fixtures.size());
       case Kind::Sensor: return in(cell.sensors.size());
       case Kind::Goal: return in(cell.goals.size());
+      case Kind::Section:  // the weld sections of a parametric workpiece: braces x sections per brace
+        return cell.workpiece.joint &&
+               in(cell.workpiece.joint->braces.size() * static_cast<std::size_t>(std::max(0, cell.workpiece.sections.sectionsPerBrace)));
       default: return true;
     }
   }

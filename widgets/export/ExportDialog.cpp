@@ -21,6 +21,10 @@
 #include "export/CsvWriter.hpp"
 #include "export/JsonTrajectory.hpp"
 #include "export/RapidWriter.hpp"
+#include "export/WeldProgramDocument.hpp"
+#include "export/WeldProgramRapid.hpp"
+#include "export/WeldProgramTable.hpp"
+#include "project/WeldProgramPlanner.hpp"
 
 namespace weldcell::widgets {
 
@@ -36,12 +40,20 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlannedPath> path, QWidget* par
       preview_(new QPlainTextEdit(this)),
       save_(nullptr) {
   setObjectName("ExportDialog");
-  setWindowTitle(tr("Export Trajectory"));
-  if (path_ && path_->model && path_->hasTrajectory()) document_ = path_->document();
+  weld_ = path_ && path_->weld;
+  setWindowTitle(weld_ ? tr("Export Weld Program") : tr("Export Trajectory"));
+  if (path_ && path_->model && path_->hasTrajectory() && !weld_) document_ = path_->document();
   format_->setObjectName("format");
-  format_->addItem(tr("ABB RAPID module (.mod)"), static_cast<int>(Format::Rapid));
-  format_->addItem(tr("CSV: time, joints, TCP (.csv)"), static_cast<int>(Format::Csv));
-  format_->addItem(tr("JSON trajectory (.json)"), static_cast<int>(Format::Json));
+  if (weld_) {
+    format_->addItem(tr("ABB RAPID with ArcWelding instructions (.mod)"), static_cast<int>(Format::WeldRapid));
+    format_->addItem(tr("CSV: every sample, segment, section, TCP (.csv)"), static_cast<int>(Format::WeldCsv));
+    format_->addItem(tr("JSON weld program (.json)"), static_cast<int>(Format::WeldJson));
+  } else {
+    format_->addItem(tr("ABB RAPID module (.mod)"), static_cast<int>(Format::Rapid));
+    format_->addItem(tr("CSV: time, joints, TCP (.csv)"), static_cast<int>(Format::Csv));
+    format_->addItem(tr("JSON trajectory (.json)"), static_cast<int>(Format::Json));
+  }
+  if (weld_) module_->setText(QStringLiteral("WeldCellProgram"));
   format_->setToolTip(tr("The file format to write"));
   module_->setToolTip(tr("RAPID module name: letters, digits and '_', at most 32"));
   speed_->setToolTip(tr("RAPID speeddata of every MoveAbsJ, e.g. v500"));
@@ -77,8 +89,9 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlannedPath> path, QWidget* par
   layout->addWidget(preview_, 1);
   layout->addWidget(buttons);
 
+  if (weld_) speed_->setToolTip(tr("RAPID speeddata of the transitions (MoveAbsJ), e.g. v500; the welds run at the procedure's speed"));
   connect(format_, &QComboBox::currentIndexChanged, this, [this, rapid] {
-    rapid->setEnabled(format() == Format::Rapid);
+    rapid->setEnabled(format() == Format::Rapid || format() == Format::WeldRapid);
     refresh();
   });
   connect(module_, &QLineEdit::textChanged, this, &ExportDialog::refresh);
@@ -102,6 +115,9 @@ QString ExportDialog::suffix(Format f) {
     case Format::Rapid: return QStringLiteral("mod");
     case Format::Csv: return QStringLiteral("csv");
     case Format::Json: return QStringLiteral("json");
+    case Format::WeldRapid: return QStringLiteral("mod");
+    case Format::WeldCsv: return QStringLiteral("csv");
+    case Format::WeldJson: return QStringLiteral("json");
   }
   return {};
 }
@@ -120,13 +136,29 @@ Result<std::string> ExportDialog::text() const {
     }
     case Format::Csv: return exporting::writeCsv(document_, force);
     case Format::Json: return exporting::writeJsonTrajectory(document_, force);
+    case Format::WeldRapid:
+    case Format::WeldCsv:
+    case Format::WeldJson: {
+      if (!path_->weld || !path_->model) return Error::invalid(tr("there is no planned weld program to export").toStdString());
+      auto doc = exporting::makeWeldProgramDocument(path_->model->robot, path_->weld->program);
+      if (format() == Format::WeldCsv) return exporting::writeWeldCsv(std::move(doc), force);
+      if (format() == Format::WeldJson) return exporting::writeWeldJson(std::move(doc), force);
+      exporting::WeldRapidOptions o;
+      o.moduleName = module_->text().toStdString();
+      o.transitionSpeed = speed_->text().toStdString();
+      o.transitionZone = zone_->value();
+      o.force = force;
+      return exporting::writeWeldRapid(std::move(doc), o);
+    }
   }
   return Error::invalid("unknown format");
 }
 
 void ExportDialog::refresh() {
-  const bool passed = document_.check.performed && document_.check.passed;
-  const QString summary = QString::fromStdString(document_.check.summary);
+  const bool passed = weld_ ? path_->passed() : document_.check.performed && document_.check.passed;
+  QString summary = QString::fromStdString(weld_ ? path_->verdict() : document_.check.summary);
+  if (weld_ && !path_->weld->program.speedIssues.empty())
+    summary += QStringLiteral("; ") + QString::fromStdString(path_->weld->program.speedIssues.front());
   verdict_->setText(passed ? tr("Dense check passed: %1").arg(summary) : tr("Dense check did not pass: %1").arg(summary));
   verdict_->setStyleSheet(passed ? "color: #2a9a3c;" : "color: #d03030; font-weight: bold;");
   override_->setVisible(!passed);
@@ -156,7 +188,8 @@ void ExportDialog::saveWithDialog() {
   QSettings settings;
   const QString dir = settings.value("export/lastDir").toString();
   const QString ext = suffix(format());
-  const QString file = QFileDialog::getSaveFileName(this, tr("Export trajectory"), dir + "/weldcell_path." + ext,
+  const QString file = QFileDialog::getSaveFileName(this, weld_ ? tr("Export weld program") : tr("Export trajectory"),
+                                                    dir + (weld_ ? "/weldcell_program." : "/weldcell_path.") + ext,
                                                     tr("%1 files (*.%2)").arg(ext.toUpper(), ext));
   if (file.isEmpty()) return;
   QString error;

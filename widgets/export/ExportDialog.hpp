@@ -3,7 +3,9 @@
 /// @brief The export dialog: a planned trajectory as ABB RAPID, CSV or JSON through the core
 /// writers (core/export), with a preview of the text and the dense check's verdict. A
 /// trajectory that failed (or missed) the check is refused unless the user ticks the
-/// override, which the writers record in the file.
+/// override, which the writers record in the file. A weld program (PlannedPath::weld) is
+/// written as a RAPID module with ArcWelding instructions (ArcLStart/ArcL/ArcLEnd, seamdata,
+/// welddata, weavedata), or the program's CSV or JSON, through the same gate.
 
 #include <QDialog>
 #include <memory>
@@ -18,7 +20,7 @@ class ExportDialog : public QDialog {
   Q_OBJECT
 
  public:
-  enum class Format { Rapid, Csv, Json };
+  enum class Format { Rapid, Csv, Json, WeldRapid, WeldCsv, WeldJson };
 
   explicit ExportDialog(std::shared_ptr<const PlannedPath> path, QWidget* parent = nullptr);
 
@@ -43,6 +45,7 @@ class ExportDialog : public QDialog {
 
   std::shared_ptr<const PlannedPath> path_;
   exporting::TrajectoryDocument document_;
+  bool weld_ = false;  ///< the path is a weld program
   QComboBox* format_;
   QLineEdit* module_;
   QLineEdit* speed_;

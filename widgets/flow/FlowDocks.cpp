@@ -116,9 +116,10 @@ void FlowDocks::followDisplayedJoints(CellScene* scene) {
 }
 
 void FlowDocks::showPath(const std::shared_ptr<const PlannedPath>& path) {
+  shown_ = path;
   std::vector<Eigen::Vector3d> pts;
   std::vector<double> t;
-  std::vector<bool> failing;
+  std::vector<bool> failing, arcOn;
   if (path && path->hasTrajectory()) {
     pts = path->tcpWorld;
     for (const auto& p : path->trajectory().points) {
@@ -126,9 +127,10 @@ void FlowDocks::showPath(const std::shared_ptr<const PlannedPath>& path) {
       bool bad = false;
       for (const auto& s : path->spans) bad = bad || (p.t >= s.t0 && p.t <= s.t1);
       failing.push_back(bad);
+      arcOn.push_back(path->arcAt(p.t) != nullptr);
     }
   }
-  trail_->setPath(pts, t, failing);
+  trail_->setPath(pts, t, failing, arcOn);
   plots_->setPath(path);
   timeline_->setPath(path);
   viewport_->requestRender();
@@ -140,7 +142,7 @@ void FlowDocks::showPath(const std::shared_ptr<const PlannedPath>& path) {
 }
 
 void FlowDocks::openExportDialog() {
-  const auto path = planning_->path();
+  const auto path = shown_ && shown_->hasTrajectory() ? shown_ : planning_->path();
   if (!path || !path->hasTrajectory()) {
     window_->statusBar()->showMessage(tr("Plan a trajectory first (Planning panel)"), 8000);
     return;
@@ -151,12 +153,13 @@ void FlowDocks::openExportDialog() {
 
 void FlowDocks::addMenus(QMenu* viewMenu) {
   QMenu* menu = window_->menuBar()->addMenu(tr("&Planning"));
+  planningMenu_ = menu;
   QAction* one = menu->addAction(tr("Plan &Transition"), planning_, &PlanningPanel::planTransition);
   one->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
   one->setToolTip(tr("Plan the transition chosen in the Planning panel"));
   QAction* all = menu->addAction(tr("Plan &Sequence"), planning_, &PlanningPanel::planSequence);
-  all->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
-  all->setToolTip(tr("Plan home → goal 1 → … across every weld section"));
+  all->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_P));
+  all->setToolTip(tr("Plan the transitions home → goal 1 → … across every weld section (no welds)"));
   QAction* cancel = menu->addAction(tr("&Cancel Planning"), planning_, &PlanningPanel::cancel);
   cancel->setToolTip(tr("Stop the planning that is running"));
   menu->addSeparator();
@@ -166,9 +169,10 @@ void FlowDocks::addMenus(QMenu* viewMenu) {
   QAction* rewind = menu->addAction(tr("&Rewind"), timeline_, [this] { timeline_->setTime(0.0); });
   rewind->setShortcut(QKeySequence(Qt::Key_Home));
   menu->addSeparator();
-  QAction* exp = menu->addAction(tr("&Export Trajectory…"), this, &FlowDocks::openExportDialog);
+  QAction* exp = menu->addAction(tr("&Export…"), this, &FlowDocks::openExportDialog);
+  exp->setObjectName("exportAction");
   exp->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-  exp->setToolTip(tr("Write the planned trajectory as RAPID, CSV or JSON"));
+  exp->setToolTip(tr("Write what the timeline plays (the weld program, a sequence or a transition) as RAPID, CSV or JSON"));
   QAction* compare = menu->addAction(tr("Compare &Planners…"), this, [this] {
     comparisonDock_->show();
     comparisonDock_->raise();

@@ -49,12 +49,17 @@ class FlowDocks : public QObject {
   [[nodiscard]] TrailLayer* trail() const { return trail_.get(); }
   [[nodiscard]] CloudLayer* cloudLayer() const { return cloudLayer_.get(); }
   [[nodiscard]] QDockWidget* planningDock() const { return planningDock_; }
+  [[nodiscard]] QDockWidget* plotsDock() const { return plotsDock_; }
+  /// @brief The Planning menu (after addMenus), for the weld docks' entries.
+  [[nodiscard]] QMenu* planningMenu() const { return planningMenu_; }
 
-  /// @brief Opens the export dialog on the last planned path.
+  /// @brief Opens the export dialog on the path shown last (a transition, a sequence or the weld program).
   void openExportDialog();
+  /// @brief Plays `path` on the timeline, the trail and the plots (null: clears them).
+  void showPath(const std::shared_ptr<const PlannedPath>& path);
+  [[nodiscard]] std::shared_ptr<const PlannedPath> shownPath() const { return shown_; }
 
  private:
-  void showPath(const std::shared_ptr<const PlannedPath>& path);
 
   QMainWindow* window_;
   CellDocument* document_;
@@ -71,6 +76,8 @@ class FlowDocks : public QObject {
   QDockWidget* plotsDock_ = nullptr;
   QDockWidget* timelineDock_ = nullptr;
   QDockWidget* cloudsDock_ = nullptr;
+  std::shared_ptr<const PlannedPath> shown_;
+  QMenu* planningMenu_ = nullptr;
 };
 
 }  // namespace weldcell::widgets

@@ -14,7 +14,19 @@
 #include "planning/PlanSequence.hpp"
 #include "project/CellModel.hpp"
 
+namespace weldcell::project {
+struct WeldProgramPlan;
+}
+
 namespace weldcell::widgets {
+
+/// @brief A span of the trajectory with the arc on: one weld of a section's pass.
+struct ArcSpan {
+  double t0 = 0.0, t1 = 0.0;  ///< [s]
+  double speed = 0.0;         ///< [m/s] the procedure's travel speed
+  std::string section;        ///< "b0_crown_heel"
+  int pass = 0;
+};
 
 struct PlannedPath {
   std::shared_ptr<const project::CellModel> model;  ///< the cell it was planned on
@@ -26,6 +38,16 @@ struct PlannedPath {
   std::vector<planning::CheckSpan> spans;  ///< where the trajectory fails the check
   std::vector<double> legStart;     ///< [s] start of each planned leg in result.trajectory
   std::vector<Eigen::Vector3d> tcpWorld;  ///< TCP per trajectory point, world frame [m]
+  /// The weld program this path plays (widgets/weld/WeldJobs.hpp), null for transitions only.
+  std::shared_ptr<const project::WeldProgramPlan> weld;
+  std::vector<ArcSpan> arcSpans;  ///< the welds, in time order (empty without `weld`)
+
+  /// @brief The arc-on span at time t [s], or null.
+  [[nodiscard]] const ArcSpan* arcAt(double t) const {
+    for (const auto& a : arcSpans)
+      if (t >= a.t0 && t <= a.t1) return &a;
+    return nullptr;
+  }
 
   [[nodiscard]] const planning::Trajectory& trajectory() const { return result.trajectory; }
   [[nodiscard]] bool hasTrajectory() const { return !result.trajectory.empty(); }

@@ -78,7 +78,7 @@ PlanningPanel::PlanningPanel(CellDocument* document, QWidget* parent)
   planOne_->setToolTip(tr("Plan the transition From → To (Ctrl+T)"));
   planAll_ = new QPushButton(tr("Plan &Sequence"), this);
   planAll_->setObjectName("planSequence");
-  planAll_->setToolTip(tr("Plan home → goal 1 → goal 2 → … across every weld section (Ctrl+Shift+P)"));
+  planAll_->setToolTip(tr("Plan home → goal 1 → goal 2 → … across every weld section (Ctrl+Alt+P)"));
   returnHome_ = new QCheckBox(tr("Return home"), this);
   returnHome_->setObjectName("returnHome");
   returnHome_->setChecked(true);

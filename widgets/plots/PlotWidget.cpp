@@ -37,7 +37,10 @@ void PlotWidget::setSeries(std::vector<Series> series) {
   update();
 }
 
-void PlotWidget::clear() { setSeries({}); }
+void PlotWidget::clear() {
+  bands_.clear();
+  setSeries({});
+}
 
 void PlotWidget::setMarker(double x) {
   cursor_ = x;
@@ -67,6 +70,12 @@ void PlotWidget::updateRange() {
   range_ = QRectF(QPointF(x0, y0 - pad), QPointF(x1, y1 + pad));
 }
 
+void PlotWidget::setBands(std::vector<std::pair<double, double>> bands, const QString& name) {
+  bands_ = std::move(bands);
+  bandName_ = name;
+  update();
+}
+
 void PlotWidget::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.setRenderHint(QPainter::Antialiasing);
@@ -87,6 +96,16 @@ void PlotWidget::paintEvent(QPaintEvent*) {
   const double x0 = range_.left(), x1 = range_.right(), y0 = range_.top(), y1 = range_.bottom();
   auto X = [&](double x) { return plot.left() + (x - x0) / (x1 - x0) * plot.width(); };
   auto Y = [&](double y) { return plot.bottom() - (y - y0) / (y1 - y0) * plot.height(); };
+  // bands (welds) behind everything
+  for (const auto& [b0, b1] : bands_) {
+    const double xa = std::clamp(X(b0), plot.left(), plot.right()), xb = std::clamp(X(b1), plot.left(), plot.right());
+    if (xb > xa) p.fillRect(QRectF(xa, plot.top(), xb - xa, plot.height()), QColor(255, 140, 30, 55));
+  }
+  if (!bands_.empty() && !bandName_.isEmpty()) {
+    p.fillRect(QRectF(plot.left() + 4, plot.top() + 4, 10, 10), QColor(255, 140, 30, 110));
+    p.setPen(pal.color(QPalette::Text));
+    p.drawText(QPointF(plot.left() + 18, plot.top() + 4 + fm.ascent() * 0.85), bandName_);
+  }
   // grid and ticks
   QColor grid = pal.color(QPalette::Text);
   grid.setAlpha(40);

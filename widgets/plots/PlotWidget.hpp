@@ -7,6 +7,7 @@
 #include <QColor>
 #include <QString>
 #include <QWidget>
+#include <utility>
 #include <vector>
 
 namespace weldcell::widgets {
@@ -28,6 +29,9 @@ class PlotWidget : public QWidget {
   void clear();
   /// @brief A vertical line at x (NaN: none).
   void setMarker(double x);
+  /// @brief Shaded x spans behind the series (the welds, arc on), with `name` in the legend.
+  void setBands(std::vector<std::pair<double, double>> bands, const QString& name = {});
+  [[nodiscard]] const std::vector<std::pair<double, double>>& bands() const { return bands_; }
   [[nodiscard]] const std::vector<Series>& series() const { return series_; }
   [[nodiscard]] QString title() const { return title_; }
   /// @brief The data range [xmin, xmax, ymin, ymax] the axes show (padded and rounded).
@@ -46,6 +50,8 @@ class PlotWidget : public QWidget {
   void updateRange();
   QString title_, xLabel_, yLabel_;
   std::vector<Series> series_;
+  std::vector<std::pair<double, double>> bands_;
+  QString bandName_;
   QRectF range_{0, 0, 1, 1};
   double cursor_;
 };

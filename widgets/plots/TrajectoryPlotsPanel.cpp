@@ -3,6 +3,7 @@
 #include <QTabWidget>
 #include <QHBoxLayout>
 #include <QVBoxLayout>
+#include <limits>
 
 #include "common/Units.hpp"
 #include "widgets/plots/PlotWidget.hpp"
@@ -15,7 +16,8 @@ TrajectoryPlotsPanel::TrajectoryPlotsPanel(QWidget* parent)
       positions_(new PlotWidget(this)),
       velocities_(new PlotWidget(this)),
       cPos_(new PlotWidget(this)),
-      cOrient_(new PlotWidget(this)) {
+      cOrient_(new PlotWidget(this)),
+      speed_(new PlotWidget(this)) {
   setObjectName("TrajectoryPlotsPanel");
   positions_->setTitle(tr("Joint positions"));
   positions_->setAxisLabels(tr("time [s]"), tr("angle [deg]"));
@@ -25,6 +27,8 @@ TrajectoryPlotsPanel::TrajectoryPlotsPanel(QWidget* parent)
   cPos_->setAxisLabels(tr("time [s]"), tr("c_pos [mm]"));
   cOrient_->setTitle(tr("c_orient: TCP orientation distance to the target"));
   cOrient_->setAxisLabels(tr("time [s]"), tr("c_orient [-]"));
+  speed_->setTitle(tr("TCP speed"));
+  speed_->setAxisLabels(tr("time [s]"), tr("speed [mm/s]"));
   auto* costs = new QWidget(this);
   auto* costLayout = new QHBoxLayout(costs);  // side by side: the bottom dock is wide, not tall
   costLayout->setContentsMargins(0, 0, 0, 0);
@@ -33,9 +37,11 @@ TrajectoryPlotsPanel::TrajectoryPlotsPanel(QWidget* parent)
   tabs_->addTab(positions_, tr("Positions"));
   tabs_->addTab(velocities_, tr("Velocities"));
   tabs_->addTab(costs, tr("TCP costs"));
+  tabs_->addTab(speed_, tr("TCP speed"));
   tabs_->setTabToolTip(0, tr("Joint angles of the planned trajectory over time"));
   tabs_->setTabToolTip(1, tr("Joint velocities over time (time-parameterised within the limits)"));
   tabs_->setTabToolTip(2, tr("c_pos and c_orient along the path, per transition (paper eq. 3-4)"));
+  tabs_->setTabToolTip(3, tr("The TCP's speed and, while welding, the travel speed of the weld procedure"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(tabs_);
@@ -43,7 +49,7 @@ TrajectoryPlotsPanel::TrajectoryPlotsPanel(QWidget* parent)
 
 void TrajectoryPlotsPanel::setPath(std::shared_ptr<const PlannedPath> path) {
   if (!path || !path->hasTrajectory()) {
-    for (auto* p : {positions_, velocities_, cPos_, cOrient_}) p->clear();
+    for (auto* p : {positions_, velocities_, cPos_, cOrient_, speed_}) p->clear();
     return;
   }
   const auto& traj = path->trajectory();
@@ -79,10 +85,32 @@ void TrajectoryPlotsPanel::setPath(std::shared_ptr<const PlannedPath> path) {
   }
   cPos_->setSeries({pos});
   cOrient_->setSeries({orient});
+  // TCP speed from the TCP positions; the weld speed as steps over the welds (broken between)
+  PlotWidget::Series tcp{tr("TCP speed"), PlotWidget::seriesColour(0), {}, {}};
+  const auto& pts = traj.points;
+  for (std::size_t i = 1; i < pts.size() && i < path->tcpWorld.size(); ++i) {
+    const double dt = pts[i].t - pts[i - 1].t;
+    if (dt <= 1e-9) continue;
+    tcp.x.push_back(0.5 * (pts[i].t + pts[i - 1].t));
+    tcp.y.push_back(1e3 * (path->tcpWorld[i] - path->tcpWorld[i - 1]).norm() / dt);
+  }
+  std::vector<PlotWidget::Series> speeds{tcp};
+  std::vector<std::pair<double, double>> bands;
+  if (!path->arcSpans.empty()) {
+    PlotWidget::Series weldSpeed{tr("weld speed"), QColor(255, 120, 0), {}, {}};
+    for (const auto& a : path->arcSpans) {
+      weldSpeed.x.insert(weldSpeed.x.end(), {a.t0, a.t1, a.t1});
+      weldSpeed.y.insert(weldSpeed.y.end(), {1e3 * a.speed, 1e3 * a.speed, std::numeric_limits<double>::quiet_NaN()});
+      bands.emplace_back(a.t0, a.t1);
+    }
+    speeds.push_back(std::move(weldSpeed));
+  }
+  speed_->setSeries(std::move(speeds));
+  for (auto* p : {positions_, velocities_, cPos_, cOrient_, speed_}) p->setBands(bands, bands.empty() ? QString() : tr("arc on"));
 }
 
 void TrajectoryPlotsPanel::setTime(double t) {
-  for (auto* p : {positions_, velocities_, cPos_, cOrient_}) p->setMarker(t);
+  for (auto* p : {positions_, velocities_, cPos_, cOrient_, speed_}) p->setMarker(t);
 }
 
 }  // namespace weldcell::widgets

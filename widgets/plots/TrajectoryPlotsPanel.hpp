@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// @brief Plots of a planned path: joint positions and velocities over time, and the TCP
-/// costs c_pos and c_orient along it (paper eq. 3-4); a marker follows the timeline.
+/// costs c_pos and c_orient along it (paper eq. 3-4), the TCP speed with the weld speed the
+/// procedure asks for; the welds (arc on) shaded in every plot; a marker follows the timeline.
 
 #include <QWidget>
 #include <memory>
@@ -25,6 +26,7 @@ class TrajectoryPlotsPanel : public QWidget {
   [[nodiscard]] PlotWidget* velocities() const { return velocities_; }
   [[nodiscard]] PlotWidget* cPos() const { return cPos_; }
   [[nodiscard]] PlotWidget* cOrient() const { return cOrient_; }
+  [[nodiscard]] PlotWidget* tcpSpeed() const { return speed_; }
   [[nodiscard]] QTabWidget* tabs() const { return tabs_; }
 
  private:
@@ -33,6 +35,7 @@ class TrajectoryPlotsPanel : public QWidget {
   PlotWidget* velocities_;
   PlotWidget* cPos_;
   PlotWidget* cOrient_;
+  PlotWidget* speed_;
 };
 
 }  // namespace weldcell::widgets

@@ -1,5 +1,6 @@
 #include "widgets/properties/FieldForm.hpp"
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
@@ -20,6 +21,7 @@ FieldForm::FieldForm(CellDocument* doc, QWidget* parent) : QWidget(parent), doc_
 
 void FieldForm::clear() {
   fields_.clear();
+  choices_.clear();
   while (layout_->rowCount() > 0) layout_->removeRow(0);
 }
 
@@ -66,6 +68,33 @@ QDoubleSpinBox* FieldForm::addField(const QString& label, const QString& unit, d
   return box;
 }
 
+QComboBox* FieldForm::addChoice(const QString& label, const QStringList& items, ChoiceGetter get, ChoiceSetter set,
+                                const QString& undoText) {
+  auto* box = new QComboBox(this);
+  box->setObjectName(label);
+  box->addItems(items);
+  box->setToolTip(undoText);
+  connect(box, &QComboBox::activated, this, [this, set, undoText](int index) {
+    const auto model = doc_->model();
+    if (!model) return;
+    project::Cell cell = model->cell;
+    set(cell, index);
+    if (!doc_->applyCellEdit(undoText, std::move(cell))) refresh();
+  });
+  layout_->addRow(label, box);
+  choices_.push_back({box, std::move(get)});
+  refresh();
+  return box;
+}
+
+void FieldForm::addWidget(const QString& label, QWidget* widget) {
+  widget->setParent(this);
+  if (label.isEmpty())
+    layout_->addRow(widget);
+  else
+    layout_->addRow(label, widget);
+}
+
 void FieldForm::addPose(const QString& undoText, PoseGetter get, PoseSetter set) {
   const QString names[6] = {tr("x"), tr("y"), tr("z"), tr("roll"), tr("pitch"), tr("yaw")};
   for (int k = 0; k < 6; ++k) {
@@ -97,6 +126,10 @@ void FieldForm::refresh() {
     if (std::abs(f.box->value() - v) < 0.5 * std::pow(10.0, -f.box->decimals())) continue;
     const QSignalBlocker block(f.box);
     f.box->setValue(v);
+  }
+  for (const Choice& c : choices_) {
+    const QSignalBlocker block(c.box);
+    c.box->setCurrentIndex(c.get(model->cell));
   }
 }
 

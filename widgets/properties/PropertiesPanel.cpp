@@ -9,6 +9,7 @@
 #include "project/WorkpiecePose.hpp"
 #include "widgets/document/CellDocument.hpp"
 #include "widgets/properties/FieldForm.hpp"
+#include "widgets/properties/ProcedureFields.hpp"
 
 namespace weldcell::widgets {
 namespace {
@@ -49,6 +50,9 @@ QString PropertiesPanel::structureKey() const {
   QString key = QString("%1/%2").arg(static_cast<int>(s.kind)).arg(s.index);
   if (s.kind == Kind::Workpiece && model->cell.workpiece.joint)
     key += QString("/joint%1/%2").arg(static_cast<int>(model->cell.workpiece.joint->type)).arg(model->cell.workpiece.joint->braces.size());
+  if (s.kind == Kind::Workpiece) key += procedureStructureKey(*doc_, {});
+  if (s.kind == Kind::Section && s.validIn(model->cell) && s.index < static_cast<int>(model->sections.size()))
+    key += procedureStructureKey(*doc_, project::sectionId(model->sections[at(s.index)]));
   if (s.kind == Kind::Fixture && s.validIn(model->cell)) key += QString("/shape%1").arg(static_cast<int>(model->cell.fixtures[at(s.index)].shape));
   return key;
 }
@@ -115,8 +119,19 @@ void PropertiesPanel::rebuild() {
                      [i](Cell& c, const geometry::Pose& T) { c.goals[at(i)].T_world_tcp = T; });
       break;
     }
+    case Kind::Section: buildSection(s.index); break;
     case Kind::None: break;
   }
+}
+
+void PropertiesPanel::buildSection(int i) {
+  const auto model = doc_->model();
+  if (i < 0 || i >= static_cast<int>(model->sections.size())) return;
+  const auto& section = model->sections[at(i)];
+  const std::string id = project::sectionId(section);
+  title_->setText(tr("<b>Weld section</b> %1").arg(QString::fromStdString(id).toHtmlEscaped()));
+  form_->addText(tr("Brace"), QString::number(section.brace));
+  addProcedureFields(form_, doc_, id);
 }
 
 void PropertiesPanel::buildWorkpiece() {
@@ -167,6 +182,7 @@ void PropertiesPanel::buildWorkpiece() {
   sectionField(tr("stand-off"), tr("mm"), 0, 200, kMm, &S::standoff);
   sectionField(tr("work angle"), tr("°"), -89, 89, kDeg, &S::workAngle);
   sectionField(tr("travel angle"), tr("°"), -89, 89, kDeg, &S::travelAngle);
+  addProcedureFields(form_, doc_, {});
 }
 
 void PropertiesPanel::buildFixture(int i) {

@@ -33,6 +33,7 @@ class PropertiesPanel : public QWidget {
   void buildWorkpiece();
   void buildFixture(int i);
   void buildSensor(int i);
+  void buildSection(int i);
 
   CellDocument* doc_;
   QLabel* title_;

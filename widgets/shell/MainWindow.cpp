@@ -21,6 +21,7 @@
 #include "widgets/clouds/CloudPanel.hpp"
 #include "widgets/document/CellDocument.hpp"
 #include "widgets/flow/FlowDocks.hpp"
+#include "widgets/flow/WeldDocks.hpp"
 #include "widgets/goals/GoalsPanel.hpp"
 #include "widgets/properties/PropertiesPanel.hpp"
 #include "widgets/registration/RegistrationPanel.hpp"
@@ -141,6 +142,7 @@ void MainWindow::createDocks() {
   goals->setWidget(goalsPanel);
   connect(goalsPanel, &GoalsPanel::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   flow_ = new FlowDocks(this, document_, viewport_);  // planning, comparison, clouds, timeline, plots, export
+  weld_ = new WeldDocks(this, document_, viewport_, flow_);  // program tree, optimisation map, weld paths
   logDock_ = new LogDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, scene);
   addDockWidget(Qt::LeftDockWidgetArea, props);
@@ -158,6 +160,7 @@ void MainWindow::createDocks() {
   tabifyDockWidget(logDock_, history);
   logDock_->raise();
   flow_->arrange(goals, logDock_);
+  weld_->arrange(flow_->planningDock());
   resizeDocks({scene, reg}, {280, 320}, Qt::Horizontal);
   updateDockTabToolTips(this);
   resizeDocks({logDock_}, {140}, Qt::Vertical);
@@ -238,6 +241,7 @@ void MainWindow::createActions() {
   viewMenu_->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu_->addAction(dock->toggleViewAction());
   flow_->addMenus(viewMenu_);
+  weld_->addMenus(flow_->planningMenu(), viewMenu_);
 
   // Help
   QMenu* help = menuBar()->addMenu(tr("&Help"));

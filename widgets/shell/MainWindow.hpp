@@ -20,6 +20,7 @@ class Viewport;
 class AutosaveController;
 class CellDocument;
 class FlowDocks;
+class WeldDocks;
 class LogDock;
 class SceneTreeDock;
 class CellScene;
@@ -37,6 +38,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] AutosaveController* autosave() const { return autosave_; }
   /// @brief Planning, timeline, plots, comparison, clouds and export.
   [[nodiscard]] FlowDocks* flowDocks() const { return flow_; }
+  [[nodiscard]] WeldDocks* weldDocks() const { return weld_; }
   [[nodiscard]] QUndoStack* undoStack() const;
   [[nodiscard]] QString projectPath() const;
   [[nodiscard]] std::shared_ptr<const project::CellModel> cellModel() const;
@@ -88,6 +90,7 @@ class MainWindow : public QMainWindow {
   CellDocument* document_ = nullptr;
   AutosaveController* autosave_ = nullptr;
   FlowDocks* flow_ = nullptr;
+  WeldDocks* weld_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* fpsLabel_ = nullptr;

@@ -18,9 +18,10 @@ TimelineBar::TimelineBar(QWidget* parent) : QWidget(parent) {
 }
 
 void TimelineBar::setContent(double duration, std::vector<Span> failing, std::vector<Mark> marks,
-                             std::vector<double> legStarts) {
+                             std::vector<double> legStarts, std::vector<Span> arcOn) {
   duration_ = std::max(0.0, duration);
   failing_ = std::move(failing);
+  arcOn_ = std::move(arcOn);
   marks_ = std::move(marks);
   legStarts_ = std::move(legStarts);
   cursor_ = std::clamp(cursor_, 0.0, duration_);
@@ -61,6 +62,11 @@ void TimelineBar::paintEvent(QPaintEvent*) {
   // planned motion in a calm colour, failing spans red on top
   p.setBrush(QColor(70, 140, 200, 110));
   p.drawRoundedRect(r.adjusted(0, r.height() * 0.3, 0, -r.height() * 0.3), 2, 2);
+  p.setBrush(QColor(255, 130, 20));
+  for (const auto& s : arcOn_) {  // welds: the full height of the band, under the failures
+    const double x0 = xOf(s.t0), x1 = std::max(xOf(s.t1), x0 + 2.0);
+    p.drawRect(QRectF(x0, r.top() + r.height() * 0.15, x1 - x0, r.height() * 0.7));
+  }
   p.setBrush(QColor(220, 40, 40));
   for (const auto& s : failing_) {
     const double x0 = xOf(s.t0), x1 = std::max(xOf(s.t1), x0 + 2.0);
@@ -116,6 +122,11 @@ bool TimelineBar::event(QEvent* e) {
     for (const auto& m : marks_)
       if (std::abs(xOf(m.t) - help->pos().x()) < 5 && !m.label.isEmpty()) {
         QToolTip::showText(help->globalPos(), tr("%1 at %2 s").arg(m.label).arg(m.t, 0, 'f', 2), this);
+        return true;
+      }
+    for (const auto& s : arcOn_)
+      if (t >= s.t0 && t <= s.t1) {
+        QToolTip::showText(help->globalPos(), tr("%1–%2 s: arc on, %3").arg(s.t0, 0, 'f', 1).arg(s.t1, 0, 'f', 1).arg(s.text), this);
         return true;
       }
   }

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// @brief The painted track of the timeline: the trajectory's duration with its legs, the
-/// weld-section approach points, the spans where the dense check fails (red) and the play
-/// cursor; press and drag to scrub.
+/// weld-section approach points, the welds (arc on, orange), the spans where the dense check
+/// fails (red) and the play cursor; press and drag to scrub.
 
 #include <QWidget>
 #include <vector>
@@ -24,10 +24,13 @@ class TimelineBar : public QWidget {
   };
 
   explicit TimelineBar(QWidget* parent = nullptr);
-  void setContent(double duration, std::vector<Span> failing, std::vector<Mark> marks, std::vector<double> legStarts);
+  void setContent(double duration, std::vector<Span> failing, std::vector<Mark> marks, std::vector<double> legStarts,
+                  std::vector<Span> arcOn = {});
   void setCursorTime(double t);
   [[nodiscard]] double duration() const { return duration_; }
   [[nodiscard]] const std::vector<Span>& failing() const { return failing_; }
+  /// @brief The spans welded with the arc on (orange).
+  [[nodiscard]] const std::vector<Span>& arcOn() const { return arcOn_; }
   /// @brief The time under x (widget coordinates), clamped to [0, duration].
   [[nodiscard]] double timeAt(double x) const;
   /// @brief The x of time t.
@@ -50,6 +53,7 @@ class TimelineBar : public QWidget {
   double duration_ = 0.0;
   double cursor_ = 0.0;
   std::vector<Span> failing_;
+  std::vector<Span> arcOn_;
   std::vector<Mark> marks_;
   std::vector<double> legStarts_;
 };

@@ -72,6 +72,7 @@ void TimelinePanel::setPath(std::shared_ptr<const PlannedPath> path) {
   std::vector<TimelineBar::Span> spans;
   std::vector<TimelineBar::Mark> marks;
   std::vector<double> legs;
+  std::vector<TimelineBar::Span> arcs;
   double duration = 0.0;
   if (path_ && path_->hasTrajectory()) {
     duration = path_->trajectory().duration();
@@ -79,8 +80,10 @@ void TimelinePanel::setPath(std::shared_ptr<const PlannedPath> path) {
       spans.push_back({s.t0, s.t1, QString::fromLatin1(planning::toString(s.kind)) + ": " + QString::fromStdString(s.message)});
     for (const auto& w : path_->trajectory().waypoints) marks.push_back({w.t, QString::fromStdString(w.label), w.approach});
     legs = path_->legStart;
+    for (const auto& a : path_->arcSpans)
+      arcs.push_back({a.t0, a.t1, tr("%1, pass %2 at %3 mm/s").arg(QString::fromStdString(a.section)).arg(a.pass + 1).arg(1e3 * a.speed, 0, 'f', 1)});
   }
-  bar_->setContent(duration, std::move(spans), std::move(marks), std::move(legs));
+  bar_->setContent(duration, std::move(spans), std::move(marks), std::move(legs), std::move(arcs));
   const bool has = duration > 0;
   play_->setEnabled(has);
   rewind_->setEnabled(has);
