@@ -15,9 +15,11 @@ ordered_json programSummaryJson(const project::WeldProgramPlan& plan) {
         weldTime += s.tEnd - s.tStart;
     ordered_json gaps = ordered_json::array();
     for (const auto& g : w.solution.gaps) gaps.push_back({{"from_mm", g.sFrom * 1e3}, {"to_mm", g.sTo * 1e3}, {"reason", g.reason}});
-    sections.push_back({{"section", w.id}, {"pass", w.pass + 1}, {"length_mm", w.path.length() * 1e3},
-                        {"pieces", w.solution.pieces.size()}, {"weld_time_s", weldTime}, {"message", w.solution.message},
-                        {"unwelded", gaps}});
+    ordered_json section = {{"section", w.id}, {"pass", w.pass + 1}, {"length_mm", w.path.length() * 1e3},
+                            {"pieces", w.solution.pieces.size()}, {"weld_time_s", weldTime}, {"message", w.solution.message}};
+    if (w.operatorCurve) section["operator_curve"] = true;  // only then: the output of a cell without curves stays as it was
+    section["unwelded"] = std::move(gaps);
+    sections.push_back(std::move(section));
   }
   ordered_json transitions = ordered_json::array();
   for (std::size_t i = 0; i < plan.transitions.size(); ++i) {

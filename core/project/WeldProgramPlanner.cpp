@@ -10,6 +10,7 @@
 #include "project/CellCollision.hpp"
 #include "project/detail/TorchAxisLine.hpp"
 #include "weld/CartesianTiming.hpp"
+#include "weld/RotationCurve.hpp"
 
 namespace weldcell::project {
 namespace {
@@ -106,6 +107,25 @@ void sweepBlockedLines(const CellModel& model, const collision::CollisionWorld& 
   }
 }
 
+/// The section refused as a whole: no piece, one gap over the path with `reason`.
+void refuseWhole(SectionWeld& w, const std::string& reason) {
+  weld::UnweldedSpan g;
+  g.first = 0;
+  g.last = static_cast<int>(w.path.points.size()) - 1;
+  g.sFrom = w.path.points.front().station.arcLength;
+  g.sTo = w.path.length();
+  g.reason = reason;
+  w.solution = weld::WeldSolution{};
+  w.solution.gaps.push_back(std::move(g));
+  w.solution.message = "not welded: " + reason;
+}
+
+/// Follows the operator's curve; where it cannot be followed, or its piece cannot be entered or
+/// left along the torch axis, the section is refused whole (never optimised instead).
+void followOperatorCurve(const CellModel& model, const collision::CollisionWorld& world, const weld::ReachContext& ctx,
+                         const weld::RotationCurve& curve, const WeldProgramOptions& options,
+                         const std::optional<kinematics::JointVector>& start, SectionWeld& w);
+
 std::string describeGaps(const SectionWeld& w) {
   std::ostringstream o;
   o << w.id << (w.pass > 0 ? " pass " + std::to_string(w.pass + 1) : std::string()) << ": ";
@@ -157,6 +177,11 @@ Result<SectionWeld> planSectionWeld(const CellModel& model, const collision::Col
   if (progress.cancelled()) return Error::cancelled();
   if (w.map.rotationCount() == 0) return Error::invalid(w.id + ": rotations: no rotation about the torch axis is sampled");
   const auto start = near ? near : std::optional(model.home);
+  const auto& curves = model.cell.workpiece.rotationCurves;
+  if (const auto curve = curves.find(w.id); curve != curves.end() && !curve->second.empty()) {
+    followOperatorCurve(model, world, ctx, curve->second, options, start, w);
+    return w;
+  }
   w.solution = weld::optimiseRotationLazy(model.robot, w.path, w.map, ctx, options.optimiser, start);
   // A piece must also be entered and left along the torch axis: where its first node's approach
   // or its last node's retract line is blocked, every solution of that path point whose line is
@@ -189,6 +214,56 @@ Result<SectionWeld> planSectionWeld(const CellModel& model, const collision::Col
   return w;
 }
 
+namespace {
+
+void followOperatorCurve(const CellModel& model, const collision::CollisionWorld& world, const weld::ReachContext& ctx,
+                         const weld::RotationCurve& curve, const WeldProgramOptions& options,
+                         const std::optional<kinematics::JointVector>& start, SectionWeld& w) {
+  w.operatorCurve = true;
+  auto followed = weld::followRotationCurve(model.robot, w.path, w.map, curve, &ctx, options.optimiser, start);
+  if (!followed) {
+    refuseWhole(w, followed.error().message);
+    return;
+  }
+  w.solution = std::move(*followed);
+  const auto& proc = model.cell.workpiece.procedureFor(w.id);
+  const auto& piece = w.solution.pieces.front();
+  const auto targets = weldTargets(w, piece);
+  const struct {
+    int point;
+    const weld::ProgramTarget& at;
+    double distance;
+    const char* what;
+  } ends[] = {{piece.first, targets.front(), proc.approachDistance, "approach"},
+              {piece.last, targets.back(), proc.retractDistance, "retract"}};
+  for (const auto& e : ends) {
+    auto line = detail::torchAxisLine(model, world, ctx.T_base_part, e.at, e.distance, options.lineStep, e.what);
+    if (line) continue;
+    const auto& st = w.path.points[static_cast<std::size_t>(e.point)].station;
+    const double rotation = w.map.rotations[static_cast<std::size_t>(piece.rotationIndex[static_cast<std::size_t>(e.point - piece.first)])];
+    refuseWhole(w, "rotation curve: at s = " + units::fixedText(units::mToMm(st.arcLength), 1) + " mm the rotation " +
+                       units::fixedText(units::radToDeg(rotation), 1) + " deg: " + line.error().message);
+    return;
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> programSections(const CellModel& model) {
+  std::vector<std::string> ids;
+  for (const auto& s : model.sections) ids.push_back(sectionId(s));
+  const Workpiece& wp = model.cell.workpiece;
+  std::vector<std::string> out;
+  const auto taken = [&](const std::string& id) { return std::find(out.begin(), out.end(), id) != out.end(); };
+  for (const auto& id : wp.programOrder)
+    if (std::find(ids.begin(), ids.end(), id) != ids.end() && !taken(id)) out.push_back(id);
+  for (const auto& id : ids)
+    if (!taken(id)) out.push_back(id);
+  out.erase(std::remove_if(out.begin(), out.end(), [&](const std::string& id) { return wp.skippedSections.count(id) > 0; }),
+            out.end());
+  return out;
+}
+
 Result<WeldProgramPlan> planWeldProgram(const CellModel& model, const collision::CollisionWorld& world,
                                         const WeldProgramOptions& options, const Progress& progress) {
   if (auto st = checkWeldable(model); !st) return st.error();
@@ -201,14 +276,15 @@ Result<WeldProgramPlan> planWeldProgram(const CellModel& model, const collision:
     request = *r;
   }
   std::vector<int> order;
-  if (options.sections.empty()) {
-    for (std::size_t i = 0; i < model.sections.size(); ++i) order.push_back(static_cast<int>(i));
-  } else {
-    for (const auto& id : options.sections) {
-      auto i = findSection(model, id);
-      if (!i) return i.error();
-      order.push_back(*i);
-    }
+  const std::vector<std::string> ids = options.sections.empty() ? programSections(model) : options.sections;
+  if (ids.empty())
+    return Error::invalid((model.cell.sourcePath.empty() ? std::string("cell") : model.cell.sourcePath.string()) +
+                          ": the weld program has no section to weld: all " +
+                          std::to_string(model.sections.size()) + " are skipped (workpiece.skipped_sections)");
+  for (const auto& id : ids) {
+    auto i = findSection(model, id);
+    if (!i) return i.error();
+    order.push_back(*i);
   }
   const auto& wp = model.cell.workpiece;
   for (int i : order) {

@@ -38,7 +38,7 @@ struct WeldProgramOptions {
   std::optional<planning::PlanRequest> transitions;
 };
 
-/// @brief One pass of one section: the path, its map and the optimised joint path.
+/// @brief One pass of one section: the path, its map and the optimised (or followed) joint path.
 struct SectionWeld {
   std::string id;    ///< the section's id
   int section = -1;  ///< index into CellModel::sections
@@ -46,6 +46,11 @@ struct SectionWeld {
   weld::WeldPath path;
   weld::RotationMap map;
   weld::WeldSolution solution;
+  /// The section has the operator's rotation curve (Workpiece::rotationCurves) and `solution`
+  /// comes from it, never from the optimiser: one piece following it, or — the curve refused
+  /// or its approach or retract line blocked — no piece and one gap over the whole path whose
+  /// reason gives the seam position and the cause.
+  bool operatorCurve = false;
 };
 
 struct WeldProgramPlan {
@@ -59,8 +64,10 @@ struct WeldProgramPlan {
   std::string message;  ///< the first problem, naming the section and the seam span; "" when ok
 };
 
-/// @brief The path, map and optimised joint path of pass `pass` of section `sectionIndex`.
-/// `near`: the configuration the weld should start close to (default: home).
+/// @brief The path, map and optimised joint path of pass `pass` of section `sectionIndex`;
+/// a section with the operator's rotation curve follows it (weld::followRotationCurve) instead,
+/// see SectionWeld::operatorCurve. `near`: the configuration the weld should start close to
+/// (default: home).
 /// Errors: a mesh workpiece (no sections), an index out of range, an invalid procedure or pass
 /// (naming the section and the field), cancellation.
 [[nodiscard]] Result<SectionWeld> planSectionWeld(const CellModel& model, const collision::CollisionWorld& world,
@@ -76,8 +83,9 @@ struct WeldProgramPlan {
 /// @brief The index of the section with this id, or an error listing the ids.
 [[nodiscard]] Result<int> findSection(const CellModel& model, const std::string& id);
 
-/// @brief The whole program (see the file comment). Errors are bad input (as planSectionWeld,
-/// an unknown section id) or cancellation; a section that cannot be welded, a transition the
+/// @brief The whole program (see the file comment): options.sections, or programSections(model)
+/// when that is empty. Errors are bad input (as planSectionWeld, an unknown section id, every
+/// section skipped) or cancellation; a section that cannot be welded, a transition the
 /// planner cannot find or a failed dense check give a plan with ok = false and the message.
 [[nodiscard]] Result<WeldProgramPlan> planWeldProgram(const CellModel& model, const collision::CollisionWorld& world,
                                                       const WeldProgramOptions& options = {},
