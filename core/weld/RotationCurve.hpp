@@ -51,9 +51,14 @@ struct RotationCurve {
 /// @brief The joint path that follows `curve` over `map` of `path` (see the file comment): one
 /// piece covering every point, or an error whose message gives the seam position in mm and the
 /// reason ("rotation curve: at s = 112 mm the rotation 35 deg is colliding (tool - workpiece)",
-/// "... changes the arm configuration", "... joint 4 steps 3.1 deg/mm (limit 2 deg/mm)").
+/// "... is out of limits", "... changes the arm configuration", "...: joint 4 steps 3.1 deg/mm
+/// (limit 2 deg/mm)"; the rotation is the map column's). Of the arm configurations the curve's
+/// cells offer at every point, the one of least cost as the optimiser counts it (weighted joint
+/// motion plus its limit and singularity penalties; `near` a tie-break as there) is taken.
 /// `context`: when given and the map's solutions are unchecked (a lazy map), the chosen
-/// solutions are collision-checked with it (and the map's cells updated).
+/// solutions are collision-checked with it (and the map's cells updated), and every cell on the
+/// curve is checked before an error is given: a lazy map is followed, or refused, as the fully
+/// checked one.
 [[nodiscard]] Result<WeldSolution> followRotationCurve(const kinematics::RobotModel& robot, const WeldPath& path,
                                                        RotationMap& map, const RotationCurve& curve,
                                                        const ReachContext* context = nullptr,
