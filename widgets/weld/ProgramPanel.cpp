@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <set>
 
+#include "project/CellEdits.hpp"
 #include "project/WeldProgramPlanner.hpp"
 #include "widgets/document/CellDocument.hpp"
 #include "widgets/planning/PlannedPath.hpp"
@@ -279,9 +280,8 @@ void ProgramPanel::moveSelected(int by) {
   std::swap(ids[static_cast<std::size_t>(from)], ids[static_cast<std::size_t>(to)]);
   const auto model = workbench_->document()->model();
   if (!model) return;
-  project::Cell cell = model->cell;
-  cell.workpiece.programOrder = ids;
-  workbench_->document()->applyCellEdit(tr("Reorder weld program"), std::move(cell));
+  if (auto cell = project::setProgramOrder(model->cell, ids))
+    workbench_->document()->applyCellEdit(tr("Reorder weld program"), std::move(*cell));
 }
 
 void ProgramPanel::applyTree() {
@@ -301,8 +301,16 @@ void ProgramPanel::applyTree() {
   const bool reordered = ids != fullOrder(*model);
   const bool reticked = skipped != model->cell.workpiece.skippedSections;
   if (!reordered && !reticked) return;
-  if (reordered) cell.workpiece.programOrder = ids;
-  cell.workpiece.skippedSections = skipped;
+  if (reordered) {
+    auto ordered = project::setProgramOrder(cell, ids);
+    if (!ordered) return rebuild();
+    cell = std::move(*ordered);
+  }
+  for (const auto& id : ids) {
+    auto ticked = project::setSectionSkipped(cell, id, skipped.count(id) > 0);
+    if (!ticked) return rebuild();
+    cell = std::move(*ticked);
+  }
   workbench_->document()->applyCellEdit(reordered ? tr("Reorder weld program") : tr("Leave sections out of the program"),
                                         std::move(cell));
 }

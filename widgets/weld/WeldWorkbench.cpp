@@ -5,6 +5,7 @@
 #include <QThread>
 #include <QTimer>
 
+#include "project/CellEdits.hpp"
 #include "project/WeldProgramPlanner.hpp"
 #include "widgets/document/CellDocument.hpp"
 #include "widgets/tasks/BackgroundTask.hpp"
@@ -133,18 +134,19 @@ bool WeldWorkbench::commitCurve(const weld::RotationCurve& curve) {
     emit statusMessage(tr("Rotation curve refused: %1").arg(QString::fromStdString(followed.error().message)));
     return false;
   }
-  const auto model = document_->model();
-  project::Cell cell = model->cell;
-  cell.workpiece.rotationCurves[section_] = curve;
-  return document_->applyCellEdit(tr("Edit rotation curve of %1").arg(QString::fromStdString(section_)), std::move(cell));
+  auto cell = project::setRotationCurve(document_->model()->cell, section_, curve);
+  if (!cell) {
+    emit statusMessage(QString::fromStdString(cell.error().message));
+    return false;
+  }
+  return document_->applyCellEdit(tr("Edit rotation curve of %1").arg(QString::fromStdString(section_)), std::move(*cell));
 }
 
 void WeldWorkbench::optimise() {
   const auto model = document_->model();
   if (!model || section_.empty() || model->cell.workpiece.rotationCurves.count(section_) == 0) return;
-  project::Cell cell = model->cell;
-  cell.workpiece.rotationCurves.erase(section_);
-  document_->applyCellEdit(tr("Optimise rotation of %1").arg(QString::fromStdString(section_)), std::move(cell));
+  if (auto cell = project::setRotationCurve(model->cell, section_, std::nullopt))
+    document_->applyCellEdit(tr("Optimise rotation of %1").arg(QString::fromStdString(section_)), std::move(*cell));
 }
 
 bool WeldWorkbench::planProgram() {

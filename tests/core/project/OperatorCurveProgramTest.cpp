@@ -9,6 +9,7 @@
 
 #include "TestData.hpp"
 #include "common/Units.hpp"
+#include "kinematics/ForwardKinematics.hpp"
 #include "project/CellCollision.hpp"
 #include "project/ProjectFile.hpp"
 #include "project/WeldProgramPlanner.hpp"
@@ -159,7 +160,9 @@ TEST(OperatorCurveProgram, ALazyAndAFullMapFollowTheSameCurveAlike) {
   ASSERT_FALSE(optimised.solution.pieces.empty()) << optimised.solution.message;
   const weld::RotationCurve sampled = weld::curveOf(optimised.path, optimised.map, optimised.solution.pieces.front(), 3);
   weld::RotationCurve bent = sampled;
-  bent.points[1].rotation += units::degToRad(12.0);  // the operator's own bend: too steep at the end for joint 6
+  // the operator's own bend, far off the optimiser's: through cells no solution can use (a
+  // gentle bend is followed: the joint path is solved at the curve's own rotation)
+  bent.points[1].rotation += units::degToRad(150.0);
   int followedCount = 0;
   for (const auto& curve : {sampled, bent}) {
     l.model.cell.workpiece.rotationCurves["b1_crown_toe"] = curve;
@@ -242,6 +245,41 @@ TEST(OperatorCurveProgram, TheProgramWeldsInItsOrderWithoutTheSkippedAndFollowsA
     const Eigen::Matrix3d R = followed.path.points[k].T_part_tcp.linear() * Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     EXPECT_LT((weldSegment->targets[k].T_part_tcp.linear() - R).norm(), 1e-9) << "point " << k;
     EXPECT_TRUE(weldSegment->targets[k].q.isApprox(piece.q[k])) << "point " << k;
+  }
+}
+
+}  // namespace
+}  // namespace weldcell::project
+
+namespace weldcell::project {
+namespace {
+
+TEST(OperatorCurveProgram, AGentleBendIsWeldedAtTheCurvesOwnRotationWithinTheStepBound) {
+  auto& l = curveDemo();
+  const int index = findSection(l.model, "b0_crown_heel").value();
+  const auto optimised = planSectionWeld(l.model, *l.world, index, 0).value();
+  ASSERT_FALSE(optimised.solution.pieces.empty()) << optimised.solution.message;
+  weld::RotationCurve bent = weld::curveOf(optimised.path, optimised.map, optimised.solution.pieces.front(), 5);
+  bent.points[2].rotation += units::degToRad(12.0);  // between two columns most of the way
+  l.model.cell.workpiece.rotationCurves["b0_crown_heel"] = bent;
+  const auto w = planSectionWeld(l.model, *l.world, index, 0).value();
+  ASSERT_TRUE(w.operatorCurve);
+  ASSERT_EQ(w.solution.pieces.size(), 1u) << w.solution.message;
+  const auto& piece = w.solution.pieces.front();
+  ASSERT_EQ(piece.q.size(), w.path.points.size());
+  // FK of every followed configuration is the path's pose turned by the curve's rotation there
+  const geometry::Pose T_base_part = l.model.cell.robot.T_world_base.inverse() * l.model.cell.workpiece.T_world_part;
+  const weld::OptimiserSettings bound;
+  for (std::size_t i = 0; i < piece.q.size(); ++i) {
+    const auto& p = w.path.points[i];
+    const geometry::Pose want =
+        T_base_part * p.T_part_tcp * Eigen::AngleAxisd(bent.at(p.station.arcLength), Eigen::Vector3d::UnitZ());
+    const geometry::Pose got = kinematics::forwardKinematics(l.model.robot, piece.q[i]) * l.model.tool.T_flange_tcp;
+    EXPECT_LT((got.translation() - want.translation()).norm(), 1e-6) << "point " << i;
+    EXPECT_LT(Eigen::AngleAxisd(got.linear().transpose() * want.linear()).angle(), 1e-6) << "point " << i;
+    if (i == 0) continue;
+    const double mm = 1e3 * (p.station.arcLength - w.path.points[i - 1].station.arcLength);
+    EXPECT_LE((piece.q[i] - piece.q[i - 1]).cwiseAbs().maxCoeff(), bound.maxJointStepPerMm * mm + 1e-9) << "point " << i;
   }
 }
 
