@@ -1,6 +1,8 @@
 #include "widgets/scene/WeldPathLayer.hpp"
 
 #include <vtkActor.h>
+#include <vtkAlgorithmOutput.h>
+#include <vtkTrivialProducer.h>
 #include <vtkCellArray.h>
 #include <vtkLineSource.h>
 #include <vtkPointData.h>
@@ -10,6 +12,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <array>
@@ -35,21 +38,38 @@ Rgb zoneColour(geometry::AwsZone z) {
   return {128, 128, 128};
 }
 
-vtkSmartPointer<vtkActor> lineActor(vtkPolyData* poly, float width) {
+/// Lines drawn as tubes of `radius` [m]: a world-sized width that reads at any zoom (wide GL
+/// lines are one pixel under some drivers).
+vtkSmartPointer<vtkActor> tubeActor(vtkAlgorithmOutput* lines, double radius) {
+  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+  tube->SetInputConnection(lines);
+  tube->SetRadius(radius);
+  tube->SetNumberOfSides(10);
+  tube->CappingOn();
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(poly);
+  mapper->SetInputConnection(tube->GetOutputPort());
   mapper->SetScalarModeToUsePointData();
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
-  actor->GetProperty()->SetLineWidth(width);
-  actor->GetProperty()->LightingOff();
+  actor->GetProperty()->SetAmbient(0.35);
   actor->PickableOff();
   return actor;
 }
 
-/// Where the wire meets the work at a path point: the TCP moved by the stand-off along the torch axis.
+vtkSmartPointer<vtkActor> tubeActor(vtkPolyData* poly, double radius) {
+  auto producer = vtkSmartPointer<vtkTrivialProducer>::New();
+  producer->SetOutput(poly);
+  return tubeActor(producer->GetOutputPort(), radius);
+}
+
+/// Drawn this far up the torch axis from where the wire meets the work: the root of the groove
+/// lies on both tubes' surfaces, where a line would be hidden by them.
+constexpr double kLift = 0.003;  // [m]
+
+/// Where the wire meets the work at a path point (the TCP moved by the stand-off along the torch
+/// axis), lifted by kLift back up that axis.
 Eigen::Vector3d seamPoint(const project::CellModel& m, const weld::WeldPathPoint& p, double standoff) {
-  const Eigen::Vector3d local = p.T_part_tcp.translation() + standoff * p.T_part_tcp.linear().col(2);
+  const Eigen::Vector3d local = p.T_part_tcp.translation() + (standoff - kLift) * p.T_part_tcp.linear().col(2);
   return m.cell.workpiece.T_world_part * local;
 }
 
@@ -93,17 +113,12 @@ struct WeldPathLayer::Vtk {
 WeldPathLayer::WeldPathLayer(vtkRenderer* renderer)
     : renderer_(renderer), torchPoint_(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())),
       vtk_(std::make_unique<Vtk>()) {
-  vtk_->pathsActor = lineActor(vtk_->paths, 3.0f);
-  vtk_->selectedActor = lineActor(vtk_->selected, 6.0f);
-  auto torchMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  torchMapper->SetInputConnection(vtk_->torch->GetOutputPort());
-  vtk_->torchActor = vtkSmartPointer<vtkActor>::New();
-  vtk_->torchActor->SetMapper(torchMapper);
+  vtk_->pathsActor = tubeActor(vtk_->paths, 0.002);
+  vtk_->selectedActor = tubeActor(vtk_->selected, 0.0035);
+  vtk_->torchActor = tubeActor(vtk_->torch->GetOutputPort(), 0.003);
+  vtk_->torchActor->GetMapper()->ScalarVisibilityOff();
   vtk_->torchActor->GetProperty()->SetColor(1.0, 0.85, 0.1);
-  vtk_->torchActor->GetProperty()->SetLineWidth(4.0f);
-  vtk_->torchActor->GetProperty()->LightingOff();
-  vtk_->torchActor->PickableOff();
-  vtk_->tip->SetRadius(0.004);
+  vtk_->tip->SetRadius(0.006);
   auto tipMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   tipMapper->SetInputConnection(vtk_->tip->GetOutputPort());
   vtk_->tipActor = vtkSmartPointer<vtkActor>::New();
