@@ -149,6 +149,229 @@
     </message>
 </context>
 <context>
+    <name>ProcedureFields</name>
+    <message>
+        <location filename="../widgets/properties/ProcedureFields.cpp" line="+51"/>
+        <source>Edit weld procedure</source>
+        <translation>Schweißanweisung bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit weld procedure of %1</source>
+        <translation>Schweißanweisung von %1 bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weld procedure (every section)</source>
+        <translation>Schweißanweisung (alle Abschnitte)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Weld procedure</source>
+        <translation>Schweißanweisung</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&lt;b&gt;Override&lt;/b&gt; of this section</source>
+        <translation>&lt;b&gt;Eigene&lt;/b&gt; dieses Abschnitts</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The workpiece&apos;s (an edit overrides it here)</source>
+        <translation>Die des Werkstücks (eine Änderung gilt dann nur hier)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Use the Workpiece&apos;s</source>
+        <translation>Die des Werkstücks verwenden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Remove this section&apos;s override</source>
+        <translation>Die eigene Schweißanweisung dieses Abschnitts entfernen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Use the workpiece&apos;s procedure for %1</source>
+        <translation>Schweißanweisung des Werkstücks für %1 verwenden</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Source</source>
+        <translation>Herkunft</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>travel speed</source>
+        <translation>Schweißgeschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+7"/>
+        <source>mm/s</source>
+        <translation>mm/s</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>torch stand-off</source>
+        <translation>Kontaktrohrabstand</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <location line="+1"/>
+        <location line="+2"/>
+        <location line="+17"/>
+        <location line="+20"/>
+        <location line="+1"/>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <location line="-44"/>
+        <source>work angle rule</source>
+        <translation>Anstellwinkel-Regel</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>bisector of the local dihedral angle Ψ</source>
+        <translation>Winkelhalbierende des lokalen Flankenwinkels Ψ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+44"/>
+        <source>work angle offset</source>
+        <translation>Anstellwinkel-Versatz</translation>
+    </message>
+    <message>
+        <location line="-44"/>
+        <location line="+1"/>
+        <location line="+43"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="-43"/>
+        <source>torch travel angle</source>
+        <translation>Brenner-Neigungswinkel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>approach distance</source>
+        <translation>Anfahrweg</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>retract distance</source>
+        <translation>Abfahrweg</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>approach speed</source>
+        <translation>Anfahrgeschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>path spacing</source>
+        <translation>Punktabstand der Bahn</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Weave</source>
+        <translation>Pendeln</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>weave shape</source>
+        <translation>Pendelform</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>zigzag</source>
+        <translation>Zickzack</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>triangle</source>
+        <translation>Dreieck</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>weave width</source>
+        <translation>Pendelbreite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>weave frequency</source>
+        <translation>Pendelfrequenz</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>weave dwell</source>
+        <translation>Verweilzeit am Rand</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Pass %1</source>
+        <translation>Lage %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>pass %1 %2</source>
+        <translation>Lage %1 %2</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>lateral offset</source>
+        <translation>Seitenversatz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>normal offset</source>
+        <translation>Höhenversatz</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Add Pass</source>
+        <translation>Lage hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A pass over the last one: 2 mm further out of the groove</source>
+        <translation>Eine Lage über der letzten: 2 mm weiter aus der Fuge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove Last Pass</source>
+        <translation>Letzte Lage entfernen</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Add weld pass</source>
+        <translation>Schweißlage hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Remove weld pass</source>
+        <translation>Schweißlage entfernen</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <location filename="../widgets/shell/AboutDialog.cpp" line="+13"/>
@@ -176,7 +399,7 @@
         <translation>Ziel %1 verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+50"/>
+        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+51"/>
         <source>x %1, y %2, z %3 mm; roll %4°, pitch %5°, yaw %6°</source>
         <translation>x %1, y %2, z %3 mm; Rollen %4°, Nicken %5°, Gieren %6°</translation>
     </message>
@@ -582,17 +805,37 @@
 <context>
     <name>weldcell::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/export/ExportDialog.cpp" line="+35"/>
+        <location filename="../widgets/export/ExportDialog.cpp" line="+39"/>
         <source>Export although the dense check did not pass (recorded in the file)</source>
         <translation>Trotz nicht bestandener dichter Prüfung exportieren (wird in der Datei vermerkt)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Export Trajectory</source>
         <translation>Trajektorie exportieren</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+0"/>
+        <source>Export Weld Program</source>
+        <translation>Schweißprogramm exportieren</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>ABB RAPID with ArcWelding instructions (.mod)</source>
+        <translation>ABB RAPID mit ArcWelding-Befehlen (.mod)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV: every sample, segment, section, TCP (.csv)</source>
+        <translation>CSV: jeder Abtastpunkt, Segment, Abschnitt, TCP (.csv)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>JSON weld program (.json)</source>
+        <translation>JSON-Schweißprogramm (.json)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>ABB RAPID module (.mod)</source>
         <translation>ABB-RAPID-Modul (.mod)</translation>
     </message>
@@ -607,7 +850,7 @@
         <translation>JSON-Trajektorie (.json)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>The file format to write</source>
         <translation>Das zu schreibende Dateiformat</translation>
     </message>
@@ -667,9 +910,19 @@
         <translation>Format</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+9"/>
+        <source>RAPID speeddata of the transitions (MoveAbsJ), e.g. v500; the welds run at the procedure&apos;s speed</source>
+        <translation>RAPID-speeddata der Übergänge (MoveAbsJ), z. B. v500; geschweißt wird mit der Geschwindigkeit der Schweißanweisung</translation>
+    </message>
+    <message>
+        <location line="+34"/>
         <source>there is no planned trajectory to export</source>
         <translation>es gibt keine geplante Trajektorie zum Exportieren</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>there is no planned weld program to export</source>
+        <translation>es gibt kein geplantes Schweißprogramm zum Exportieren</translation>
     </message>
     <message>
         <location line="+20"/>
@@ -692,7 +945,12 @@
         <translation>Trajektorie exportieren</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
+        <source>Export weld program</source>
+        <translation>Schweißprogramm exportieren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>%1 files (*.%2)</source>
         <translation>%1-Dateien (*.%2)</translation>
     </message>
@@ -710,7 +968,7 @@
 <context>
     <name>weldcell::widgets::FieldForm</name>
     <message>
-        <location filename="../widgets/properties/FieldForm.cpp" line="+70"/>
+        <location filename="../widgets/properties/FieldForm.cpp" line="+99"/>
         <source>x</source>
         <translation>x</translation>
     </message>
@@ -799,7 +1057,7 @@
         <translation>Punktwolken</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+69"/>
         <source>Planned: %1</source>
         <translation>Geplant: %1</translation>
     </message>
@@ -819,7 +1077,7 @@
         <translation>&amp;Planung</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Plan &amp;Transition</source>
         <translation>Ü&amp;bergang planen</translation>
     </message>
@@ -835,11 +1093,21 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>Plan home → goal 1 → … across every weld section</source>
-        <translation>Home → Ziel 1 → … über alle Schweißabschnitte planen</translation>
+        <source>Plan the transitions home → goal 1 → … across every weld section (no welds)</source>
+        <translation>Die Übergänge Home → Ziel 1 → … über alle Schweißabschnitte planen (ohne Schweißungen)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+10"/>
+        <source>&amp;Export…</source>
+        <translation>&amp;Exportieren…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Write what the timeline plays (the weld program, a sequence or a transition) as RAPID, CSV or JSON</source>
+        <translation>Was die Zeitleiste abspielt (das Schweißprogramm, eine Sequenz oder einen Übergang) als RAPID, CSV oder JSON schreiben</translation>
+    </message>
+    <message>
+        <location line="-12"/>
         <source>&amp;Cancel Planning</source>
         <translation>Planung &amp;abbrechen</translation>
     </message>
@@ -864,17 +1132,7 @@
         <translation>&amp;Zurückspulen</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>&amp;Export Trajectory…</source>
-        <translation>Trajektorie &amp;exportieren…</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Write the planned trajectory as RAPID, CSV or JSON</source>
-        <translation>Die geplante Trajektorie als RAPID, CSV oder JSON schreiben</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+7"/>
         <source>Compare &amp;Planners…</source>
         <translation>Planer &amp;vergleichen…</translation>
     </message>
@@ -1140,7 +1398,7 @@
 <context>
     <name>weldcell::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/shell/MainWindow.cpp" line="+133"/>
+        <location filename="../widgets/shell/MainWindow.cpp" line="+134"/>
         <source>Register</source>
         <comment>dock tab</comment>
         <translation>Abgleich</translation>
@@ -1171,7 +1429,7 @@
         <translation>Ziele</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1306,7 +1564,7 @@
         <translation>&amp;Achsen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -1415,17 +1673,17 @@
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location line="-291"/>
+        <location line="-294"/>
         <source>Edit refused</source>
         <translation>Änderung abgelehnt</translation>
     </message>
     <message>
-        <location line="+254"/>
+        <location line="+257"/>
         <source>Cannot load cloud</source>
         <translation>Punktwolke kann nicht geladen werden</translation>
     </message>
     <message>
-        <location line="-165"/>
+        <location line="-167"/>
         <source>Undo History</source>
         <translation>Änderungsverlauf</translation>
     </message>
@@ -1435,7 +1693,7 @@
         <translation>&lt;geöffnet&gt;</translation>
     </message>
     <message>
-        <location line="+244"/>
+        <location line="+246"/>
         <source>No project</source>
         <translation>Kein Projekt</translation>
     </message>
@@ -1540,8 +1798,8 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>Plan home → goal 1 → goal 2 → … across every weld section (Ctrl+Shift+P)</source>
-        <translation>Home → Ziel 1 → Ziel 2 → … über alle Schweißabschnitte planen (Strg+Umschalt+P)</translation>
+        <source>Plan home → goal 1 → goal 2 → … across every weld section (Ctrl+Alt+P)</source>
+        <translation>Home → Ziel 1 → Ziel 2 → … über alle Schweißabschnitte planen (Strg+Alt+P)</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1642,15 +1900,164 @@
 <context>
     <name>weldcell::widgets::PlotWidget</name>
     <message>
-        <location filename="../widgets/plots/PlotWidget.cpp" line="+84"/>
+        <location filename="../widgets/plots/PlotWidget.cpp" line="+93"/>
         <source>No data</source>
         <translation>Keine Daten</translation>
     </message>
 </context>
 <context>
+    <name>weldcell::widgets::ProgramPanel</name>
+    <message>
+        <location filename="../widgets/weld/ProgramPanel.cpp" line="+47"/>
+        <source>welded whole</source>
+        <translation>ganz geschweißt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>follows the operator&apos;s rotation curve</source>
+        <translation>folgt der Drehkurve des Bedieners</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Plan &amp;Program</source>
+        <translation>&amp;Programm planen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move Up</source>
+        <translation>Nach oben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move Down</source>
+        <translation>Nach unten</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Section</source>
+        <translation>Abschnitt</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Weld [mm]</source>
+        <translation>Naht [mm]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Weld [s]</source>
+        <translation>Naht [s]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Transition [s]</source>
+        <translation>Übergang [s]</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Drag to reorder, untick to leave a section out, double-click to show it</source>
+        <translation>Ziehen zum Umordnen, Haken entfernen zum Auslassen, Doppelklick zum Anzeigen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plan the whole weld program: welds, transitions, timing and the dense check (Ctrl+Shift+P)</source>
+        <translation>Das ganze Schweißprogramm planen: Nähte, Übergänge, Zeitplanung und dichte Prüfung (Strg+Umschalt+P)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Colour by feasibility</source>
+        <translation>Nach Machbarkeit färben</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Colour by AWS zone</source>
+        <translation>Nach AWS-Zone färben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Feasibility: welded green, unreachable spans red. Zones: toe orange, side blue, transition purple, heel teal</source>
+        <translation>Machbarkeit: geschweißt grün, unerreichbare Stücke rot. Zonen: Toe orange, Seite blau, Übergang violett, Heel türkis</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>planning…</source>
+        <translation>plane…</translation>
+    </message>
+    <message>
+        <location line="+66"/>
+        <source>own procedure</source>
+        <translation>eigene Schweißanweisung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>operator&apos;s rotation</source>
+        <translation>Drehung des Bedieners</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>pass %1</source>
+        <translation>Lage %1</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>left out</source>
+        <translation>ausgelassen</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>computing…</source>
+        <translation>wird berechnet…</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>The cell changed since the program was planned: plan it again.</source>
+        <translation>Die Zelle wurde seit der Planung geändert: bitte neu planen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Plan Program welds every ticked section in this order.</source>
+        <translation>„Programm planen“ schweißt jeden angehakten Abschnitt in dieser Reihenfolge.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Not planned: %1</source>
+        <translation>Nicht geplant: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>dense check passed</source>
+        <translation>dichte Prüfung bestanden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 sections, %2 mm welded in %3 s, program %4 s: %5</source>
+        <translation>%1 Abschnitte, %2 mm geschweißt in %3 s, Programm %4 s: %5</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <location line="+30"/>
+        <source>Reorder weld program</source>
+        <translation>Schweißprogramm umordnen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Leave sections out of the program</source>
+        <translation>Abschnitte aus dem Programm auslassen</translation>
+    </message>
+</context>
+<context>
     <name>weldcell::widgets::PropertiesPanel</name>
     <message>
-        <location filename="../widgets/properties/PropertiesPanel.cpp" line="+70"/>
+        <location filename="../widgets/properties/PropertiesPanel.cpp" line="+74"/>
         <source>Select an object in the scene tree or the 3D view.</source>
         <translation>Wählen Sie ein Objekt im Szenenbaum oder in der 3D-Ansicht.</translation>
     </message>
@@ -1700,18 +2107,18 @@
     <message>
         <location line="-13"/>
         <location line="+15"/>
-        <location line="+36"/>
+        <location line="+47"/>
         <location line="+14"/>
         <location line="+1"/>
         <location line="+1"/>
         <location line="+2"/>
         <location line="+12"/>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>mm</source>
         <translation>mm</translation>
     </message>
     <message>
-        <location line="-95"/>
+        <location line="-107"/>
         <source>Resize pedestal</source>
         <translation>Sockelgröße ändern</translation>
     </message>
@@ -1766,29 +2173,39 @@
         <translation>Ziel verschieben</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+14"/>
+        <source>&lt;b&gt;Weld section&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Schweißabschnitt&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Brace</source>
+        <translation>Strebe</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>&lt;b&gt;Workpiece&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Werkstück&lt;/b&gt; %1</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+50"/>
+        <location line="+51"/>
         <source>Pose</source>
         <translation>Pose</translation>
     </message>
     <message>
-        <location line="-49"/>
+        <location line="-50"/>
         <source>Move workpiece</source>
         <translation>Werkstück verschieben</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+50"/>
+        <location line="+51"/>
         <source>Mesh</source>
         <translation>Netz</translation>
     </message>
     <message>
-        <location line="-46"/>
+        <location line="-47"/>
         <source>Tubular %1 joint: chord</source>
         <translation>%1-Rohrknoten: Gurtrohr</translation>
     </message>
@@ -1885,7 +2302,7 @@
         <translation>Stechwinkel</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&lt;b&gt;Fixture&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Vorrichtung&lt;/b&gt; %1</translation>
     </message>
@@ -2249,12 +2666,12 @@
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>Capture failed: %1</source>
         <translation>Aufnahme fehlgeschlagen: %1</translation>
     </message>
     <message numerus="yes">
-        <location line="+8"/>
+        <location line="+7"/>
         <source>%n cloud(s) captured, %1 points</source>
         <translation>
             <numerusform>%n Punktwolke aufgenommen, %1 Punkte</numerusform>
@@ -2280,12 +2697,12 @@
         </translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+21"/>
         <source>Registering</source>
         <translation>Registrierung läuft</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+29"/>
         <source>Registration cancelled; the cell is unchanged.</source>
         <translation>Registrierung abgebrochen; die Zelle ist unverändert.</translation>
     </message>
@@ -2330,7 +2747,7 @@
         <translation>Test läuft</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+16"/>
         <source>Sweep cancelled.</source>
         <translation>Test abgebrochen.</translation>
     </message>
@@ -2381,6 +2798,127 @@
         <location line="+9"/>
         <source>&lt;br&gt;error to the true pose: %1 mm, %2°</source>
         <translation>&lt;br&gt;Fehler zur wahren Pose: %1 mm, %2°</translation>
+    </message>
+</context>
+<context>
+    <name>weldcell::widgets::RotationMapPanel</name>
+    <message>
+        <location filename="../widgets/weld/RotationMapPanel.cpp" line="+32"/>
+        <source>&amp;Optimise</source>
+        <translation>&amp;Optimieren</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The section and pass whose map is shown</source>
+        <translation>Abschnitt und Lage, deren Karte gezeigt wird</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Drop the operator&apos;s curve: the optimiser chooses the rotation again</source>
+        <translation>Die Kurve des Bedieners verwerfen: der Optimierer wählt die Drehung wieder</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Drag a control point up or down to turn the torch about its axis; double-click adds a point, right-click removes one.</source>
+        <translation>Einen Stützpunkt nach oben oder unten ziehen, um den Brenner um seine Achse zu drehen; Doppelklick fügt einen hinzu, Rechtsklick entfernt einen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Section</source>
+        <translation>Abschnitt</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>%1, pass %2</source>
+        <translation>%1, Lage %2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Open a project to program its welds.</source>
+        <translation>Ein Projekt öffnen, um seine Nähte zu programmieren.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Computing the map of %1…</source>
+        <translation>Die Karte von %1 wird berechnet…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Double-click a section in the Program dock to see its optimisation map.</source>
+        <translation>Einen Abschnitt im Programm-Dock doppelklicken, um seine Optimierungskarte zu sehen.</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Rotation curve refused: %1</source>
+        <translation>Drehkurve abgelehnt: %1</translation>
+    </message>
+</context>
+<context>
+    <name>weldcell::widgets::RotationMapWidget</name>
+    <message>
+        <location filename="../widgets/weld/RotationMapWidget.cpp" line="+46"/>
+        <source>Drag a control point to change the torch rotation; double-click adds one, right-click removes it</source>
+        <translation>Einen Stützpunkt ziehen, um die Brennerdrehung zu ändern; Doppelklick fügt einen hinzu, Rechtsklick entfernt ihn</translation>
+    </message>
+    <message>
+        <location line="+112"/>
+        <source>Select a weld section to see its optimisation map.</source>
+        <translation>Einen Schweißabschnitt wählen, um seine Optimierungskarte zu sehen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1, pass %2</source>
+        <translation>%1, Lage %2</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>seam position [mm]</source>
+        <translation>Position auf der Naht [mm]</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>rotation about the torch axis [°]</source>
+        <translation>Drehung um die Brennerachse [°]</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>reachable</source>
+        <translation>erreichbar</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>singular</source>
+        <translation>singulär</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>colliding</source>
+        <translation>kollidierend</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>out of limits</source>
+        <translation>außerhalb der Grenzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unreachable</source>
+        <translation>unerreichbar</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>operator&apos;s curve</source>
+        <translation>Kurve des Bedieners</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>optimised</source>
+        <translation>optimiert</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>s = %1 mm, rotation %2°: %3</source>
+        <translation>s = %1 mm, Drehung %2°: %3</translation>
     </message>
 </context>
 <context>
@@ -2469,12 +3007,12 @@
         <translation>Klicken oder ziehen, um durch die Trajektorie zu fahren; rot: dort schlägt die dichte Prüfung fehl</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>No trajectory: plan one in the Planning panel</source>
         <translation>Keine Trajektorie: im Bereich Planung eine planen</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+60"/>
         <source>%1–%2 s: %3</source>
         <translation>%1–%2 s: %3</translation>
     </message>
@@ -2482,6 +3020,11 @@
         <location line="+5"/>
         <source>%1 at %2 s</source>
         <translation>%1 bei %2 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1–%2 s: arc on, %3</source>
+        <translation>%1–%2 s: Lichtbogen an, %3</translation>
     </message>
 </context>
 <context>
@@ -2512,7 +3055,12 @@
         <translation>Am Ende von vorn beginnen</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+42"/>
+        <source>%1, pass %2 at %3 mm/s</source>
+        <translation>%1, Lage %2 mit %3 mm/s</translation>
+    </message>
+    <message>
+        <location line="+71"/>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
     </message>
@@ -2520,7 +3068,7 @@
 <context>
     <name>weldcell::widgets::TrajectoryPlotsPanel</name>
     <message>
-        <location filename="../widgets/plots/TrajectoryPlotsPanel.cpp" line="+20"/>
+        <location filename="../widgets/plots/TrajectoryPlotsPanel.cpp" line="+22"/>
         <source>Joint positions</source>
         <translation>Gelenkstellungen</translation>
     </message>
@@ -2529,11 +3077,12 @@
         <location line="+2"/>
         <location line="+2"/>
         <location line="+2"/>
+        <location line="+2"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="-8"/>
         <source>angle [deg]</source>
         <translation>Winkel [°]</translation>
     </message>
@@ -2568,6 +3117,18 @@
         <translation>c_orient [-]</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <location line="+10"/>
+        <location line="+49"/>
+        <source>TCP speed</source>
+        <translation>TCP-Geschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="-58"/>
+        <source>speed [mm/s]</source>
+        <translation>Geschwindigkeit [mm/s]</translation>
+    </message>
+    <message>
         <location line="+6"/>
         <source>Positions</source>
         <translation>Stellungen</translation>
@@ -2583,7 +3144,7 @@
         <translation>TCP-Kosten</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Joint angles of the planned trajectory over time</source>
         <translation>Gelenkwinkel der geplanten Trajektorie über der Zeit</translation>
     </message>
@@ -2596,6 +3157,11 @@
         <location line="+1"/>
         <source>c_pos and c_orient along the path, per transition (paper eq. 3-4)</source>
         <translation>c_pos und c_orient entlang des Pfads, je Übergang (Gl. 3–4 der Veröffentlichung)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The TCP&apos;s speed and, while welding, the travel speed of the weld procedure</source>
+        <translation>Die Geschwindigkeit des TCP und beim Schweißen die Schweißgeschwindigkeit der Schweißanweisung</translation>
     </message>
     <message>
         <location line="+16"/>
@@ -2611,6 +3177,115 @@
         <location line="+1"/>
         <source>c_orient</source>
         <translation>c_orient</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>weld speed</source>
+        <translation>Schweißgeschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>arc on</source>
+        <translation>Lichtbogen an</translation>
+    </message>
+</context>
+<context>
+    <name>weldcell::widgets::WeldDocks</name>
+    <message>
+        <location filename="../widgets/flow/WeldDocks.cpp" line="+30"/>
+        <source>Program</source>
+        <translation>Programm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+6"/>
+        <source>Optimisation Map</source>
+        <translation>Optimierungskarte</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>Program</source>
+        <comment>dock tab</comment>
+        <translation>Programm</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Weld Program</source>
+        <translation>Schweißprogramm</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Map</source>
+        <comment>dock tab</comment>
+        <translation>Karte</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Weld program not planned: %1</source>
+        <translation>Schweißprogramm nicht geplant: %1</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Plan &amp;Program</source>
+        <translation>&amp;Programm planen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Plan the whole weld program: every ticked section welded, the transitions between, timed and checked</source>
+        <translation>Das ganze Schweißprogramm planen: jeder angehakte Abschnitt geschweißt, die Übergänge dazwischen, zeitlich geplant und geprüft</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel Program &amp;Planning</source>
+        <translation>Programm&amp;planung abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the weld program&apos;s planning</source>
+        <translation>Die Planung des Schweißprogramms anhalten</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Weld Paths</source>
+        <translation>&amp;Schweißbahnen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Show the weld paths on the seams</source>
+        <translation>Die Schweißbahnen auf den Nähten zeigen</translation>
+    </message>
+</context>
+<context>
+    <name>weldcell::widgets::WeldWorkbench</name>
+    <message>
+        <location filename="../widgets/weld/WeldWorkbench.cpp" line="+82"/>
+        <source>Weld paths: %1</source>
+        <translation>Schweißbahnen: %1</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>no weld section is shown</source>
+        <translation>es wird kein Schweißabschnitt gezeigt</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Rotation curve refused: %1</source>
+        <translation>Drehkurve abgelehnt: %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Edit rotation curve of %1</source>
+        <translation>Drehkurve von %1 bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Optimise rotation of %1</source>
+        <translation>Drehung von %1 optimieren</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Program planning cancelled</source>
+        <translation>Programmplanung abgebrochen</translation>
     </message>
 </context>
 </TS>
