@@ -119,7 +119,7 @@ std::optional<PlanResult> checkRequest(const collision::CollisionWorld& world, c
 
 /// The goals the planner may reach, or why there is none.
 struct GoalSelection {
-  std::vector<int> indices;  ///< into req.goals: within limits and free (the nearest only for GoalMode::Nearest)
+  std::vector<int> indices;  ///< into req.goals: within limits and free (the nearest only in the Nearest mode)
   std::optional<PlanResult> failure;
 };
 
@@ -147,7 +147,8 @@ GoalSelection selectGoals(const collision::CollisionWorld& world, const PlanRequ
                           firstGoalProblem + (req.goals.size() > 1 ? " (and every other goal configuration)" : ""));
     return out;
   }
-  if (req.goalMode == GoalMode::Nearest) {
+  const GoalMode mode = req.goalMode == GoalMode::PlannerDefault ? plannerGoalMode(req.planner) : req.goalMode;
+  if (mode == GoalMode::Nearest) {
     int best = validGoals.front();
     for (int g : validGoals)
       if ((req.goals[static_cast<std::size_t>(g)] - req.start).norm() <

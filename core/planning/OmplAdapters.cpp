@@ -135,6 +135,12 @@ ob::PlannerPtr makePlanner(PlannerType type, const ob::SpaceInformationPtr& si, 
       auto p = std::make_shared<og::RRTstar>(si);
       p->setGoalBias(0.15);
       if (range > 0) p->setRange(range);
+      // Rewire within a radius, min(range, r* (log n / n)^(1/d)), not among the k nearest: OMPL's
+      // k = 1.1 2^(d+1) e (1 + 1/d) log n is ~450 log n in 6-D, more than the whole tree until it
+      // holds thousands of states, so every new state would cost an integral-cost motion (one
+      // TCP pose per few degrees) to every state of the tree, however far. Both rules keep RRT*
+      // asymptotically optimal.
+      p->setKNearest(false);
       return p;
     }
   }

@@ -47,6 +47,10 @@ const std::vector<PlannerType>& allPlanners() {
   return all;
 }
 
+GoalMode plannerGoalMode(PlannerType p) {
+  return p == PlannerType::RRTstar || p == PlannerType::LBTRRT ? GoalMode::All : GoalMode::Nearest;
+}
+
 namespace {
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

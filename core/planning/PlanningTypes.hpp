@@ -30,8 +30,9 @@ struct CostWeights {
   double orientation = 1.0;  ///< w_orient [-]
 };
 enum class GoalMode {
-  Nearest,  ///< the valid goal configuration nearest to the start (no drastic changes)
-  All,      ///< every valid goal configuration as one goal region
+  PlannerDefault,  ///< what the planner needs: plannerGoalMode(planner)
+  Nearest,         ///< the valid goal configuration nearest to the start (no drastic changes)
+  All,             ///< every valid goal configuration as one goal region
 };
 
 enum class PlanStatus {
@@ -52,6 +53,12 @@ enum class PlanStatus {
 Result<PlannerType> parsePlanner(const std::string& name);      ///< "bitrrt", "RRTConnect", ... any case
 Result<ObjectiveType> parseObjective(const std::string& name);  ///< "c_pos", "c_orient", "length", "weighted"
 [[nodiscard]] const std::vector<PlannerType>& allPlanners();
+/// @brief The goal GoalMode::PlannerDefault gives a planner: every valid goal configuration for
+/// the unidirectional RRTstar and LBTRRT, whose one tree reaches a goal only by a goal-biased
+/// extension that gets through (one goal state of the 6-D joint space is reached too rarely;
+/// README, Planners), the nearest one for BiTRRT, RRTConnect and PRMstar, which also grow from
+/// the goal.
+[[nodiscard]] GoalMode plannerGoalMode(PlannerType p);
 
 struct PlanSettings {
   double motionResolution = units::degToRad(0.5);  ///< [rad] max joint step of motion checks
@@ -66,7 +73,7 @@ struct PlanSettings {
 struct PlanRequest {
   JointVector start;               ///< [rad]
   std::vector<JointVector> goals;  ///< goal configurations (e.g. every IK solution of a pose) [rad]
-  GoalMode goalMode = GoalMode::Nearest;
+  GoalMode goalMode = GoalMode::PlannerDefault;
   PlannerType planner = PlannerType::BiTRRT;
   ObjectiveType objective = ObjectiveType::CPos;
   CostWeights weights;               ///< of ObjectiveType::Weighted (ignored by the others)
