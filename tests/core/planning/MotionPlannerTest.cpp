@@ -160,6 +160,29 @@ TEST(MotionPlanner, PicksTheNearestValidGoalOrAnyInAllMode) {
   EXPECT_TRUE(any.goalIndex == 1 || any.goalIndex == 2);
 }
 
+// The unidirectional planners take every valid goal configuration by default (their one tree
+// reaches a goal only by a goal-biased extension); a mode the request names wins.
+TEST(MotionPlanner, UnidirectionalPlannersTakeTheGoalRegionUnlessAskedForTheNearest) {
+  EXPECT_EQ(plannerGoalMode(PlannerType::RRTstar), GoalMode::All);
+  EXPECT_EQ(plannerGoalMode(PlannerType::LBTRRT), GoalMode::All);
+  for (auto p : {PlannerType::BiTRRT, PlannerType::RRTConnect, PlannerType::PRMstar})
+    EXPECT_EQ(plannerGoalMode(p), GoalMode::Nearest) << toString(p);
+  const auto world = test::makeCell();
+  JointVector far = test::goal1();
+  far[5] += 2 * units::kPi;  // same pose, joint 6 a turn away
+  auto r = request(PlannerType::RRTstar, test::home(), test::goal1());
+  r.goals = {far, test::goal1()};
+  EXPECT_EQ(r.goalMode, GoalMode::PlannerDefault);
+  const auto region = plan(world, test::torchTcp(), r);
+  ASSERT_TRUE(region.ok()) << region.message;
+  EXPECT_TRUE(region.goalIndex == 0 || region.goalIndex == 1);
+  r.goalMode = GoalMode::Nearest;
+  const auto nearest = plan(world, test::torchTcp(), r);
+  ASSERT_TRUE(nearest.ok()) << nearest.message;
+  EXPECT_EQ(nearest.goalIndex, 1);
+  EXPECT_TRUE(nearest.waypoints.back().isApprox(test::goal1()));
+}
+
 TEST(MotionPlanner, BadInputGetsAClearStatus) {
   const auto world = test::makeCell();
   const JointVector inBench = test::deg({0, 60, 0, 0, 30, 0});
