@@ -51,7 +51,9 @@ DemoPlanningCell demoPlanningCell() {
 }
 
 /// The cell's request (its integral cost, settings) for one transition, ended by the first
-/// solution or the iteration bound, never by the clock.
+/// solution or 400 iterations, never by the clock. RRT* to one goal state took 80 to over
+/// 1,300 iterations on these transitions; to the goal region, 4 to 82 (README, Measured).
+/// LBTRRT has no first-solution stop and runs to the bound.
 planning::PlanRequest boundedRequest(const project::CellModel& m, planning::PlannerType p, const planning::Transition& t,
                                      std::uint32_t seed) {
   auto r = project::planRequestFromCell(m).value();
@@ -60,7 +62,7 @@ planning::PlanRequest boundedRequest(const project::CellModel& m, planning::Plan
   r.goals = t.goals;
   r.seed = seed;
   r.stopAtFirstSolution = true;
-  r.maxIterations = p == planning::PlannerType::LBTRRT ? 400 : 50000;  // LBTRRT has no first-solution stop
+  r.maxIterations = 400;
   r.timeLimit = 900.0;  // far beyond the bound, even under ASan
   return r;
 }
@@ -102,7 +104,6 @@ TEST(DemoPlanners, EveryPlannerOfThePaperReachesEveryDemoTransition) {
   spec.transitions = d.transitions;
   spec.trials = 1;
   spec.base = boundedRequest(d.model, planning::PlannerType::BiTRRT, d.transitions.front(), 7);
-  spec.base.maxIterations = 400;  // LBTRRT runs to it (no first-solution stop), the others stop before
   const auto result = planning::runComparison(d.world, d.model.tool.T_flange_tcp, spec);
   ASSERT_EQ(result.trials.size(), planning::allPlanners().size() * d.transitions.size());
   for (const auto& trial : result.trials)
