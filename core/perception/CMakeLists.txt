@@ -4,8 +4,8 @@
 weldcell_add_module(perception
   SOURCES
     PointCloud.cpp CloudIO.cpp VirtualSensor.cpp ModelCloud.cpp Preprocess.cpp
-    Registration.cpp RegistrationModel.cpp PclIcp.cpp LiveCapture.cpp Sweep.cpp SweepPlot.cpp
-    private/perception/detail/KdTree.cpp private/perception/detail/Icp.cpp private/perception/detail/GlobalSearch.cpp private/perception/detail/PcdHeader.cpp
+    Registration.cpp RegistrationModel.cpp PclIcp.cpp PclFeatureRegistration.cpp SupportPlane.cpp LiveCapture.cpp Sweep.cpp SweepPlot.cpp
+    private/perception/detail/KdTree.cpp private/perception/detail/Icp.cpp private/perception/detail/GlobalSearch.cpp private/perception/detail/Coverage.cpp private/perception/detail/PcdHeader.cpp
   DEPENDS weldcell_common weldcell_geometry
   PRIVATE_LIBS
     weldcell::pcl embree TBB::tbb Threads::Threads)

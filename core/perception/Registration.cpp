@@ -12,6 +12,7 @@
 #include "common/Diagnostics.hpp"
 #include "common/Units.hpp"
 #include "perception/PclIcp.hpp"
+#include "perception/detail/Coverage.hpp"
 #include "perception/detail/GlobalSearch.hpp"
 #include "perception/detail/Icp.hpp"
 #include "perception/detail/KdTree.hpp"
@@ -74,11 +75,27 @@ std::vector<Eigen::Vector3f> subsample(const std::vector<Eigen::Vector3f>& pts, 
 namespace {
 
 struct Prepared {
-  PointCloud voxels;    ///< merged, cropped, voxel-filtered
+  PointCloud voxels;    ///< merged, cropped, voxel-filtered, the support plane removed
   PointCloud filtered;  ///< the same after DoN (== voxels without DoN)
+  SupportPlaneResult supportPlane;
+  std::size_t supportPlaneRemoved = 0;  ///< voxels removed with the plane
 };
 
-Result<Prepared> prepare(const std::vector<PointCloud>& scenes, const RegistrationSettings& s, const Progress& progress) {
+/// Finds (or takes) the support plane on the voxels and removes it with its margin from the
+/// voxels and the dense cloud DoN fits its normals on.
+void removeSupport(Prepared& out, PointCloud& merged, const RegistrationSettings& s, double partExtent) {
+  out.supportPlane = findSupportPlane(out.voxels, partExtent, s.supportPlane);
+  if (!out.supportPlane.plane) return;
+  const std::size_t before = out.voxels.size();
+  out.voxels = removeSupportPlane(out.voxels, *out.supportPlane.plane, s.supportPlane.margin);
+  merged = removeSupportPlane(merged, *out.supportPlane.plane, s.supportPlane.margin);
+  out.supportPlaneRemoved = before - out.voxels.size();
+  diagnostics::debug("registration", out.supportPlane.note + ": " + std::to_string(out.supportPlaneRemoved) +
+                                         " of " + std::to_string(before) + " voxels removed");
+}
+
+Result<Prepared> prepare(const std::vector<PointCloud>& scenes, const RegistrationSettings& s, double partExtent,
+                         const Progress& progress) {
 
   if (scenes.empty()) return Error::invalid("registration: no scene cloud given");
   if (s.crop && s.crop->box.isEmpty()) return Error::invalid("registration: the crop box is empty (min > max)");
@@ -111,6 +128,10 @@ Result<Prepared> prepare(const std::vector<PointCloud>& scenes, const Registrati
   if (progress.cancelled()) return Error::cancelled("registration: cancelled by the user");
   Prepared out;
   out.voxels = s.voxel > 0.0 ? voxelGrid(merged, s.voxel) : merged;
+  removeSupport(out, merged, s, partExtent);
+  if (out.voxels.empty())
+    return Error::invalid("registration: removing the support plane (" + out.supportPlane.note +
+                          ") leaves no scene point: the crop holds nothing above it");
   const PointCloud& voxels = out.voxels;
   out.filtered = out.voxels;
   if (s.don) {
@@ -131,8 +152,8 @@ Result<Prepared> prepare(const std::vector<PointCloud>& scenes, const Registrati
 }  // namespace
 
 Result<PointCloud> preprocessScene(const std::vector<PointCloud>& scenes, const RegistrationSettings& s,
-                                   const Progress& progress) {
-  auto p = prepare(scenes, s, progress);
+                                   double partExtent, const Progress& progress) {
+  auto p = prepare(scenes, s, partExtent, progress);
   if (!p) return p.error();
   return std::move(p->filtered);
 }
@@ -181,13 +202,19 @@ Result<Inputs> checkInputs(const RegistrationModel& given, const std::vector<Poi
   if (s.maxIterations < 1) return Error::invalid("registration: max iterations must be at least 1");
   if (!(s.maxCorrespondenceDistance > 0.0) || !(s.inlierDistance > 0.0))
     return Error::invalid("registration: correspondence and inlier distances must be positive");
+  if (!(s.minInlierRatio >= 0.0 && s.minInlierRatio <= 1.0) || !(s.minCoverage >= 0.0 && s.minCoverage <= 1.0))
+    return Error::invalid("registration: the minimum inlier ratio and coverage must lie in [0, 1]");
+  if (!(s.coverageDistance > 0.0)) return Error::invalid("registration: the coverage distance must be positive");
+  if (s.supportPlane.enabled && !s.supportPlane.known && (!(s.supportPlane.distance > 0.0) || !(s.supportPlane.margin >= 0.0)))
+    return Error::invalid("registration: the support plane's RANSAC distance must be positive and its margin not negative");
   std::optional<RegistrationModel> again;  // prepared at another coarse voxel: prepare for this call
   if (std::abs(given.coarseVoxel() - s.coarseVoxel) > 1e-9) {
     auto m = prepareModel(given.cloud(), s);
     if (!m) return m.error();
     again = std::move(*m);
   }
-  auto scene = prepare(scenes, s, progress);
+  const RegistrationModel& model = again ? *again : given;
+  auto scene = prepare(scenes, s, model.cloud().bounds().diagonal().norm(), progress);
   if (!scene) return scene.error();
   if (scene->filtered.size() < 30)
     return Error::invalid("registration: only " + std::to_string(scene->filtered.size()) +
@@ -329,8 +356,18 @@ const Refined& pick(const std::vector<Refined>& refined, const RegistrationSetti
   });
 }
 
-/// The result of the best start: its pose and scores, whether it is trusted, and why not.
-RegistrationResult describe(const Refined& best, const RegistrationSettings& s, bool global, const std::string& how) {
+std::string percent(double f) {
+  std::ostringstream m;
+  m.precision(3);
+  m << 100.0 * f << "%";
+  return m.str();
+}
+
+/// The verdict on the best start: converged only when the pose explains the scene (inliers),
+/// the model's visible surface is covered and a resting part is not tilted beyond maxTilt;
+/// the message names every test that failed and by how much.
+RegistrationResult describe(const Refined& best, const RegistrationSettings& s, const std::string& how,
+                            const detail::PreparedModel& pm, const Prepared& scene, const detail::KdTree& sceneTree) {
   RegistrationResult r;
   const detail::Score& sc = best.score;
   r.T_scene_model = best.T.inverse();
@@ -338,27 +375,50 @@ RegistrationResult describe(const Refined& best, const RegistrationSettings& s, 
   r.fitness = sc.fitness;
   r.rmse = std::sqrt(sc.fitness);
   r.inlierRatio = sc.inlierRatio;
-  // Every start may end tilted (a part cut by the crop leaves a piece that fits turned over):
-  // the part rests upright, so such a pose is not passed off as found.
-  const bool bestTilted = tilted(best, s, global);
-  r.converged = geometry::isFinite(r.T_scene_model) && sc.inlierRatio >= s.minInlierRatio && !bestTilted;
+  r.supportPlane = scene.supportPlane.plane;
+  r.supportPlanePoints = scene.supportPlaneRemoved;
+  r.supportPlaneNote = scene.supportPlane.note;
   if (!geometry::isFinite(r.T_scene_model)) {
     r.message = "registration diverged (non-finite transform)";
-  } else if (bestTilted) {
-    std::ostringstream m;
-    m.precision(3);
-    m << "the best pose found is tilted by " << units::radToDeg(detail::tiltFromUpright(best.T, s.uprightRotation))
-      << " deg from upright (at most " << units::radToDeg(s.maxTilt)
-      << " deg allowed): the part was not found resting as the virtual one does";
-    r.message = m.str();
-  } else if (!r.converged) {
-    std::ostringstream m;
-    m.precision(3);
-    m << "only " << 100.0 * sc.inlierRatio << "% of the scene points lie within " << mm(s.inlierDistance)
-      << " of the model (need " << 100.0 * s.minInlierRatio << "%): the model was not found in the scene";
+    return r;
+  }
+  r.tilt = detail::tiltFromUpright(best.T, s.uprightRotation);
+  r.coverage = detail::topSurfaceCoverage(pm.coarse, r.T_scene_model, sceneTree, s.coverageDistance, pm.coarseVoxel,
+                                          s.crop, r.supportPlane, s.supportPlane.margin)
+                   .ratio();
+  std::vector<std::string> failed;
+  std::ostringstream m;
+  m.precision(3);
+  if (sc.inlierRatio < s.minInlierRatio) {
+    m << "inliers: only " << percent(sc.inlierRatio) << " of the scene points (cropped, support plane removed) lie within "
+      << mm(s.inlierDistance) << " of the model, " << percent(s.minInlierRatio) << " needed ("
+      << percent(s.minInlierRatio - sc.inlierRatio) << " short)";
+    failed.push_back(m.str());
+    m.str("");
+  }
+  if (r.coverage < s.minCoverage) {
+    m << "coverage: only " << percent(r.coverage) << " of the model's top surface has a scene point within "
+      << mm(s.coverageDistance) << ", " << percent(s.minCoverage) << " needed (" << percent(s.minCoverage - r.coverage)
+      << " short)";
+    failed.push_back(m.str());
+    m.str("");
+  }
+  // A resting part (a part cut by the crop leaves a piece that fits turned over) is not
+  // passed off as found tilted.
+  if (s.maxTilt < units::kPi && r.tilt > s.maxTilt) {
+    m << "tilt: the pose is tilted by " << units::radToDeg(r.tilt) << " deg from upright, at most "
+      << units::radToDeg(s.maxTilt) << " deg allowed (" << units::radToDeg(r.tilt - s.maxTilt)
+      << " deg over): the part was not found resting";
+    failed.push_back(m.str());
+    m.str("");
+  }
+  r.converged = failed.empty();
+  if (r.converged) {
+    m << how << "; inliers " << percent(sc.inlierRatio) << ", coverage " << percent(r.coverage) << ", tilt "
+      << units::radToDeg(r.tilt) << " deg";
     r.message = m.str();
   } else {
-    r.message = how;
+    for (std::size_t k = 0; k < failed.size(); ++k) r.message += (k ? "; " : "") + failed[k];
   }
   return r;
 }
@@ -414,7 +474,8 @@ Result<RegistrationResult> registerModel(const RegistrationModel& preparedModel,
   if (progress.cancelled()) return cancelled();
   const std::string how =
       starts->how + (s.method == RegistrationMethod::Icp ? "PCL point-to-point ICP" : "point-to-plane ICP");
-  RegistrationResult r = describe(best, s, global, how);
+  const detail::KdTree sceneTree(in->scene.voxels.points);
+  RegistrationResult r = describe(best, s, how, pm, in->scene, sceneTree);
   r.scenePoints = source.size();
   noteCropReach(r, pm, s);
   r.time = clock.seconds();

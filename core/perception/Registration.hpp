@@ -14,6 +14,7 @@
 #include "perception/PointCloud.hpp"
 #include "perception/Preprocess.hpp"
 #include "perception/RegistrationModel.hpp"
+#include "perception/SupportPlane.hpp"
 
 namespace weldcell::perception {
 
@@ -33,6 +34,11 @@ struct RegistrationSettings {
 
   // Preprocessing of the scene
   std::optional<CropBox> crop;          ///< none: keep every point
+  /// The support plane (bench or table top) under the part: removed with its margin from the
+  /// cropped scene before DoN and the global search, whatever the crop says. Known (a
+  /// project's workbench) or searched (RANSAC; accepted only when largest, at the bottom and
+  /// wider than the part, so a part lying on its side keeps its faces).
+  SupportPlaneSettings supportPlane;
   double voxel = 0.004;                 ///< scene voxel leaf [m] (0: none)
   /// DoN of the pipeline; none: skip. The paper's r2 = 50 mm and threshold 0.1, but r1 = 12 mm:
   /// at Kinect noise (sigma_z 3-6 mm at 1.5-2 m) and pixel spacing (z / 365 = 5 mm at 2 m) a
@@ -60,8 +66,15 @@ struct RegistrationSettings {
   double maxTilt = units::kPi;
   double coarseVoxel = 0.012;           ///< model/scene voxel for the search [m]
 
-  // Acceptance
-  double minInlierRatio = 0.3;          ///< below: converged = false
+  // The verdict: converged only when every test passes (the message names those that fail).
+  /// Scene points (cropped, plane-free) within inlierDistance of the model: at least this
+  /// fraction. The inlier distance is set by the sensor noise (Kinect sigma_z 3-6 mm at
+  /// 1.5-2 m; a lidar's ~2 mm): 10 mm by default.
+  double minInlierRatio = 0.6;
+  /// The model's top surface (seen from above, inside the crop, above the support plane's
+  /// margin) with a scene point within coverageDistance: at least this fraction.
+  double minCoverage = 0.4;
+  double coverageDistance = 0.015;      ///< [m]
   double maxModelToSceneExtent = 4.0;   ///< model diagonal / scene diagonal above this: refuse
   std::uint64_t seed = 1;               ///< subsampling
 };
@@ -78,6 +91,11 @@ struct RegistrationResult {
   int iterations = 0;        ///< ICP iterations of the final stage
   double time = 0.0;         ///< wall time of the whole call [s]
   std::size_t scenePoints = 0;  ///< points that went into the final ICP
+  double coverage = 0.0;     ///< fraction of the model's top surface the scene shows (minCoverage)
+  double tilt = 0.0;         ///< of the part's upright axis from the vertical [rad]
+  std::optional<Plane> supportPlane;  ///< the plane removed from the scene, if any
+  std::size_t supportPlanePoints = 0; ///< scene voxels removed with it
+  std::string supportPlaneNote;       ///< what was found, or why a plane found was kept
   std::string message;       ///< why it did not converge, or what was done
 };
 
@@ -99,8 +117,10 @@ Result<RegistrationResult> registerModel(const RegistrationModel& model, const s
 /// @brief RegistrationModel::prepare with the coarse voxel and normal radius `settings` imply.
 Result<RegistrationModel> prepareModel(const PointCloud& model, const RegistrationSettings& settings = {});
 
-/// @brief The scene part of registerModel alone: merge, crop, voxel, DoN.
+/// @brief The scene part of registerModel alone: merge, crop, voxel, support plane, DoN.
+/// `partExtent` [m] (the model's bounding-box diagonal) is what a searched support plane must
+/// be wider than.
 Result<PointCloud> preprocessScene(const std::vector<PointCloud>& scenes, const RegistrationSettings& settings,
-                                   const Progress& progress = Progress::none());
+                                   double partExtent, const Progress& progress = Progress::none());
 
 }  // namespace weldcell::perception

@@ -1,6 +1,6 @@
 weldcell_add_gtest(weldcell_perception_tests
   SOURCES VirtualSensorTest.cpp CloudIOTest.cpp CloudHostileInputTest.cpp ModelCloudTest.cpp PreprocessTest.cpp
-    RegistrationTest.cpp RegistrationModelTest.cpp KdTreeTest.cpp SweepTest.cpp
+    RegistrationTest.cpp RegistrationModelTest.cpp KdTreeTest.cpp SweepTest.cpp SupportPlaneTest.cpp
   LABELS core
   LIBS weldcell_perception)
 weldcell_add_gtest(weldcell_perception_slow_tests

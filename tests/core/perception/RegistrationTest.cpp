@@ -161,7 +161,8 @@ TEST(RegistrationInput, AWrongModelIsNotConverged) {
   auto r = registerModel(*box, scenes::capture(scenes::nominalPose(), 1), settingsFor(RegistrationMethod::GlobalIcp));
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_FALSE(r->converged);
-  EXPECT_NE(r->message.find("not found"), std::string::npos);
+  // the verdict names the test that failed and by how much
+  EXPECT_NE(r->message.find("needed"), std::string::npos) << r->message;
 }
 
 TEST(RegistrationInput, CancellationIsReported) {
