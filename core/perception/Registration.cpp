@@ -151,6 +151,12 @@ Result<Prepared> prepare(const std::vector<PointCloud>& scenes, const Registrati
 
 }  // namespace
 
+double horizontalExtent(const PointCloud& model, const Eigen::Matrix3d& uprightRotation) {
+  Eigen::AlignedBox2d box;
+  for (const auto& p : model.points) box.extend((uprightRotation * p.cast<double>()).head<2>());
+  return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+
 Result<PointCloud> preprocessScene(const std::vector<PointCloud>& scenes, const RegistrationSettings& s,
                                    double partExtent, const Progress& progress) {
   auto p = prepare(scenes, s, partExtent, progress);
@@ -214,7 +220,7 @@ Result<Inputs> checkInputs(const RegistrationModel& given, const std::vector<Poi
     again = std::move(*m);
   }
   const RegistrationModel& model = again ? *again : given;
-  auto scene = prepare(scenes, s, model.cloud().bounds().diagonal().norm(), progress);
+  auto scene = prepare(scenes, s, horizontalExtent(model.cloud(), s.uprightRotation), progress);
   if (!scene) return scene.error();
   if (scene->filtered.size() < 30)
     return Error::invalid("registration: only " + std::to_string(scene->filtered.size()) +

@@ -117,9 +117,12 @@ Result<RegistrationResult> registerModel(const RegistrationModel& model, const s
 /// @brief RegistrationModel::prepare with the coarse voxel and normal radius `settings` imply.
 Result<RegistrationModel> prepareModel(const PointCloud& model, const RegistrationSettings& settings = {});
 
+/// @brief The diagonal of the model's footprint resting at `uprightRotation` (its bounding box
+/// in the horizontal plane) [m]: no horizontal face of the part is wider, whatever its yaw.
+[[nodiscard]] double horizontalExtent(const PointCloud& model, const Eigen::Matrix3d& uprightRotation);
+
 /// @brief The scene part of registerModel alone: merge, crop, voxel, support plane, DoN.
-/// `partExtent` [m] (the model's bounding-box diagonal) is what a searched support plane must
-/// be wider than.
+/// `partExtent` [m] is what a searched support plane must be wider than (horizontalExtent).
 Result<PointCloud> preprocessScene(const std::vector<PointCloud>& scenes, const RegistrationSettings& settings,
                                    double partExtent, const Progress& progress = Progress::none());
 

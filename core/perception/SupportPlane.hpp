@@ -45,8 +45,8 @@ struct SupportPlaneResult {
 /// @brief Finds the dominant horizontal plane of `cloud` (scene frame, z up) and accepts it as
 /// the support only when it is the largest plane perpendicular to the vertical, lies at the
 /// bottom (settings.maxBelowFraction) and is wider than the part (its in-plane extent, 2nd to
-/// 98th percentile, beyond `partExtent`, the diagonal of the model's bounding box: no face of
-/// the part is that wide, so a part lying on its side keeps its faces). Deterministic (PCL's
+/// 98th percentile, beyond `partExtent`, the diagonal of the resting model's footprint: no
+/// horizontal face of the part is that wide, so a part lying on its side keeps its faces). Deterministic (PCL's
 /// fixed RANSAC seed). With `settings.known` that plane is returned as is.
 [[nodiscard]] SupportPlaneResult findSupportPlane(const PointCloud& cloud, double partExtent,
                                                   const SupportPlaneSettings& settings);
