@@ -104,8 +104,18 @@ Result<std::vector<perception::PointCloud>> captureCellLive(const CellModel& mod
   return clouds;
 }
 
+perception::Plane workbenchTopPlane(const Cell& cell) {
+  const geometry::Pose T = cell.workbench.T_world_top();
+  perception::Plane plane;
+  plane.normal = T.linear().col(2).normalized();
+  if (plane.normal.z() < 0.0) plane.normal = -plane.normal;
+  plane.offset = plane.normal.dot(T.translation());
+  return plane;
+}
+
 perception::RegistrationSettings cellRegistrationSettings(const CellModel& model, double margin) {
   perception::RegistrationSettings s;
+  s.supportPlane.known = workbenchTopPlane(model.cell);
   s.uprightRotation = model.cell.workpiece.T_world_part.linear();
   s.maxTilt = perception::kRestingMaxTilt;
   s.crop = defaultCropBox(model.cell, model.workpiece, margin);

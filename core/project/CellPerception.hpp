@@ -56,8 +56,12 @@ Result<std::vector<perception::PointCloud>> captureCell(const CellModel& model, 
 Result<std::vector<perception::PointCloud>> captureCellLive(const CellModel& model,
                                                             const Progress& progress = Progress::none());
 
+/// @brief The workbench's top as the support plane under the part (world frame, normal up).
+[[nodiscard]] perception::Plane workbenchTopPlane(const Cell& cell);
+
 /// @brief Registration settings for the cell: the virtual part's rotation as the known upright
-/// rotation and defaultCropBox(margin) as the crop; everything else at its default.
+/// rotation, defaultCropBox(margin) as the crop and the workbench top as the known support
+/// plane; everything else at its default.
 [[nodiscard]] perception::RegistrationSettings cellRegistrationSettings(const CellModel& model, double margin = 0.35);
 
 }  // namespace weldcell::project

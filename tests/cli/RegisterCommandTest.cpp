@@ -153,6 +153,46 @@ TEST(RegisterCommand, FindsTheRealTeeInItsScanWithoutAGuessAtTheDefaults) {
   EXPECT_GT(j["inlier_ratio"].get<double>(), 0.9);
 }
 
+TEST(RegisterCommand, ALooseCropIntoTheTableFindsTheTeeAndClutterIsAnHonestNo) {
+  // The new user: the crop's bottom 2 cm below the table top (the table then fills most
+  // of the crop). The table is found and removed; the tee is found. With the plane kept
+  // (--support-plane off) the pose found is ~60 mm and ~17 deg off with a third of the scene
+  // explained: the command says which tests failed and exits 1.
+  WELDCELL_REQUIRE_SHARED_DATA();
+  const auto dir = sharedDataDir() / "scans/thillRobot_seam_detection";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  const auto run = [&](const std::string& plane) {
+    return runCli({"register", "--model", (dir / "ply_images/table_tee/8in10in_tee_01.ply").string(), "--scene",
+                   (dir / "pcd_images/table_tee/table_8in10in_tee_x0y24.pcd").string(), "--crop",
+                   "-0.1,0.5,-0.9,-0.4,-0.02,0.3", "--support-plane", plane, "--json"});
+  };
+  const auto loose = run("auto");
+  ASSERT_EQ(loose.exitCode, 0) << loose.err << loose.out;
+  auto j = nlohmann::json::parse(loose.out);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_GT(j["support_plane_points"].get<int>(), 1000) << j["support_plane_note"];
+  EXPECT_NEAR(j["support_plane"]["offset"].get<double>(), -0.004, 0.004) << j.dump();
+  EXPECT_NEAR(j["translation"][0].get<double>(), 0.0, 0.015) << j.dump();
+  EXPECT_NEAR(j["translation"][1].get<double>(), -0.6096, 0.015) << j.dump();
+  EXPECT_NEAR(j["translation"][2].get<double>(), 0.0254, 0.015) << j.dump();
+  EXPECT_LT(j["tilt_deg"].get<double>(), 3.0) << j.dump();
+  EXPECT_GE(j["inlier_ratio"].get<double>(), 0.6);
+  EXPECT_GE(j["coverage"].get<double>(), 0.4);
+
+  const auto kept = run("off");
+  EXPECT_EQ(kept.exitCode, 1) << kept.out;
+  j = nlohmann::json::parse(kept.out);
+  EXPECT_FALSE(j["converged"].get<bool>());
+  EXPECT_EQ(j["support_plane_points"].get<int>(), 0);
+  EXPECT_LT(j["inlier_ratio"].get<double>(), 0.5);
+  const std::string message = j["message"].get<std::string>();
+  EXPECT_NE(message.find("inliers: only"), std::string::npos) << message;
+  EXPECT_NE(message.find("needed"), std::string::npos) << message;
+  EXPECT_NE(kept.err.find("did not converge"), std::string::npos) << kept.err;
+  EXPECT_EQ(run("sideways").exitCode, 1);  // a bad --support-plane is named
+  EXPECT_NE(run("sideways").err.find("--support-plane"), std::string::npos);
+}
+
 TEST(RegisterCommand, BadInputIsAClearError) {
   TempDir dir;
   writeStl(dir / "L.stl");

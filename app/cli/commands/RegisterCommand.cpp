@@ -6,6 +6,7 @@
 #include "PerceptionCell.hpp"
 #include "common/Units.hpp"
 #include "perception/CloudIO.hpp"
+#include "project/CellPerception.hpp"
 #include "project/ProjectFile.hpp"
 #include "project/WorkpiecePose.hpp"
 
@@ -15,13 +16,15 @@ namespace register_command {  // file-local (named: the CLI is a unity build)
 struct Options {
   std::string project, model, crop, init, method = "global-icp", don, save, upright;
   double maxTiltDeg = units::radToDeg(perception::kRestingMaxTilt);
-  bool maxTiltGiven = false;  ///< --max-tilt was on the command line
   std::vector<std::string> scenes;
   int maxIterations = 40;
   double maxDistance = 0.05;
   double voxel = 0.004;
   double modelVoxel = 0.003;
   double margin = 0.3;
+  std::string supportPlane = "auto";
+  double minInliers = perception::RegistrationSettings{}.minInlierRatio;
+  double minCoverage = perception::RegistrationSettings{}.minCoverage;
   bool json = false;
 };
 
@@ -59,6 +62,7 @@ int run(const Options& o, const Context& ctx) {
     model = std::move(*m);
     s.uprightRotation = pc->cell.workpiece.T_world_part.linear();
     s.crop = defaultCrop(*pc, o.margin);
+    s.supportPlane.known = project::workbenchTopPlane(pc->cell);
   } else {
     auto m = loadModel(o.model, ms);
     if (!m) return ctx.fail(m.error());
@@ -75,16 +79,29 @@ int run(const Options& o, const Context& ctx) {
                                  {units::degToRad((*v)[0]), units::degToRad((*v)[1]), units::degToRad((*v)[2])})
             .linear();
   }
-  if (pc || !o.upright.empty() || o.maxTiltGiven) {
-    if (!(o.maxTiltDeg > 0.0 && o.maxTiltDeg <= 180.0))
-      return ctx.fail(Error::invalid("--max-tilt: " + std::to_string(o.maxTiltDeg) + " is not in (0, 180] deg"));
-    s.maxTilt = units::degToRad(o.maxTiltDeg);
-  }
+  // The part rests (in its cell, or on the support plane under it with the model's z or
+  // --upright up: the global search looks for it so): tilted beyond --max-tilt is not found.
+  if (!(o.maxTiltDeg > 0.0 && o.maxTiltDeg <= 180.0))
+    return ctx.fail(Error::invalid("--max-tilt: " + std::to_string(o.maxTiltDeg) + " is not in (0, 180] deg"));
+  s.maxTilt = o.maxTiltDeg >= 180.0 ? units::kPi : units::degToRad(o.maxTiltDeg);
   if (!o.crop.empty()) {
     auto box = parseCrop(o.crop);
     if (!box) return ctx.fail(box.error());
     s.crop = perception::CropBox{*box, pc ? pc->cell.T_world_work : geometry::Pose::Identity()};
   }
+  if (o.supportPlane == "off") {
+    s.supportPlane.enabled = false;
+  } else if (o.supportPlane == "find") {
+    s.supportPlane.known.reset();
+  } else if (o.supportPlane != "auto") {
+    return ctx.fail(Error::invalid("--support-plane: expected auto, find or off, got '" + o.supportPlane + "'"));
+  }
+  if (!(o.minInliers >= 0.0 && o.minInliers <= 1.0))
+    return ctx.fail(Error::invalid("--min-inliers: " + std::to_string(o.minInliers) + " is not in [0, 1]"));
+  if (!(o.minCoverage >= 0.0 && o.minCoverage <= 1.0))
+    return ctx.fail(Error::invalid("--min-coverage: " + std::to_string(o.minCoverage) + " is not in [0, 1]"));
+  s.minInlierRatio = o.minInliers;
+  s.minCoverage = o.minCoverage;
   std::vector<perception::PointCloud> scenes;
   for (const auto& f : o.scenes) {
     auto c = perception::loadCloud(f, "world");
@@ -107,6 +124,13 @@ int run(const Options& o, const Context& ctx) {
   j["iterations"] = r->iterations;
   j["time_s"] = r->time;
   j["scene_points"] = r->scenePoints;
+  j["coverage"] = r->coverage;
+  j["tilt_deg"] = units::radToDeg(r->tilt);
+  j["support_plane_points"] = r->supportPlanePoints;
+  j["support_plane"] = r->supportPlane ? nlohmann::json{{"normal", {r->supportPlane->normal.x(), r->supportPlane->normal.y(), r->supportPlane->normal.z()}},
+                                                        {"offset", r->supportPlane->offset}}
+                                       : nlohmann::json(nullptr);
+  j["support_plane_note"] = r->supportPlaneNote;
   j["method"] = perception::toString(s.method);
   j["message"] = r->message;
   if (!o.save.empty()) j["saved"] = o.save;
@@ -119,7 +143,9 @@ int run(const Options& o, const Context& ctx) {
             << "  T_world_part translation [m]: " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n'
             << "  roll pitch yaw [deg]: " << rpy[0] << ' ' << rpy[1] << ' ' << rpy[2] << '\n'
             << "  fitness " << r->fitness * 1e6 << " mm^2, rmse " << r->rmse * 1000 << " mm, inliers "
-            << r->inlierRatio * 100 << " %, " << r->iterations << " iterations, " << r->time << " s\n";
+            << r->inlierRatio * 100 << " %, coverage " << r->coverage * 100 << " %, tilt "
+            << units::radToDeg(r->tilt) << " deg, " << r->iterations << " iterations, " << r->time << " s\n"
+            << "  support plane: " << (r->supportPlaneNote.empty() ? std::string("none") : r->supportPlaneNote) << '\n';
   }
   if (!r->converged) {
     ctx.err << "weldcell-cli: error: registration did not converge: " << r->message << '\n';
@@ -139,10 +165,8 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
                  "With --model: roll,pitch,yaw [deg] that set the model as it rests in the scene (the global search "
                  "turns it about the scene's vertical only); default 0,0,0, the model's z up. Not with PROJECT: its "
                  "part rests as the virtual one does");
-  CLI::Option* maxTilt =
-      sub.add_option("--max-tilt", opt->maxTiltDeg,
-                     "Poses tilted further from upright are not accepted [deg] (default 30; with --model and no "
-                     "--upright: any)");
+  sub.add_option("--max-tilt", opt->maxTiltDeg,
+                     "Poses tilted further from upright are not converged [deg] (default 30; 180: any)");
   sub.add_option("--method", opt->method, "icp (PCL point-to-point) | icp-plane | global-icp");
   sub.add_option("--don", opt->don,
                  "Difference of Normals r1,r2,threshold [m, m, -], or off. Default 0.012,0.05,0.1: the paper's "
@@ -152,12 +176,17 @@ std::function<int(const Context&)> setup(CLI::App& sub) {
   sub.add_option("--voxel", opt->voxel, "Scene voxel leaf [m]");
   sub.add_option("--model-voxel", opt->modelVoxel, "Voxel leaf of a model cloud made from a mesh [m]");
   sub.add_option("--crop-margin", opt->margin, "With PROJECT and no --crop: margin around the workpiece [m]");
+  sub.add_option("--support-plane", opt->supportPlane,
+                 "The plane under the part, removed before the search: auto (a PROJECT's workbench top; without one "
+                 "found by RANSAC when it is the largest, at the bottom and wider than the part), find (RANSAC even "
+                 "with a PROJECT), off");
+  sub.add_option("--min-inliers", opt->minInliers,
+                 "Converged only when this fraction of the cropped, plane-free scene lies within 10 mm of the model");
+  sub.add_option("--min-coverage", opt->minCoverage,
+                 "Converged only when this fraction of the model's top surface has a scene point within 15 mm");
   sub.add_option("--save", opt->save, "With PROJECT: write the project with the found T_world_part here");
   sub.add_flag("--json", opt->json, "Print the result as JSON");
-  return [opt, maxTilt](const Context& ctx) {
-    opt->maxTiltGiven = maxTilt->count() > 0;
-    return run(*opt, ctx);
-  };
+  return [opt](const Context& ctx) { return run(*opt, ctx); };
 }
 
 const Registrar registrar{{"register", "Locate the workpiece in scene clouds: crop, DoN, global guess, ICP", setup}};

@@ -5,6 +5,7 @@
 #include "PerceptionCell.hpp"
 #include "common/Units.hpp"
 #include "perception/Sweep.hpp"
+#include "project/CellPerception.hpp"
 
 namespace weldcell::cli {
 namespace sweep_command {  // file-local (named: the CLI is a unity build)
@@ -57,6 +58,7 @@ int run(const Options& o, const Context& ctx) {
   s.registration.maxTilt = perception::kRestingMaxTilt;
   const double reach = *axis == perception::SweepAxis::Yaw ? 0.0 : std::abs(o.max);
   s.registration.crop = defaultCrop(*pc, 0.3 + reach);
+  s.registration.supportPlane.known = project::workbenchTopPlane(pc->cell);
   std::vector<perception::SweepMethod> methods{{o.method, s.registration}};
   if (compare) {
     methods.push_back({o.compare, s.registration});
