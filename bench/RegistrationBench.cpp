@@ -1,7 +1,9 @@
 // Registration speed and accuracy: WeldCell's pipeline (crop, DoN, global + ICP, no initial
-// guess) against PCL's default IterativeClosestPoint (from the virtual pose) on the same two
-// 512x424 virtual captures of a Y joint with a bench and clamps. Counters: pose errors [mm,
-// deg], and in BM_SpeedRatio the time and pose error of each and their ratio in one run. The pipeline runs
+// guess) against PCL's default IterativeClosestPoint (from the virtual pose) and PCL's
+// feature-based global registration (FPFH + SampleConsensusPrerejective + ICP, no initial
+// guess) on the same two 512x424 virtual captures of a Y joint with a bench and clamps.
+// Counters: pose errors [mm, deg], and in BM_SpeedRatio the time and pose error of each and
+// the ratios in one run. The pipeline runs
 // against the model prepared once (its kd-trees and coarse copy: BM_PrepareModel), as the
 // sweep and the GUI do; BM_Pipeline_WithModelPreparation prepares it on every call.
 // Diagnosis knobs (environment): WC_VERBOSE=1 prints stage timings; WC_NOISE_NONE, WC_NO_CLAMPS,
@@ -17,6 +19,7 @@
 #include "common/Units.hpp"
 #include "geometry/TubularJoint.hpp"
 #include "perception/ModelCloud.hpp"
+#include "perception/PclFeatureRegistration.hpp"
 #include "perception/PclIcp.hpp"
 #include "perception/Registration.hpp"
 #include "perception/VirtualSensor.hpp"
@@ -102,7 +105,7 @@ geometry::Pose runPipeline(const Fixture& f, bool prepareEachTime = false) {
   if (std::getenv("WC_DON_R1")) s.don->r1 = std::atof(std::getenv("WC_DON_R1"));
   if (std::getenv("WC_DON_T")) s.don->threshold = std::atof(std::getenv("WC_DON_T"));
   if (std::getenv("WC_VERBOSE")) {
-    auto pre = preprocessScene(f.scenes, s);
+    auto pre = preprocessScene(f.scenes, s, horizontalExtent(f.model, Eigen::Matrix3d::Identity()));
     if (pre) std::fprintf(stderr, "DoN kept %zu\n", pre->size());
   }
   if (std::getenv("WC_PTS")) s.maxScenePoints = std::strtoul(std::getenv("WC_PTS"), nullptr, 10);
@@ -121,6 +124,23 @@ geometry::Pose runPclDefault(const Fixture& f) {
   return out.T_target_source.inverse();
 }
 
+geometry::Pose runPclFeature(const Fixture& f) {
+  // Source: the cropped scene, target: the model; no initial guess.
+  PclFeatureRegistrationOptions o;
+  if (const char* v = std::getenv("WC_FPFH_VOXEL")) {  // every length scaled with the voxel
+    const double k = std::atof(v) / o.voxel;
+    o.voxel *= k;
+    o.normalRadius *= k;
+    o.featureRadius *= k;
+    o.maxCorrespondenceDistance *= k;
+  }
+  const auto out = pclFeatureRegistration(f.croppedScene, f.model.points, o);
+  if (std::getenv("WC_VERBOSE"))
+    std::fprintf(stderr, "fpfh: features %.3f s, ransac %.3f s (converged %d, inliers %.2f), icp %.3f s\n",
+                 out.featureSeconds, out.ransacSeconds, out.converged, out.inlierFraction, out.icpSeconds);
+  return out.T_target_source.inverse();
+}
+
 void BM_Pipeline_CropDonGlobalIcp(benchmark::State& state) {
   const Fixture& f = Fixture::get();
   geometry::Pose T;
@@ -133,7 +153,7 @@ void BM_Preprocess_CropVoxelDon(benchmark::State& state) {  // the pipeline's fi
   const Fixture& f = Fixture::get();
   std::size_t kept = 0;
   for (auto _ : state) {
-    auto p = preprocessScene(f.scenes, f.settings);
+    auto p = preprocessScene(f.scenes, f.settings, horizontalExtent(f.model, Eigen::Matrix3d::Identity()));
     kept = p ? p->size() : 0;
     benchmark::DoNotOptimize(kept);
   }
@@ -161,24 +181,39 @@ void BM_PclDefaultIcp(benchmark::State& state) {
   state.counters["scene_points"] = static_cast<double>(f.croppedScene.size());
 }
 
+void BM_PclFeatureGlobal(benchmark::State& state) {
+  const Fixture& f = Fixture::get();
+  geometry::Pose T;
+  for (auto _ : state) benchmark::DoNotOptimize(T = runPclFeature(f));
+  report(state, T, f.T_true);
+}
+
 void BM_SpeedRatio(benchmark::State& state) {
   const Fixture& f = Fixture::get();
-  double tp = 0, tq = 0;
+  double tp = 0, tq = 0, tf = 0;
   int n = 0;
-  geometry::Pose Tp, Tq;
+  geometry::Pose Tp, Tq, Tf;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(Tp = runPipeline(f));
     const auto t1 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(Tq = runPclDefault(f));
     const auto t2 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(Tf = runPclFeature(f));
+    const auto t3 = std::chrono::steady_clock::now();
     tp += std::chrono::duration<double>(t1 - t0).count();
     tq += std::chrono::duration<double>(t2 - t1).count();
+    tf += std::chrono::duration<double>(t3 - t2).count();
     ++n;
   }
   state.counters["pipeline_s"] = tp / n;
   state.counters["pcl_default_icp_s"] = tq / n;
   state.counters["speedup"] = tq / tp;
+  state.counters["pcl_fpfh_s"] = tf / n;
+  state.counters["speedup_vs_fpfh"] = tf / tp;
+  const auto ef = geometry::poseError(Tf, f.T_true);
+  state.counters["fpfh_err_mm"] = ef.translation * 1000.0;
+  state.counters["fpfh_err_deg"] = units::radToDeg(ef.rotation);
   const auto ep = geometry::poseError(Tp, f.T_true), eq = geometry::poseError(Tq, f.T_true);
   state.counters["pipeline_err_mm"] = ep.translation * 1000.0;
   state.counters["pipeline_err_deg"] = units::radToDeg(ep.rotation);
@@ -191,6 +226,7 @@ BENCHMARK(BM_Preprocess_CropVoxelDon)->Unit(benchmark::kMillisecond)->MinTime(1.
 BENCHMARK(BM_Pipeline_WithModelPreparation)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PrepareModel)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_PclDefaultIcp)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_PclFeatureGlobal)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_SpeedRatio)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

@@ -11,3 +11,6 @@ weldcell_add_module(perception
     weldcell::pcl embree TBB::tbb Threads::Threads)
 # Internals: "perception/detail/X.hpp" from private/, an include root of this target only.
 target_include_directories(weldcell_perception PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)
+# PCL's SampleConsensusPrerejective instantiates Eigen's umeyama on float 3-vectors, where GCC 12
+# reports -Warray-bounds inside Eigen's SSE loads (third-party code; not ours to fix).
+set_source_files_properties(PclFeatureRegistration.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
