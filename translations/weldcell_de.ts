@@ -2364,8 +2364,28 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>&lt;b&gt;%1&lt;/b&gt; after %2 iterations, %3 s&lt;br&gt;fitness %4 mm², RMSE %5 mm, inliers %6 %&lt;br&gt;T_world_part: %7</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt; nach %2 Iterationen, %3 s&lt;br&gt;Fitness %4 mm², RMSE %5 mm, Inlier %6 %&lt;br&gt;T_world_part: %7</translation>
+        <source>&lt;b&gt;%1&lt;/b&gt; after %2 iterations, %3 s&lt;br&gt;fitness %4 mm², RMSE %5 mm, inliers %6 %, coverage %7 %, tilt %8°&lt;br&gt;T_world_part: %9</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; nach %2 Iterationen, %3 s&lt;br&gt;Fitness %4 mm², RMSE %5 mm, Inlier %6 %, Abdeckung %7 %, Neigung %8°&lt;br&gt;T_world_part: %9</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;verdict: %1</source>
+        <translation>&lt;br&gt;Urteil: %1</translation>
+    </message>
+    <message>
+        <source>Apply anyway (the pose did not pass the verdict)</source>
+        <translation>Trotzdem übernehmen (die Pose hat das Urteil nicht bestanden)</translation>
+    </message>
+    <message>
+        <source>Allow Apply of a pose that was not converged: the verdict&apos;s failed tests are shown above</source>
+        <translation>Übernehmen einer nicht konvergierten Pose erlauben: die nicht bestandenen Prüfungen des Urteils stehen oben</translation>
+    </message>
+    <message>
+        <source>Apply registration (not converged, overridden)</source>
+        <translation>Registrierung übernehmen (nicht konvergiert, erzwungen)</translation>
+    </message>
+    <message>
+        <source>The virtual workpiece moved to a pose that did not pass the verdict (overridden)</source>
+        <translation>Das virtuelle Werkstück wurde auf eine Pose verschoben, die das Urteil nicht bestanden hat (erzwungen)</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -1,11 +1,13 @@
 // The registration panel: capture of the simulated real cell (workpiece displaced), registration
 // off the GUI thread, Apply as one undo step, cancel, the sweep and its plot.
+#include <QCheckBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QUndoStack>
 
 #include "PanelTestSupport.hpp"
 #include "QtTestMain.hpp"
+#include "perception/CloudIO.hpp"
 #include "widgets/document/CellDocument.hpp"
 #include "widgets/registration/RegistrationPanel.hpp"
 
@@ -43,6 +45,45 @@ class RegistrationPanelTest : public QObject {
     QVERIFY(doc.model()->cell.workpiece.T_world_part.isApprox(panel.result()->T_scene_model, 1e-12));
     doc.undoStack()->undo();
     QVERIFY(doc.model()->cell.workpiece.T_world_part.isApprox(demoCell()->cell.workpiece.T_world_part, 1e-12));
+  }
+
+  void anUnconvergedPoseIsAppliedOnlyWithTheOverride() {
+    // A scene without the workpiece: a flat-topped block where the part should be (no support
+    // plane under it: nothing but the block). The verdict fails, the panel says which test,
+    // and Apply waits for the explicit override.
+    CellDocument doc;
+    RegistrationPanel panel(&doc, nullptr);
+    doc.reset(demoCell(), {});
+    const Eigen::Vector3d c = demoCell()->cell.workpiece.T_world_part.translation();
+    weldcell::perception::PointCloud block;
+    for (int i = 0; i <= 60; ++i)
+      for (int j = 0; j <= 30; ++j)
+        block.points.emplace_back((c + Eigen::Vector3d(-0.3 + 0.01 * i, -0.15 + 0.01 * j, 0.0)).cast<float>());
+    weldcell::test::TempDir dir;
+    const auto file = dir.path() / "block.pcd";
+    QVERIFY(weldcell::perception::saveCloud(file, block).ok());
+    QVERIFY2(panel.loadClouds({QString::fromStdString(file.string())}), qPrintable(panel.errorText()));
+    panel.runRegistration();
+    panel.waitForJob();
+    QVERIFY2(panel.result().has_value(), qPrintable(panel.errorText()));
+    QVERIFY2(!panel.result()->converged, qPrintable(panel.resultText()));
+    QVERIFY2(panel.resultText().contains("verdict"), qPrintable(panel.resultText()));
+    QVERIFY2(panel.resultText().contains("coverage"), qPrintable(panel.resultText()));
+    auto* anyway = panel.findChild<QCheckBox*>("RegistrationApplyAnyway");
+    QVERIFY(anyway);
+    QPushButton* applyButton = nullptr;
+    for (auto* b : panel.findChildren<QPushButton*>())
+      if (b->text() == "Apply") applyButton = b;
+    QVERIFY(applyButton);
+    QVERIFY(anyway->isEnabled());
+    QVERIFY(!applyButton->isEnabled());
+    panel.apply();  // refused without the override
+    QCOMPARE(doc.undoStack()->count(), 0);
+    anyway->setChecked(true);
+    QVERIFY(applyButton->isEnabled());
+    panel.apply();
+    QCOMPARE(doc.undoStack()->count(), 1);
+    QCOMPARE(doc.undoStack()->undoText(), QString("Apply registration (not converged, overridden)"));
   }
 
   void buttonsFollowTheOpenCell() {

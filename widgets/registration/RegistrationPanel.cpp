@@ -144,9 +144,17 @@ void RegistrationPanel::setBusy(bool busy, const QString& what) {
     w->setEnabled(!busy && doc_->model() != nullptr);
   registerButton_->setEnabled(!busy && !scenes_.empty());
   cancelButton_->setEnabled(busy);
-  applyButton_->setEnabled(!busy && result_ && result_->converged);
+  updateApply();
   progress_->setValue(0);
   progress_->setFormat(busy ? what + "  %p%" : QString());
+}
+
+void RegistrationPanel::updateApply() {
+  const bool idle = !task_->isRunning();
+  const bool unconverged = result_ && !result_->converged;
+  applyAnyway_->setEnabled(idle && unconverged);
+  if (!unconverged) applyAnyway_->setChecked(false);
+  applyButton_->setEnabled(idle && result_ && (result_->converged || applyAnyway_->isChecked()));
 }
 
 void RegistrationPanel::fail(const QString& message) {
@@ -270,6 +278,7 @@ void RegistrationPanel::runRegistration() {
                    : tr("Registration failed: %1").arg(QString::fromStdString(out.result.error().message)));
         } else {
           result_ = *out.result;
+          applyAnyway_->setChecked(false);  // the override is for one result, asked again
           if (!result_->converged) fail(tr("Not converged: %1").arg(QString::fromStdString(result_->message)));
           emit statusMessage(result_->converged ? tr("Registered: RMSE %1 mm").arg(result_->rmse * 1e3, 0, 'f', 2)
                                                 : tr("Registration did not converge"));
@@ -285,11 +294,14 @@ void RegistrationPanel::cancel() { task_->cancel(); }
 
 void RegistrationPanel::apply() {
   const auto model = doc_->model();
-  if (!model || !result_ || !result_->converged) return;
+  if (!model || !result_ || !(result_->converged || applyAnyway_->isChecked())) return;
+  const bool overridden = !result_->converged;
   project::Cell cell = model->cell;
   project::setWorkpiecePose(cell, result_->T_scene_model);
-  if (doc_->applyCellEdit(tr("Apply registration"), std::move(cell)))
-    emit statusMessage(tr("The virtual workpiece moved to the registered pose"));
+  if (doc_->applyCellEdit(overridden ? tr("Apply registration (not converged, overridden)") : tr("Apply registration"),
+                          std::move(cell)))
+    emit statusMessage(overridden ? tr("The virtual workpiece moved to a pose that did not pass the verdict (overridden)")
+                                  : tr("The virtual workpiece moved to the registered pose"));
 }
 
 void RegistrationPanel::runSweep() {
@@ -404,21 +416,25 @@ void RegistrationPanel::showResult() {
     resultLabel_->setText(scenes_.empty() ? tr("Capture or load the scene clouds, then register.") : tr("Ready to register."));
   } else {
     const auto& r = *result_;
-    QString text = tr("<b>%1</b> after %2 iterations, %3 s<br>fitness %4 mm², RMSE %5 mm, inliers %6 %<br>T_world_part: %7")
+    QString text = tr("<b>%1</b> after %2 iterations, %3 s<br>fitness %4 mm², RMSE %5 mm, inliers %6 %, coverage %7 %, "
+                      "tilt %8°<br>T_world_part: %9")
                        .arg(r.converged ? tr("Converged") : tr("Not converged"))
                        .arg(r.iterations)
                        .arg(r.time, 0, 'f', 2)
                        .arg(r.fitness * 1e6, 0, 'f', 2)
                        .arg(r.rmse * 1e3, 0, 'f', 2)
                        .arg(r.inlierRatio * 100, 0, 'f', 1)
+                       .arg(r.coverage * 100, 0, 'f', 1)
+                       .arg(units::radToDeg(r.tilt), 0, 'f', 1)
                        .arg(poseText(r.T_scene_model));
+    if (!r.converged) text += tr("<br>verdict: %1").arg(QString::fromStdString(r.message).toHtmlEscaped());
     if (truePose_) {
       const auto e = geometry::poseError(r.T_scene_model, *truePose_);
       text += tr("<br>error to the true pose: %1 mm, %2°").arg(e.translation * 1e3, 0, 'f', 2).arg(units::radToDeg(e.rotation), 0, 'f', 3);
     }
     resultLabel_->setText(text);
   }
-  applyButton_->setEnabled(result_ && result_->converged && !task_->isRunning());
+  updateApply();
   registerButton_->setEnabled(!scenes_.empty() && !task_->isRunning());
   updateView();
 }

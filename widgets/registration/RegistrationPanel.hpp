@@ -94,6 +94,9 @@ class RegistrationPanel : public QWidget {
   void updateView();
   void showResult();
   void setBusy(bool busy, const QString& what);
+  /// Apply: a converged result, or an unconverged one with the override ticked; the override
+  /// only for an unconverged result.
+  void updateApply();
   void fail(const QString& message);
 
   CellDocument* doc_;
@@ -128,6 +131,8 @@ class RegistrationPanel : public QWidget {
   QRadioButton* before_ = nullptr;
   QRadioButton* after_ = nullptr;
   QPushButton* applyButton_ = nullptr;
+  /// The explicit override: Apply a pose the verdict did not accept (unticked on every result).
+  QCheckBox* applyAnyway_ = nullptr;
   // sweep
   QComboBox* sweepAxis_ = nullptr;
   QDoubleSpinBox* sweepMax_ = nullptr;

@@ -138,6 +138,10 @@ QWidget* RegistrationPanel::buildActions() {
   run->addWidget(cancelButton_, 1);
   run->addWidget(applyButton_, 1);
   layout->addLayout(run);
+  applyAnyway_ = new QCheckBox(tr("Apply anyway (the pose did not pass the verdict)"), bar);
+  applyAnyway_->setObjectName("RegistrationApplyAnyway");
+  applyAnyway_->setToolTip(tr("Allow Apply of a pose that was not converged: the verdict's failed tests are shown above"));
+  layout->addWidget(applyAnyway_);
   progress_ = new QProgressBar(bar);
   progress_->setRange(0, 1000);
   progress_->setTextVisible(true);
@@ -145,6 +149,7 @@ QWidget* RegistrationPanel::buildActions() {
   connect(registerButton_, &QPushButton::clicked, this, &RegistrationPanel::runRegistration);
   connect(cancelButton_, &QPushButton::clicked, this, &RegistrationPanel::cancel);
   connect(applyButton_, &QPushButton::clicked, this, &RegistrationPanel::apply);
+  connect(applyAnyway_, &QCheckBox::toggled, this, &RegistrationPanel::updateApply);
   return bar;
 }
 
