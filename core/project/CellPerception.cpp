@@ -6,6 +6,9 @@
 #include "perception/LiveCapture.hpp"
 
 namespace weldcell::project {
+namespace {
+constexpr double kBenchPlaneMargin = 0.005;  ///< [m] the default crop's clearance over the bench top
+}  // namespace
 
 geometry::TriangleMesh boxMesh(const Eigen::Vector3d& size) {
   const Eigen::Vector3d h = 0.5 * size;
@@ -54,7 +57,7 @@ perception::CropBox defaultCropBox(const Cell& cell, const geometry::TriangleMes
   const double benchTop = (cell.T_world_work.inverse() * topWorld).z();
   box.min() -= Eigen::Vector3d::Constant(margin);
   box.max() += Eigen::Vector3d::Constant(margin);
-  box.min().z() = benchTop + 0.005;
+  box.min().z() = benchTop + kBenchPlaneMargin;
   crop.box = box;
   return crop;
 }
@@ -113,11 +116,21 @@ perception::Plane workbenchTopPlane(const Cell& cell) {
   return plane;
 }
 
+perception::SupportPlaneSettings benchSupportPlane(const Cell& cell) {
+  perception::SupportPlaneSettings s;
+  s.known = workbenchTopPlane(cell);
+  // The bench top is exact: its margin is the default crop's clearance (a 10-mm margin moved
+  // near-basin cases of the demo-cell sweep: the K joint found turned round at 600 mm up, seed
+  // 99, and 22 mm / 2.5 deg off at -200 mm in x).
+  s.margin = kBenchPlaneMargin;
+  return s;
+}
+
 perception::RegistrationSettings cellRegistrationSettings(const CellModel& model, double margin) {
   perception::RegistrationSettings s;
-  s.supportPlane.known = workbenchTopPlane(model.cell);
+  s.supportPlane = benchSupportPlane(model.cell);
   s.uprightRotation = model.cell.workpiece.T_world_part.linear();
-  s.maxTilt = perception::kRestingMaxTilt;
+  s.maxTilt = kCellMaxTilt;  // the part rests as the virtual one does
   s.crop = defaultCropBox(model.cell, model.workpiece, margin);
   return s;
 }

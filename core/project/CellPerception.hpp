@@ -11,6 +11,7 @@
 
 #include "common/Progress.hpp"
 #include "common/Result.hpp"
+#include "common/Units.hpp"
 #include "geometry/TriangleMesh.hpp"
 #include "perception/PointCloud.hpp"
 #include "perception/Preprocess.hpp"
@@ -58,6 +59,17 @@ Result<std::vector<perception::PointCloud>> captureCellLive(const CellModel& mod
 
 /// @brief The workbench's top as the support plane under the part (world frame, normal up).
 [[nodiscard]] perception::Plane workbenchTopPlane(const Cell& cell);
+
+/// @brief The support plane of the cell's registration: the workbench top, known, with the
+/// default crop's 5 mm clearance as its margin.
+[[nodiscard]] perception::SupportPlaneSettings benchSupportPlane(const Cell& cell);
+
+/// @brief The verdict's and the search's tilt limit for a cell's workpiece [rad]: it rests as the
+/// virtual one does, so a pose tilted further is not it. 30 deg: 10 deg (which would refuse a
+/// pose turned 28.8 deg about the chord, 400 mm up, seed 7, that passes) changes the search's
+/// dropping of tilted poses, and the K joint turned round (seed 99, 600 mm up) came back; a
+/// separate, tighter verdict limit is to come.
+inline constexpr double kCellMaxTilt = perception::kRestingMaxTilt;
 
 /// @brief Registration settings for the cell: the virtual part's rotation as the known upright
 /// rotation, defaultCropBox(margin) as the crop and the workbench top as the known support

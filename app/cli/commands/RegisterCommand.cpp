@@ -15,7 +15,7 @@ namespace register_command {  // file-local (named: the CLI is a unity build)
 
 struct Options {
   std::string project, model, crop, init, method = "global-icp", don, save, upright;
-  double maxTiltDeg = units::radToDeg(perception::kRestingMaxTilt);
+  double maxTiltDeg = -1.0;  ///< default: the cell's (project::kCellMaxTilt) with PROJECT, 30 deg with --model
   std::vector<std::string> scenes;
   int maxIterations = 40;
   double maxDistance = 0.05;
@@ -62,7 +62,7 @@ int run(const Options& o, const Context& ctx) {
     model = std::move(*m);
     s.uprightRotation = pc->cell.workpiece.T_world_part.linear();
     s.crop = defaultCrop(*pc, o.margin);
-    s.supportPlane.known = project::workbenchTopPlane(pc->cell);
+    s.supportPlane = project::benchSupportPlane(pc->cell);
   } else {
     auto m = loadModel(o.model, ms);
     if (!m) return ctx.fail(m.error());
@@ -81,9 +81,11 @@ int run(const Options& o, const Context& ctx) {
   }
   // The part rests (in its cell, or on the support plane under it with the model's z or
   // --upright up: the global search looks for it so): tilted beyond --max-tilt is not found.
-  if (!(o.maxTiltDeg > 0.0 && o.maxTiltDeg <= 180.0))
-    return ctx.fail(Error::invalid("--max-tilt: " + std::to_string(o.maxTiltDeg) + " is not in (0, 180] deg"));
-  s.maxTilt = o.maxTiltDeg >= 180.0 ? units::kPi : units::degToRad(o.maxTiltDeg);
+  const double maxTiltDeg =
+      o.maxTiltDeg < 0.0 ? units::radToDeg(pc ? project::kCellMaxTilt : perception::kRestingMaxTilt) : o.maxTiltDeg;
+  if (!(maxTiltDeg > 0.0 && maxTiltDeg <= 180.0))
+    return ctx.fail(Error::invalid("--max-tilt: " + std::to_string(maxTiltDeg) + " is not in (0, 180] deg"));
+  s.maxTilt = maxTiltDeg >= 180.0 ? units::kPi : units::degToRad(maxTiltDeg);
   if (!o.crop.empty()) {
     auto box = parseCrop(o.crop);
     if (!box) return ctx.fail(box.error());

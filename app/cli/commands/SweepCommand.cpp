@@ -55,10 +55,10 @@ int run(const Options& o, const Context& ctx) {
   s.seed = o.seed;
   s.registration.method = *method;
   s.registration.uprightRotation = scene.T_world_part.linear();
-  s.registration.maxTilt = perception::kRestingMaxTilt;
+  s.registration.maxTilt = project::kCellMaxTilt;
   const double reach = *axis == perception::SweepAxis::Yaw ? 0.0 : std::abs(o.max);
   s.registration.crop = defaultCrop(*pc, 0.3 + reach);
-  s.registration.supportPlane.known = project::workbenchTopPlane(pc->cell);
+  s.registration.supportPlane = project::benchSupportPlane(pc->cell);
   std::vector<perception::SweepMethod> methods{{o.method, s.registration}};
   if (compare) {
     methods.push_back({o.compare, s.registration});
