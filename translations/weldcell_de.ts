@@ -2576,12 +2576,12 @@
         <translation>Iterationen</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+39"/>
         <source>Registration</source>
         <translation>Registrierung</translation>
     </message>
     <message>
-        <location line="-23"/>
+        <location line="-28"/>
         <source>Register</source>
         <translation>Registrieren</translation>
     </message>
@@ -2596,7 +2596,7 @@
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+36"/>
         <source>Before</source>
         <translation>Vorher</translation>
     </message>
@@ -2616,7 +2616,7 @@
         <translation>Die Modellwolke (orange) in der registrierten Pose, über der Szene (blau)</translation>
     </message>
     <message>
-        <location line="-32"/>
+        <location line="-37"/>
         <source>Apply</source>
         <translation>Übernehmen</translation>
     </message>
@@ -2626,7 +2626,7 @@
         <translation>Das virtuelle Werkstück (samt seinen Nahtzielen) in die registrierte Pose verschieben: ein Rückgängig-Schritt</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+38"/>
         <source>View:</source>
         <translation>Ansicht:</translation>
     </message>
@@ -2656,7 +2656,7 @@
         <translation>Das reale Werkstück schrittweise versetzen, aufnehmen, registrieren und die Fehler auftragen (Abb. 4 der Veröffentlichung)</translation>
     </message>
     <message>
-        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+55"/>
+        <location filename="../widgets/registration/RegistrationPanel.cpp" line="+63"/>
         <source>Capturing</source>
         <translation>Aufnahme läuft</translation>
     </message>
@@ -2712,7 +2712,7 @@
         <translation>Registrierung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Not converged: %1</source>
         <translation>Nicht konvergiert: %1</translation>
     </message>
@@ -2727,12 +2727,12 @@
         <translation>Registrierung nicht konvergiert</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Apply registration</source>
         <translation>Registrierung übernehmen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>The virtual workpiece moved to the registered pose</source>
         <translation>Das virtuelle Werkstück wurde in die registrierte Pose verschoben</translation>
     </message>
@@ -2785,27 +2785,32 @@
         <translation>&lt;b&gt;%1&lt;/b&gt; nach %2 Iterationen, %3 s&lt;br&gt;Fitness %4 mm², RMSE %5 mm, Inlier %6 %, Abdeckung %7 %, Neigung %8°&lt;br&gt;T_world_part: %9</translation>
     </message>
     <message>
+        <location line="+11"/>
         <source>&lt;br&gt;verdict: %1</source>
         <translation>&lt;br&gt;Urteil: %1</translation>
     </message>
     <message>
+        <location filename="../widgets/registration/RegistrationPanelForms.cpp" line="-54"/>
         <source>Apply anyway (the pose did not pass the verdict)</source>
         <translation>Trotzdem übernehmen (die Pose hat das Urteil nicht bestanden)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Allow Apply of a pose that was not converged: the verdict&apos;s failed tests are shown above</source>
         <translation>Übernehmen einer nicht konvergierten Pose erlauben: die nicht bestandenen Prüfungen des Urteils stehen oben</translation>
     </message>
     <message>
+        <location filename="../widgets/registration/RegistrationPanel.cpp" line="-129"/>
         <source>Apply registration (not converged, overridden)</source>
         <translation>Registrierung übernehmen (nicht konvergiert, erzwungen)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>The virtual workpiece moved to a pose that did not pass the verdict (overridden)</source>
         <translation>Das virtuelle Werkstück wurde auf eine Pose verschoben, die das Urteil nicht bestanden hat (erzwungen)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+118"/>
         <source>Converged</source>
         <translation>Konvergiert</translation>
     </message>
@@ -2815,7 +2820,7 @@
         <translation>Nicht konvergiert</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>&lt;br&gt;error to the true pose: %1 mm, %2°</source>
         <translation>&lt;br&gt;Fehler zur wahren Pose: %1 mm, %2°</translation>
     </message>
@@ -2838,9 +2843,14 @@
         <translation>Die Kurve des Bedieners verwerfen: der Optimierer wählt die Drehung wieder</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Drag a control point up or down to turn the torch about its axis; double-click adds a point, right-click removes one.</source>
-        <translation>Einen Stützpunkt nach oben oder unten ziehen, um den Brenner um seine Achse zu drehen; Doppelklick fügt einen hinzu, Rechtsklick entfernt einen.</translation>
+        <location line="+1"/>
+        <source>Drag a point to turn the torch; double-click adds one, right-click removes one</source>
+        <translation>Punkt ziehen dreht den Brenner; Doppelklick fügt einen hinzu, Rechtsklick entfernt einen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag a control point up or down to turn the torch about its axis, sideways to move it along the seam; double-click adds a point, right-click removes one.</source>
+        <translation>Einen Stützpunkt nach oben oder unten ziehen dreht den Brenner um seine Achse, seitlich verschiebt ihn entlang der Naht; Doppelklick fügt einen hinzu, Rechtsklick entfernt einen.</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3245,7 +3255,7 @@
         <translation>Schweißprogramm nicht geplant: %1</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Plan &amp;Program</source>
         <translation>&amp;Programm planen</translation>
     </message>

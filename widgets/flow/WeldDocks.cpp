@@ -71,10 +71,11 @@ WeldDocks::WeldDocks(QMainWindow* window, CellDocument* document, Viewport* view
 
 WeldDocks::~WeldDocks() = default;
 
-void WeldDocks::arrange(QDockWidget* tabWith) {
+void WeldDocks::arrange(QDockWidget* tabWith, QDockWidget* mapWith) {
   if (tabWith != nullptr) window_->tabifyDockWidget(tabWith, programDock_);
-  if (flow_->plotsDock() != nullptr) window_->tabifyDockWidget(flow_->plotsDock(), mapDock_);
-  flow_->plotsDock()->raise();
+  // beside the plots, as a tab of the log's group (a tab bar of its own would take the view's height)
+  if (mapWith != nullptr) window_->tabifyDockWidget(mapWith, mapDock_);
+  if (mapWith != nullptr) mapWith->raise();
 }
 
 void WeldDocks::addMenus(QMenu* planning, QMenu* view) {

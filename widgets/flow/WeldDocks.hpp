@@ -29,8 +29,9 @@ class WeldDocks : public QObject {
   WeldDocks(QMainWindow* window, CellDocument* document, Viewport* viewport, FlowDocks* flow);
   ~WeldDocks() override;
 
-  /// @brief Tabs the Program dock with `tabWith` and puts the map beside the plots.
-  void arrange(QDockWidget* tabWith);
+  /// @brief Tabs the Program dock with `tabWith` (a right-hand dock) and the map with `mapWith`
+  /// (the log, beside the plots).
+  void arrange(QDockWidget* tabWith, QDockWidget* mapWith);
   /// @brief Adds Plan Program and Cancel to `planning`, the weld paths toggle to `view`.
   void addMenus(QMenu* planning, QMenu* view);
 

@@ -160,7 +160,7 @@ void MainWindow::createDocks() {
   tabifyDockWidget(logDock_, history);
   logDock_->raise();
   flow_->arrange(goals, logDock_);
-  weld_->arrange(flow_->planningDock());
+  weld_->arrange(flow_->planningDock(), logDock_);
   resizeDocks({scene, reg}, {280, 320}, Qt::Horizontal);
   updateDockTabToolTips(this);
   resizeDocks({logDock_}, {140}, Qt::Vertical);

@@ -36,18 +36,18 @@ RotationMapPanel::RotationMapPanel(WeldWorkbench* workbench, QWidget* parent)
   section_->setToolTip(tr("The section and pass whose map is shown"));
   optimise_->setObjectName("optimise");
   optimise_->setToolTip(tr("Drop the operator's curve: the optimiser chooses the rotation again"));
-  hint_->setWordWrap(true);
-  hint_->setText(tr("Drag a control point up or down to turn the torch about its axis; double-click adds a point, "
-                    "right-click removes one."));
-  auto* top = new QHBoxLayout;
+  hint_->setText(tr("Drag a point to turn the torch; double-click adds one, right-click removes one"));
+  hint_->setToolTip(tr("Drag a control point up or down to turn the torch about its axis, sideways to move it "
+                       "along the seam; double-click adds a point, right-click removes one."));
+  auto* top = new QHBoxLayout;  // one row above the map: the dock shares the plots' height
   top->addWidget(new QLabel(tr("Section"), this));
   top->addWidget(section_, 1);
+  top->addWidget(hint_);
   top->addWidget(optimise_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(top);
   layout->addWidget(map_, 1);
-  layout->addWidget(hint_);
 
   connect(workbench_, &WeldWorkbench::previewChanged, this, &RotationMapPanel::refresh);
   connect(workbench_, &WeldWorkbench::sectionChanged, this, &RotationMapPanel::refresh);

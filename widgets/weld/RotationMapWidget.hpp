@@ -48,7 +48,7 @@ class RotationMapWidget : public QWidget {
   [[nodiscard]] int pointAt(double x) const;
 
   QSize sizeHint() const override { return {520, 300}; }
-  QSize minimumSizeHint() const override { return {260, 180}; }
+  QSize minimumSizeHint() const override { return {260, 120}; }
 
  signals:
   /// @brief A control point is being dragged to make `curve`; `point` is the path point under it.
