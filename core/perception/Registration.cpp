@@ -411,9 +411,10 @@ RegistrationResult describe(const Refined& best, const RegistrationSettings& s, 
   }
   // A resting part (a part cut by the crop leaves a piece that fits turned over) is not
   // passed off as found tilted.
-  if (s.maxTilt < units::kPi && r.tilt > s.maxTilt) {
+  const double tiltLimit = std::min(s.maxTilt, s.maxVerdictTilt);
+  if (tiltLimit < units::kPi && r.tilt > tiltLimit) {
     m << "tilt: the pose is tilted by " << units::radToDeg(r.tilt) << " deg from upright, at most "
-      << units::radToDeg(s.maxTilt) << " deg allowed (" << units::radToDeg(r.tilt - s.maxTilt)
+      << units::radToDeg(tiltLimit) << " deg allowed (" << units::radToDeg(r.tilt - tiltLimit)
       << " deg over): the part was not found resting";
     failed.push_back(m.str());
     m.str("");

@@ -75,12 +75,19 @@ struct RegistrationSettings {
   /// margin) with a scene point within coverageDistance: at least this fraction.
   double minCoverage = 0.4;
   double coverageDistance = 0.015;      ///< [m]
+  /// The verdict's own tilt limit [rad]: a pose tilted from upright beyond min(maxTilt, this) is
+  /// not converged. A part resting on its bench in its cell is found within a degree or two of
+  /// upright (kRestingVerdictTilt), while the search keeps maxTilt's wider bound (a tighter
+  /// search bound lets a turned-round pose win); π: maxTilt alone.
+  double maxVerdictTilt = units::kPi;
   double maxModelToSceneExtent = 4.0;   ///< model diagonal / scene diagonal above this: refuse
   std::uint64_t seed = 1;               ///< subsampling
 };
 
 /// @brief maxTilt for a workpiece resting in its cell (its virtual rotation known): 30° [rad].
 inline constexpr double kRestingMaxTilt = units::degToRad(30.0);
+/// @brief maxVerdictTilt for a workpiece resting on its bench in its cell: 10° [rad].
+inline constexpr double kRestingVerdictTilt = units::degToRad(10.0);
 
 struct RegistrationResult {
   geometry::Pose T_scene_model = geometry::Pose::Identity();  ///< model (part) frame → scene (world) frame

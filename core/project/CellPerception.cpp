@@ -131,6 +131,7 @@ perception::RegistrationSettings cellRegistrationSettings(const CellModel& model
   s.supportPlane = benchSupportPlane(model.cell);
   s.uprightRotation = model.cell.workpiece.T_world_part.linear();
   s.maxTilt = kCellMaxTilt;  // the part rests as the virtual one does
+  s.maxVerdictTilt = perception::kRestingVerdictTilt;  // on its bench: found within a few degrees of upright
   s.crop = defaultCropBox(model.cell, model.workpiece, margin);
   return s;
 }

@@ -195,3 +195,27 @@ TEST(RegistrationMethod, NamesRoundTrip) {
 
 }  // namespace
 }  // namespace weldcell::perception
+
+namespace weldcell::perception {
+namespace {
+
+TEST(RegistrationVerdict, APoseTiltedBeyondTheVerdictsLimitIsNotConvergedThoughFound) {
+  geometry::Pose truth = scenes::nominalPose();
+  truth.linear() = Eigen::AngleAxisd(units::degToRad(15.0), Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const auto clouds = scenes::capture(truth, 5);
+  RegistrationSettings s = settingsFor(RegistrationMethod::IcpPlane);
+  s.initialGuess = truth;
+  auto free = registerModel(scenes::jointModelCloud(), clouds, s);
+  ASSERT_TRUE(free.ok()) << free.error().message;
+  ASSERT_TRUE(free->converged) << free->message;  // the pose is right: tilted as the part is
+  EXPECT_NEAR(free->tilt, units::degToRad(15.0), units::degToRad(0.5));
+  s.maxVerdictTilt = kRestingVerdictTilt;  // a part resting on its bench cannot be tilted so
+  auto resting = registerModel(scenes::jointModelCloud(), clouds, s);
+  ASSERT_TRUE(resting.ok()) << resting.error().message;
+  EXPECT_FALSE(resting->converged);
+  EXPECT_NE(resting->message.find("tilt: the pose is tilted by"), std::string::npos) << resting->message;
+  EXPECT_LT(geometry::poseError(resting->T_scene_model, free->T_scene_model).translation, 1e-9);  // same pose, other verdict
+}
+
+}  // namespace
+}  // namespace weldcell::perception
