@@ -178,7 +178,7 @@
     <message>
         <location line="+0"/>
         <source>The workpiece&apos;s (an edit overrides it here)</source>
-        <translation>Die des Werkstücks (eine Änderung gilt dann nur hier)</translation>
+        <translation>Vom Werkstück (eine Änderung gilt nur hier)</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -452,6 +452,19 @@
         <location filename="../widgets/shell/ProjectOpener.cpp" line="+10"/>
         <source>Opening %1 was cancelled</source>
         <translation>Öffnen von %1 abgebrochen</translation>
+    </message>
+</context>
+<context>
+    <name>WeldStatusText</name>
+    <message>
+        <location filename="../widgets/weld/WeldStatusText.cpp" line="+14"/>
+        <source>welded whole</source>
+        <translation>ganz geschweißt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>follows the operator&apos;s rotation curve</source>
+        <translation>folgt der Drehkurve des Bedieners</translation>
     </message>
 </context>
 <context>
@@ -1011,7 +1024,7 @@
 <context>
     <name>weldcell::widgets::FlowDocks</name>
     <message>
-        <location filename="../widgets/flow/FlowDocks.cpp" line="+63"/>
+        <location filename="../widgets/flow/FlowDocks.cpp" line="+64"/>
         <source>Plan</source>
         <comment>dock tab</comment>
         <translation>Planen</translation>
@@ -1058,6 +1071,16 @@
     </message>
     <message>
         <location line="+69"/>
+        <source>Weld program planned: %1</source>
+        <translation>Schweißprogramm geplant: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weld program: %1</source>
+        <translation>Schweißprogramm: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Planned: %1</source>
         <translation>Geplant: %1</translation>
     </message>
@@ -1908,17 +1931,7 @@
 <context>
     <name>weldcell::widgets::ProgramPanel</name>
     <message>
-        <location filename="../widgets/weld/ProgramPanel.cpp" line="+47"/>
-        <source>welded whole</source>
-        <translation>ganz geschweißt</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>follows the operator&apos;s rotation curve</source>
-        <translation>folgt der Drehkurve des Bedieners</translation>
-    </message>
-    <message>
-        <location line="+11"/>
+        <location filename="../widgets/weld/ProgramPanel.cpp" line="+53"/>
         <source>Plan &amp;Program</source>
         <translation>&amp;Programm planen</translation>
     </message>
@@ -2828,7 +2841,7 @@
 <context>
     <name>weldcell::widgets::RotationMapPanel</name>
     <message>
-        <location filename="../widgets/weld/RotationMapPanel.cpp" line="+32"/>
+        <location filename="../widgets/weld/RotationMapPanel.cpp" line="+33"/>
         <source>&amp;Optimise</source>
         <translation>&amp;Optimieren</translation>
     </message>
@@ -2886,7 +2899,7 @@
 <context>
     <name>weldcell::widgets::RotationMapWidget</name>
     <message>
-        <location filename="../widgets/weld/RotationMapWidget.cpp" line="+46"/>
+        <location filename="../widgets/weld/RotationMapWidget.cpp" line="+47"/>
         <source>Drag a control point to change the torch rotation; double-click adds one, right-click removes it</source>
         <translation>Einen Stützpunkt ziehen, um die Brennerdrehung zu ändern; Doppelklick fügt einen hinzu, Rechtsklick entfernt ihn</translation>
     </message>
@@ -2906,12 +2919,12 @@
         <translation>Position auf der Naht [mm]</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>rotation about the torch axis [°]</source>
-        <translation>Drehung um die Brennerachse [°]</translation>
+        <location line="+1"/>
+        <source>rotation [°]</source>
+        <translation>Drehung [°]</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+52"/>
         <source>reachable</source>
         <translation>erreichbar</translation>
     </message>
@@ -3042,7 +3055,7 @@
         <translation>Keine Trajektorie: im Bereich Planung eine planen</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+65"/>
         <source>%1–%2 s: %3</source>
         <translation>%1–%2 s: %3</translation>
     </message>

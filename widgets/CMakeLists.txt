@@ -36,7 +36,7 @@ add_library(weldcell_widgets STATIC
   viewport/ViewRay.hpp viewport/ViewRay.cpp viewport/Viewport.hpp viewport/Viewport.cpp
   viewport/ViewportWindow.hpp viewport/ViewportWindow.cpp
   weld/ProgramPanel.hpp weld/ProgramPanel.cpp weld/RotationMapPanel.hpp weld/RotationMapPanel.cpp
-  weld/RotationMapWidget.hpp weld/RotationMapWidget.cpp weld/WeldJobs.hpp weld/WeldJobs.cpp
+  weld/RotationMapWidget.hpp weld/RotationMapWidget.cpp weld/WeldJobs.hpp weld/WeldJobs.cpp weld/WeldStatusText.hpp weld/WeldStatusText.cpp
   weld/WeldWorkbench.hpp weld/WeldWorkbench.cpp)
 add_library(weldcell::widgets ALIAS weldcell_widgets)
 weldcell_configure_target(weldcell_widgets)

@@ -9,6 +9,7 @@
 #include <QSettings>
 #include <QStatusBar>
 
+#include "project/WeldProgramPlanner.hpp"
 #include "widgets/clouds/CloudPanel.hpp"
 #include "widgets/document/CellDocument.hpp"
 #include "widgets/export/ExportDialog.hpp"
@@ -134,7 +135,13 @@ void FlowDocks::showPath(const std::shared_ptr<const PlannedPath>& path) {
   plots_->setPath(path);
   timeline_->setPath(path);
   viewport_->requestRender();
-  if (path) {
+  if (path && path->weld) {
+    window_->statusBar()->showMessage(path->passed() ? tr("Weld program planned: %1").arg(checkVerdictText(*path))
+                                                     : tr("Weld program: %1").arg(path->weld->message.empty()
+                                                                                      ? checkVerdictText(*path)
+                                                                                      : QString::fromStdString(path->weld->message)),
+                                      10000);
+  } else if (path) {
     window_->statusBar()->showMessage(path->passed() ? tr("Planned: %1").arg(planOutcomeText(*path))
                                                      : tr("Planning: %1").arg(planOutcomeText(*path)),
                                       10000);

@@ -86,7 +86,12 @@ void TimelineBar::paintEvent(QPaintEvent*) {
   }
   // time ticks above the track
   p.setPen(pal.color(QPalette::Text));
-  const double step = duration_ > 40 ? 10 : duration_ > 16 ? 5 : duration_ > 6 ? 2 : duration_ > 2 ? 1 : 0.5;
+  // labels at least ~44 px apart: a 1-2-5 step for the track's width (a weld program runs minutes)
+  const double fit = duration_ * 44.0 / std::max(1.0, r.width());
+  double step = 0.5;
+  for (double decade = 1.0; step < fit; decade *= 10.0)
+    for (double m : {1.0, 2.0, 5.0})
+      if (step < fit) step = m * decade;
   for (double t = 0; t <= duration_ + 1e-9; t += step) {
     const double x = xOf(t);
     p.drawLine(QPointF(x, r.top() - 3), QPointF(x, r.top()));

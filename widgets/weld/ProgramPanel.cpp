@@ -19,6 +19,7 @@
 #include "widgets/planning/PlannedPath.hpp"
 #include "widgets/tasks/BackgroundTask.hpp"
 #include "widgets/weld/WeldJobs.hpp"
+#include "widgets/weld/WeldStatusText.hpp"
 #include "widgets/weld/WeldWorkbench.hpp"
 
 namespace weldcell::widgets {
@@ -41,13 +42,6 @@ std::vector<std::string> fullOrder(const project::CellModel& m) {
 
 QString mm(double m) { return QString::number(1e3 * m, 'f', 0); }
 
-/// The core's verdict on a section, translated where it is one of the usual ones (the others,
-/// naming seam positions and causes, stay as the core writes them, as in the log).
-QString solutionText(const std::string& message) {
-  if (message == "welded whole") return ProgramPanel::tr("welded whole");
-  if (message == "follows the operator's rotation curve") return ProgramPanel::tr("follows the operator's rotation curve");
-  return QString::fromStdString(message);
-}
 QString seconds(double s) { return QString::number(s, 'f', 1); }
 
 }  // namespace
@@ -219,14 +213,14 @@ void ProgramPanel::updateStatus() {
       status = tr("left out");
       colour = palette().placeholderText().color();
     } else if (const auto* w = preview ? preview->find(id, 0) : nullptr) {
-      status = solutionText(w->solution.message);
+      status = weldSolutionText(w->solution.message);
       if (!w->solution.gaps.empty()) colour = QColor(0xd0, 0x30, 0x30);
       item->setText(WeldLength, mm(w->path.length()));
       const double speed = workbench_->document()->model()->cell.workpiece.procedureFor(id).travelSpeed;
       const auto passes = static_cast<double>(workbench_->document()->model()->cell.workpiece.procedureFor(id).passes.size());
       item->setText(WeldTime, seconds(passes * w->path.length() / speed));
       for (int k = 0; k < item->childCount(); ++k)
-        if (const auto* pw = preview->find(id, k)) item->child(k)->setText(Status, solutionText(pw->solution.message));
+        if (const auto* pw = preview->find(id, k)) item->child(k)->setText(Status, weldSolutionText(pw->solution.message));
     } else if (workbench_->previewRunning()) {
       status = tr("computing…");
     }

@@ -10,6 +10,7 @@
 #include "widgets/document/CellDocument.hpp"
 #include "widgets/weld/RotationMapWidget.hpp"
 #include "widgets/weld/WeldJobs.hpp"
+#include "widgets/weld/WeldStatusText.hpp"
 #include "widgets/weld/WeldWorkbench.hpp"
 
 namespace weldcell::widgets {
@@ -115,7 +116,7 @@ void RotationMapPanel::onDragged(const weld::RotationCurve& curve, int point) {
   }
   accepted_ = curve;
   acceptedIsOperator_ = true;
-  map_->setChosen(columnsOf(*followed, w->path.points.size()), QString::fromStdString(followed->message));
+  map_->setChosen(columnsOf(*followed, w->path.points.size()), weldSolutionText(followed->message));
   if (point >= 0 && !followed->pieces.empty()) {
     const auto& piece = followed->pieces.front();
     if (point >= piece.first && point <= piece.last)
@@ -133,9 +134,9 @@ void RotationMapPanel::onEdited(const weld::RotationCurve& curve) {
       const auto& curves = model->cell.workpiece.rotationCurves;
       const auto it = curves.find(w->id);
       if (it != curves.end()) {
-        if (const auto f = workbench_->follow(it->second)) map_->setChosen(columnsOf(*f, w->path.points.size()), QString::fromStdString(f->message));
+        if (const auto f = workbench_->follow(it->second)) map_->setChosen(columnsOf(*f, w->path.points.size()), weldSolutionText(f->message));
       } else {
-        map_->setChosen(columnsOf(w->solution, w->path.points.size()), QString::fromStdString(w->solution.message));
+        map_->setChosen(columnsOf(w->solution, w->path.points.size()), weldSolutionText(w->solution.message));
       }
     }
   }

@@ -11,6 +11,7 @@
 #include "common/Units.hpp"
 #include "project/WeldProgramPlanner.hpp"
 #include "widgets/weld/WeldJobs.hpp"
+#include "widgets/weld/WeldStatusText.hpp"
 
 namespace weldcell::widgets {
 namespace {
@@ -58,7 +59,7 @@ void RotationMapWidget::setWeld(std::shared_ptr<const WeldPreview> preview, cons
   verdict_.clear();
   if (weld_ != nullptr) {
     chosen_ = chosenColumns(*weld_);
-    verdict_ = QString::fromStdString(weld_->solution.message);
+    verdict_ = weldSolutionText(weld_->solution.message);
     if (!operatorCurve.empty()) {
       curve_ = operatorCurve;
       operatorCurve_ = true;
@@ -190,12 +191,14 @@ void RotationMapWidget::paintEvent(QPaintEvent*) {
   }
   p.drawText(QRectF(r.left(), r.bottom() + 4 + fm.height(), r.width(), fm.height()), Qt::AlignHCenter,
              tr("seam position [mm]"));
-  p.save();
-  p.translate(12, r.center().y());
-  p.rotate(-90);
-  p.drawText(QRectF(-r.height() / 2, -fm.height() / 2 - 2, r.height(), fm.height()), Qt::AlignCenter,
-             tr("rotation about the torch axis [°]"));
-  p.restore();
+  const QString yTitle = tr("rotation [°]");
+  if (fm.horizontalAdvance(yTitle) < r.height()) {  // a short map (a low dock) leaves it out
+    p.save();
+    p.translate(12, r.center().y());
+    p.rotate(-90);
+    p.drawText(QRectF(-r.height() / 2, -fm.height() / 2 - 2, r.height(), fm.height()), Qt::AlignCenter, yTitle);
+    p.restore();
+  }
   // the joint path's rotation, point by point (breaks where not welded)
   const auto& pts = weld_->path.points;
   const auto& rot = weld_->map.rotations;
