@@ -208,6 +208,23 @@ class WeldProgrammingTest : public QObject {
     QCOMPARE(v.map()->curve().points[2].rotation, cp.rotation);  // the point went back
   }
 
+  void aRowMovedInTheTreeAsByADropReordersTheProgram() {
+    Bench b;
+    QVERIFY(b.ready());
+    ProgramPanel panel(&b.workbench);
+    auto* tree = panel.tree();
+    const QString third = tree->topLevelItem(2)->text(ProgramPanel::Name);
+    // what an internal drop does to the tree: the row taken out and inserted elsewhere
+    QTreeWidgetItem* row = tree->takeTopLevelItem(2);
+    tree->insertTopLevelItem(0, row);
+    QTRY_VERIFY(!b.doc.model()->cell.workpiece.programOrder.empty());
+    QCOMPARE(QString::fromStdString(b.doc.model()->cell.workpiece.programOrder.front()), third);
+    QCOMPARE(QString::fromStdString(project::programSections(*b.doc.model()).front()), third);
+    b.doc.undoStack()->undo();
+    QVERIFY(b.doc.model()->cell.workpiece.programOrder.empty());
+    QCOMPARE(tree->topLevelItem(2)->text(ProgramPanel::Name), third);  // the tree follows the undo
+  }
+
   void reorderAndUntickChangeThePlannedProgramWhichPlaysAndExports() {
     Bench b;
     QVERIFY(b.ready());
