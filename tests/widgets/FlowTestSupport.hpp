@@ -3,6 +3,7 @@
 /// @brief Shared by the planning-flow widget tests: the demo cell loaded once, joint vectors in
 /// degrees, and render baselines (tests/data/baselines/*.png) compared with a tolerance.
 
+#include <QColor>
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
@@ -62,6 +63,18 @@ inline ImageDifference compareImages(const QImage& a0, const QImage& b0) {
 /// @brief Compares `actual` with tests/data/baselines/<name>.png. WELDCELL_UPDATE_BASELINES=1
 /// writes the baseline instead. A missing baseline fails; on a mismatch the actual image is
 /// saved in the temporary folder. Returns an empty string on success, else the reason.
+/// @brief Pixels of `image` within `tolerance` of colour c in every channel.
+inline int pixelsNear(const QImage& image, const QColor& c, int tolerance) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor p = image.pixelColor(x, y);
+      n += std::abs(p.red() - c.red()) < tolerance && std::abs(p.green() - c.green()) < tolerance &&
+           std::abs(p.blue() - c.blue()) < tolerance;
+    }
+  return n;
+}
+
 inline QString matchesBaseline(const QImage& actual, const QString& name, double maxMeanAbs = 4.0,
                                double maxFraction = 0.02) {
   const QString path = QString(WELDCELL_SOURCE_DIR) + "/tests/data/baselines/" + name + ".png";

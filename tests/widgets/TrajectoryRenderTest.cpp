@@ -57,17 +57,6 @@ struct View {
   }
 };
 
-int countNear(const QImage& image, const QColor& c, int tolerance) {
-  int n = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const QColor p = image.pixelColor(x, y);
-      n += std::abs(p.red() - c.red()) < tolerance && std::abs(p.green() - c.green()) < tolerance &&
-           std::abs(p.blue() - c.blue()) < tolerance;
-    }
-  return n;
-}
-
 }  // namespace
 
 class TrajectoryRenderTest : public QObject {
@@ -98,7 +87,7 @@ class TrajectoryRenderTest : public QObject {
     QVERIFY(!mid.isNull());
     // the robot moved and the travelled trail (blue) is drawn
     QVERIFY(test::compareImages(start, mid).fractionDiffering > 0.002);
-    QVERIFY2(countNear(mid, QColor(20, 120, 255), 40) > 30, "no travelled TCP trail in the image");
+    QVERIFY2(test::pixelsNear(mid, QColor(20, 120, 255), 40) > 30, "no travelled TCP trail in the image");
     const QString why = test::matchesBaseline(mid, "trajectory-midplay");
     QVERIFY2(why.isEmpty(), qPrintable(why));
   }

@@ -22,18 +22,6 @@ using namespace weldcell::widgets;
 
 namespace {
 
-/// Pixels within `tolerance` of colour c.
-int pixelsNear(const QImage& image, const QColor& c, int tolerance) {
-  int n = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const QColor p = image.pixelColor(x, y);
-      n += std::abs(p.red() - c.red()) < tolerance && std::abs(p.green() - c.green()) < tolerance &&
-           std::abs(p.blue() - c.blue()) < tolerance;
-    }
-  return n;
-}
-
 std::shared_ptr<const WeldPreview> demoPreview() {
   static const auto preview = std::make_shared<const WeldPreview>(runWeldPreview(test::demoCellModel()));
   return preview;
@@ -56,9 +44,9 @@ class WeldRenderTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&map));
     const QImage image = map.grab().toImage();
     // reachable (green), colliding (red) and out-of-limits (purple) cells are all on this map
-    QVERIFY(pixelsNear(image, QColor(0x4c, 0xaf, 0x50), 12) > 5000);
-    QVERIFY(pixelsNear(image, QColor(0xe5, 0x39, 0x35), 12) > 500);
-    QVERIFY(pixelsNear(image, QColor(0x8e, 0x24, 0xaa), 12) > 500);
+    QVERIFY(test::pixelsNear(image, QColor(0x4c, 0xaf, 0x50), 12) > 5000);
+    QVERIFY(test::pixelsNear(image, QColor(0xe5, 0x39, 0x35), 12) > 500);
+    QVERIFY(test::pixelsNear(image, QColor(0x8e, 0x24, 0xaa), 12) > 500);
     const QString why = test::matchesBaseline(image, "rotation-map");
     QVERIFY2(why.isEmpty(), qPrintable(why));
   }
@@ -84,7 +72,7 @@ class WeldRenderTest : public QObject {
     viewport.renderer()->ResetCameraClippingRange();
     viewport.requestRender();
     const QImage feasible = viewport.grabFramebuffer();
-    QVERIFY2(pixelsNear(feasible, QColor(40, 170, 70), 30) > 150, "no welded (green) path in the view");
+    QVERIFY2(test::pixelsNear(feasible, QColor(40, 170, 70), 30) > 150, "no welded (green) path in the view");
     QString why = test::matchesBaseline(feasible, "weld-paths-feasibility");
     QVERIFY2(why.isEmpty(), qPrintable(why));
     paths.setColouring(WeldPathLayer::Colouring::Zone);
@@ -94,7 +82,7 @@ class WeldRenderTest : public QObject {
     viewport.requestRender();
     const QImage zones = viewport.grabFramebuffer();
     zones.save(QDir::temp().filePath("weldcell-weld-paths-zones.png"));  // to look at when it fails
-    QVERIFY2(pixelsNear(zones, QColor(255, 217, 25), 40) > 20, "no torch (yellow) in the view");
+    QVERIFY2(test::pixelsNear(zones, QColor(255, 217, 25), 40) > 20, "no torch (yellow) in the view");
     why = test::matchesBaseline(zones, "weld-paths-zones");
     QVERIFY2(why.isEmpty(), qPrintable(why));
   }

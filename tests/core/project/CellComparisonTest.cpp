@@ -3,25 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "TestData.hpp"
+#include "DemoWithWorld.hpp"
 
 namespace weldcell::test {
 namespace {
-
-struct Demo {
-  project::CellModel model;
-  collision::CollisionWorld world;
-};
-
-Demo demoWithWorld() {
-  project::CellModelOptions o;
-  o.loadMeshes = false;
-  auto m = project::loadCellModel(demoCellFile(), o);
-  EXPECT_TRUE(m.ok()) << m.error().message;
-  auto w = project::makeCollisionWorld(*m);
-  EXPECT_TRUE(w.ok()) << w.error().message;
-  return {std::move(*m), std::move(*w)};
-}
 
 TEST(CellComparison, EveryGoalInOrderChainedFromHome) {
   const auto d = demoWithWorld();

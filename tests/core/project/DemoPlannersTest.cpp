@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "TestData.hpp"
+#include "DemoWithWorld.hpp"
 #include "common/Units.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "planning/ComparisonReport.hpp"
@@ -23,15 +23,10 @@ struct DemoPlanningCell {
 };
 
 DemoPlanningCell demoPlanningCell() {
-  project::CellModelOptions o;
-  o.loadMeshes = false;
-  auto m = project::loadCellModel(demoCellFile(), o);
-  EXPECT_TRUE(m.ok()) << m.error().message;
-  auto w = project::makeCollisionWorld(*m);
-  EXPECT_TRUE(w.ok()) << w.error().message;
-  auto t = project::comparisonTransitions(*m, *w);
+  auto d = demoWithWorld();
+  auto t = project::comparisonTransitions(d.model, d.world);
   EXPECT_TRUE(t.ok()) << t.error().message;
-  return {std::move(*m), std::move(*w), std::move(*t)};
+  return {std::move(d.model), std::move(d.world), std::move(*t)};
 }
 
 /// Every straight segment at <= 0.25 deg joint steps, by the world's validity test (limits and

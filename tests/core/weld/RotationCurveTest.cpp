@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "SyntheticMap.hpp"
 #include "TestCell.hpp"
 #include "common/Units.hpp"
 #include "weld/CurveFollowing.hpp"
@@ -22,27 +23,6 @@ using units::degToRad;
 
 constexpr ArmConfiguration kCurveFront{false, false, false};
 constexpr ArmConfiguration kCurveFlipped{false, false, true};
-
-/// n points 2 mm apart (the follower does not look at the poses).
-WeldPath curvePath(int n) {
-  WeldPath p;
-  p.section = "test";
-  for (int i = 0; i < n; ++i) {
-    WeldPathPoint pt;
-    pt.station.arcLength = 0.002 * i;
-    p.points.push_back(pt);
-  }
-  return p;
-}
-
-/// `rotations` columns from -180 deg in equal steps, every cell Unreachable.
-RotationMap curveMap(int points, int rotations) {
-  RotationMap m;
-  m.pointCount = points;
-  for (int j = 0; j < rotations; ++j) m.rotations.push_back(degToRad(-180.0 + 360.0 * j / rotations));
-  m.cells.assign(static_cast<std::size_t>(points * rotations), MapCell{});
-  return m;
-}
 
 void add(RotationMap& m, int i, int j, const JointVector& q, ArmConfiguration c = kCurveFront, bool checked = true) {
   MapCell& cell = m.at(i, j);
@@ -67,7 +47,7 @@ RotationCurve curve(std::initializer_list<std::pair<double, double>> mmDeg) {
 /// A map every column of which is usable in both configurations at every point; column j's
 /// front solution turns axis 1 by 0.1 deg per point plus j deg, the flipped one by 1 deg per point.
 RotationMap everywhere(int n, int rotations) {
-  auto m = curveMap(n, rotations);
+  auto m = test::emptyMap(n, rotations);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < rotations; ++j) {
       add(m, i, j, joints(0.1 * i + j), kCurveFront);
@@ -107,7 +87,7 @@ TEST(RotationCurve, ValidateNamesThePointAndTheProblem) {
 }
 
 TEST(RotationCurve, NearestColumnWrapsAcrossTheMapsSeam) {
-  const auto m = curveMap(1, 72);  // -180, -175, ..., 175 deg
+  const auto m = test::emptyMap(1, 72);  // -180, -175, ..., 175 deg
   EXPECT_EQ(nearestColumn(m, degToRad(-180.0)), 0);
   EXPECT_EQ(nearestColumn(m, degToRad(11.0)), 38);   // 10 deg
   EXPECT_EQ(nearestColumn(m, degToRad(176.0)), 71);  // 175 deg
@@ -118,8 +98,8 @@ TEST(RotationCurve, NearestColumnWrapsAcrossTheMapsSeam) {
 
 TEST(RotationCurve, CurveOfAPieceSamplesItsRotationsUnwrapped) {
   const int n = 21;
-  const auto path = curvePath(n);
-  const auto m = curveMap(n, 72);
+  const auto path = test::straightPath(n);
+  const auto m = test::emptyMap(n, 72);
   WeldPiece piece;
   piece.first = 0;
   piece.last = n - 1;
@@ -147,7 +127,7 @@ TEST(RotationCurve, CurveOfAPieceSamplesItsRotationsUnwrapped) {
 
 TEST(RotationCurve, FollowsTheNearestColumnInTheConfigurationOfLeastMotion) {
   const int n = 20;
-  const auto path = curvePath(n);
+  const auto path = test::straightPath(n);
   auto m = everywhere(n, 36);  // 10 deg columns
   // from 0 deg at the start to 30 deg at 38 mm: columns 18 .. 21
   const auto c = curve({{0, 0}, {38, 30}});
@@ -170,7 +150,7 @@ TEST(RotationCurve, FollowsTheNearestColumnInTheConfigurationOfLeastMotion) {
 
 TEST(RotationCurve, AConfigurationMissingSomewhereIsNotTaken) {
   const int n = 12;
-  const auto path = curvePath(n);
+  const auto path = test::straightPath(n);
   auto m = everywhere(n, 36);
   // the front configuration (the cheaper) is missing at point 7 of the curve's column: the flipped one is followed
   auto& sols = m.at(7, 20).solutions;
@@ -190,7 +170,7 @@ TEST(RotationCurve, AConfigurationMissingSomewhereIsNotTaken) {
 
 TEST(RotationCurve, AnUnusableCellOnTheCurveIsRefusedWithItsState) {
   const int n = 12;
-  const auto path = curvePath(n);
+  const auto path = test::straightPath(n);
   auto m = everywhere(n, 36);
   MapCell& bad = m.at(5, 21);  // 30 deg at 10 mm
   bad.solutions.clear();
@@ -210,8 +190,8 @@ TEST(RotationCurve, AnUnusableCellOnTheCurveIsRefusedWithItsState) {
 
 TEST(RotationCurve, AJointSteppingOverTheBoundIsRefused) {
   const int n = 10;
-  const auto path = curvePath(n);
-  auto m = curveMap(n, 36);
+  const auto path = test::straightPath(n);
+  auto m = test::emptyMap(n, 36);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < 36; ++j) add(m, i, j, joints(0.2 * i + 2.0 * j));  // a column further is 2 deg of axis 1
   // 0 deg until 8 mm, 30 deg from 10 mm: three columns in 2 mm, 6 deg of axis 1 = 3 deg/mm
@@ -226,10 +206,10 @@ TEST(RotationCurve, AJointSteppingOverTheBoundIsRefused) {
 TEST(RotationCurve, ALazyMapIsFollowedAsTheFullyCheckedOne) {
   // "Collisions": the front configuration at 20 deg from point 4 on, and everything at 40 deg from point 6.
   const int n = 12;
-  const auto path = curvePath(n);
+  const auto path = test::straightPath(n);
   // The map's solutions carry their point and column in axes 2 and 3 (degrees), so the check can tell.
   const auto make = [&](bool lazy) {
-    auto m = curveMap(n, 36);
+    auto m = test::emptyMap(n, 36);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < 36; ++j) {
         const JointVector f = test::deg({0.1 * i + j, static_cast<double>(i), static_cast<double>(j), 0, 60, 0});
@@ -293,7 +273,7 @@ TEST(RotationCurve, ALazyMapIsFollowedAsTheFullyCheckedOne) {
 }
 
 TEST(RotationCurve, BadInputIsRefused) {
-  const auto path = curvePath(5);
+  const auto path = test::straightPath(5);
   auto m = everywhere(5, 36);
   EXPECT_FALSE(followRotationCurve(curveRobot(), path, m, RotationCurve{}).ok());
   auto small = everywhere(4, 36);

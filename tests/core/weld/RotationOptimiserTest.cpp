@@ -4,6 +4,7 @@
 // wrist's whole turns are chosen to stay within the limits.
 #include <gtest/gtest.h>
 
+#include "SyntheticMap.hpp"
 #include "TestCell.hpp"
 #include "common/Units.hpp"
 #include "weld/RotationOptimiser.hpp"
@@ -17,26 +18,6 @@ using units::degToRad;
 
 constexpr ArmConfiguration kFront{false, false, false};
 constexpr ArmConfiguration kFlipped{false, false, true};
-
-/// A path of n points 2 mm apart (poses do not matter to the optimiser).
-WeldPath straightPath(int n) {
-  WeldPath p;
-  p.section = "test";
-  for (int i = 0; i < n; ++i) {
-    WeldPathPoint pt;
-    pt.station.arcLength = 0.002 * i;
-    p.points.push_back(pt);
-  }
-  return p;
-}
-
-RotationMap emptyMap(int points, int rotations) {
-  RotationMap m;
-  m.pointCount = points;
-  for (int j = 0; j < rotations; ++j) m.rotations.push_back(degToRad(-180.0 + 360.0 * j / rotations));
-  m.cells.assign(static_cast<std::size_t>(points * rotations), MapCell{});
-  return m;
-}
 
 void put(RotationMap& m, int i, int j, const JointVector& q, ArmConfiguration c = kFront) {
   MapCell& cell = m.at(i, j);
@@ -55,12 +36,12 @@ const kinematics::RobotModel& robot() {
 
 TEST(RotationOptimiser, TakesTheColumnOfLeastJointMotion) {
   const int n = 20;
-  auto map = emptyMap(n, 8);
+  auto map = test::emptyMap(n, 8);
   for (int i = 0; i < n; ++i) {
     put(map, i, 2, q(0.5 * i));                      // smooth: 0.5 deg per point
     put(map, i, 5, q(i % 2 ? 2.0 : -2.0));           // zig-zag: 4 deg per point
   }
-  const auto sol = optimiseRotation(robot(), straightPath(n), map);
+  const auto sol = optimiseRotation(robot(), test::straightPath(n), map);
   ASSERT_TRUE(sol.whole(n)) << sol.message;
   for (int c : sol.pieces.front().rotationIndex) EXPECT_EQ(c, 2);
   EXPECT_EQ(sol.message, "welded whole");
@@ -69,12 +50,12 @@ TEST(RotationOptimiser, TakesTheColumnOfLeastJointMotion) {
 TEST(RotationOptimiser, MovesAcrossRotationsWhenTheColumnEnds) {
   // Column 3 for the first half, column 4 for the second: the path steps over between them.
   const int n = 10;
-  auto map = emptyMap(n, 8);
+  auto map = test::emptyMap(n, 8);
   for (int i = 0; i < n; ++i) {
     if (i <= 5) put(map, i, 3, q(0.2 * i));
     if (i >= 5) put(map, i, 4, q(0.2 * i + 0.5));
   }
-  const auto sol = optimiseRotation(robot(), straightPath(n), map);
+  const auto sol = optimiseRotation(robot(), test::straightPath(n), map);
   ASSERT_TRUE(sol.whole(n)) << sol.message;
   const auto& cols = sol.pieces.front().rotationIndex;
   EXPECT_EQ(cols.front(), 3);
@@ -84,12 +65,12 @@ TEST(RotationOptimiser, MovesAcrossRotationsWhenTheColumnEnds) {
 TEST(RotationOptimiser, NeverChangesConfigurationInsideAPieceAndSplitsInstead) {
   // The front configuration covers points 0..12, the flipped wrist points 8..19 only.
   const int n = 20;
-  auto map = emptyMap(n, 4);
+  auto map = test::emptyMap(n, 4);
   for (int i = 0; i < n; ++i) {
     if (i <= 12) put(map, i, 1, q(0.3 * i, 0, 40), kFront);
     if (i >= 8) put(map, i, 1, q(0.3 * i, 180, -40, 180), kFlipped);
   }
-  const auto sol = optimiseRotation(robot(), straightPath(n), map);
+  const auto sol = optimiseRotation(robot(), test::straightPath(n), map);
   ASSERT_EQ(sol.pieces.size(), 2u) << sol.message;
   EXPECT_TRUE(sol.gaps.empty()) << sol.message;
   EXPECT_EQ(sol.pieces[0].first, 0);
@@ -107,12 +88,12 @@ TEST(RotationOptimiser, NeverChangesConfigurationInsideAPieceAndSplitsInstead) {
 
 TEST(RotationOptimiser, JointStepsStayWithinTheBoundPerMillimetre) {
   const int n = 30;
-  auto map = emptyMap(n, 6);
+  auto map = test::emptyMap(n, 6);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < 6; ++j) put(map, i, j, q(0.7 * i * (j + 1)));  // column j moves (0.7 (j+1)) deg per 2 mm
   OptimiserSettings s;
   s.maxJointStepPerMm = degToRad(1.5);  // 3 deg per 2-mm step: columns 0..3 qualify
-  const auto sol = optimiseRotation(robot(), straightPath(n), map, s);
+  const auto sol = optimiseRotation(robot(), test::straightPath(n), map, s);
   ASSERT_TRUE(sol.whole(n)) << sol.message;
   const auto& p = sol.pieces.front();
   for (std::size_t k = 1; k < p.q.size(); ++k) EXPECT_LE((p.q[k] - p.q[k - 1]).cwiseAbs().maxCoeff(), degToRad(3.0) + 1e-12);
@@ -121,13 +102,13 @@ TEST(RotationOptimiser, JointStepsStayWithinTheBoundPerMillimetre) {
 
 TEST(RotationOptimiser, ReportsTheSpanNothingReachesWithItsReason) {
   const int n = 20;
-  auto map = emptyMap(n, 4);
+  auto map = test::emptyMap(n, 4);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < 4; ++j) {
       if (i >= 7 && i <= 11) map.at(i, j).state = CellState::Colliding;
       else put(map, i, j, q(0.2 * i));
     }
-  const auto sol = optimiseRotation(robot(), straightPath(n), map);
+  const auto sol = optimiseRotation(robot(), test::straightPath(n), map);
   ASSERT_EQ(sol.gaps.size(), 1u);
   EXPECT_EQ(sol.gaps[0].first, 7);
   EXPECT_EQ(sol.gaps[0].last, 11);
@@ -143,10 +124,10 @@ TEST(RotationOptimiser, ReportsTheSpanNothingReachesWithItsReason) {
 
 TEST(RotationOptimiser, MixedStatesAreCountedInTheReason) {
   const int n = 4;
-  auto map = emptyMap(n, 4);
+  auto map = test::emptyMap(n, 4);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < 4; ++j) map.at(i, j).state = j < 3 ? CellState::OutOfLimits : CellState::Colliding;
-  const auto sol = optimiseRotation(robot(), straightPath(n), map);
+  const auto sol = optimiseRotation(robot(), test::straightPath(n), map);
   ASSERT_EQ(sol.gaps.size(), 1u);
   EXPECT_TRUE(sol.pieces.empty());
   EXPECT_EQ(sol.gaps[0].reason, "no usable rotation: 25 % colliding, 75 % out_of_limits");
@@ -156,13 +137,13 @@ TEST(RotationOptimiser, TheWristTurnsThroughPlusMinus180AndStaysWithinItsLimits)
   // Axis 6 runs 170 -> 190 deg: the IK reports it wrapped to (-180, 180]; the optimiser
   // follows the short way and unwraps it continuously (limits +-400 deg).
   const int n = 21;
-  auto map = emptyMap(n, 2);
+  auto map = test::emptyMap(n, 2);
   for (int i = 0; i < n; ++i) {
     double a6 = 170.0 + i;
     if (a6 > 180.0) a6 -= 360.0;
     put(map, i, 0, q(0.1 * i, 0, 60, a6));
   }
-  const auto sol = optimiseRotation(robot(), straightPath(n), map);
+  const auto sol = optimiseRotation(robot(), test::straightPath(n), map);
   ASSERT_TRUE(sol.whole(n)) << sol.message;
   const auto& p = sol.pieces.front();
   for (std::size_t k = 1; k < p.q.size(); ++k) EXPECT_NEAR(p.q[k][5] - p.q[k - 1][5], degToRad(1.0), 1e-9);
@@ -170,7 +151,7 @@ TEST(RotationOptimiser, TheWristTurnsThroughPlusMinus180AndStaysWithinItsLimits)
 }
 
 TEST(RotationOptimiser, AnEmptyMapIsReportedNotCrashed) {
-  const auto sol = optimiseRotation(robot(), straightPath(0), emptyMap(0, 4));
+  const auto sol = optimiseRotation(robot(), test::straightPath(0), test::emptyMap(0, 4));
   EXPECT_TRUE(sol.pieces.empty());
   EXPECT_FALSE(sol.message.empty());
 }
