@@ -1,6 +1,7 @@
 #include "project/WeldProgramPlanner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <sstream>
 
 #include "common/Units.hpp"
@@ -69,14 +70,27 @@ std::vector<weld::ProgramTarget> weldTargets(const SectionWeld& w, const weld::W
     const auto& p = w.path.points[static_cast<std::size_t>(i)];
     weld::ProgramTarget t;
     t.T_part_tcp = p.T_part_tcp;
-    t.T_part_tcp.linear() = p.T_part_tcp.linear() *
-                            Eigen::AngleAxisd(w.map.rotations[static_cast<std::size_t>(piece.rotationIndex[k])],
-                                              Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    t.T_part_tcp.linear() =
+        p.T_part_tcp.linear() * Eigen::AngleAxisd(weld::pieceRotation(w.map, piece, k), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     t.q = piece.q[k];
     t.arcLength = p.station.arcLength;
     out.push_back(std::move(t));
   }
   return out;
+}
+
+/// A piece's two ends, where the torch comes in and goes out along its axis.
+struct LineEnd {
+  int point;                       ///< the path point
+  const weld::ProgramTarget* at;   ///< its weld target
+  double distance;                 ///< [m] of the approach or retract line
+  const char* what;                ///< "approach", "retract"
+};
+
+std::array<LineEnd, 2> lineEnds(const weld::WeldPiece& piece, const std::vector<weld::ProgramTarget>& targets,
+                                const weld::WeldProcedure& proc) {
+  return {{{piece.first, &targets.front(), proc.approachDistance, "approach"},
+           {piece.last, &targets.back(), proc.retractDistance, "retract"}}};
 }
 
 /// How often a section is optimised again because a piece's approach or retract line is blocked.
@@ -192,16 +206,9 @@ Result<SectionWeld> planSectionWeld(const CellModel& model, const collision::Col
     bool removed = false;
     for (const auto& piece : w.solution.pieces) {
       const auto targets = weldTargets(w, piece);
-      const struct {
-        int point;
-        const weld::ProgramTarget& at;
-        double distance;
-        const char* what;
-      } ends[] = {{piece.first, targets.front(), proc.approachDistance, "approach"},
-                  {piece.last, targets.back(), proc.retractDistance, "retract"}};
-      for (const auto& e : ends) {
+      for (const auto& e : lineEnds(piece, targets, proc)) {
         if (pointSwept[static_cast<std::size_t>(e.point)] ||
-            detail::torchAxisLine(model, world, ctx.T_base_part, e.at, e.distance, options.lineStep, e.what))
+            detail::torchAxisLine(model, world, ctx.T_base_part, *e.at, e.distance, options.lineStep, e.what))
           continue;
         sweepBlockedLines(model, world, ctx.T_base_part, w, e.point, e.distance, options.lineStep, e.what);
         pointSwept[static_cast<std::size_t>(e.point)] = true;
@@ -229,15 +236,8 @@ void followOperatorCurve(const CellModel& model, const collision::CollisionWorld
   const auto& proc = model.cell.workpiece.procedureFor(w.id);
   const auto& piece = w.solution.pieces.front();
   const auto targets = weldTargets(w, piece);
-  const struct {
-    int point;
-    const weld::ProgramTarget& at;
-    double distance;
-    const char* what;
-  } ends[] = {{piece.first, targets.front(), proc.approachDistance, "approach"},
-              {piece.last, targets.back(), proc.retractDistance, "retract"}};
-  for (const auto& e : ends) {
-    auto line = detail::torchAxisLine(model, world, ctx.T_base_part, e.at, e.distance, options.lineStep, e.what);
+  for (const auto& e : lineEnds(piece, targets, proc)) {
+    auto line = detail::torchAxisLine(model, world, ctx.T_base_part, *e.at, e.distance, options.lineStep, e.what);
     if (line) continue;
     const auto& st = w.path.points[static_cast<std::size_t>(e.point)].station;
     const double rotation = w.map.rotations[static_cast<std::size_t>(piece.rotationIndex[static_cast<std::size_t>(e.point - piece.first)])];
@@ -249,18 +249,22 @@ void followOperatorCurve(const CellModel& model, const collision::CollisionWorld
 
 }  // namespace
 
-std::vector<std::string> programSections(const CellModel& model) {
+std::vector<std::string> orderedSections(const CellModel& model) {
   std::vector<std::string> ids;
   for (const auto& s : model.sections) ids.push_back(sectionId(s));
-  const Workpiece& wp = model.cell.workpiece;
   std::vector<std::string> out;
   const auto taken = [&](const std::string& id) { return std::find(out.begin(), out.end(), id) != out.end(); };
-  for (const auto& id : wp.programOrder)
+  for (const auto& id : model.cell.workpiece.programOrder)
     if (std::find(ids.begin(), ids.end(), id) != ids.end() && !taken(id)) out.push_back(id);
   for (const auto& id : ids)
     if (!taken(id)) out.push_back(id);
-  out.erase(std::remove_if(out.begin(), out.end(), [&](const std::string& id) { return wp.skippedSections.count(id) > 0; }),
-            out.end());
+  return out;
+}
+
+std::vector<std::string> programSections(const CellModel& model) {
+  std::vector<std::string> out = orderedSections(model);
+  const auto& skipped = model.cell.workpiece.skippedSections;
+  out.erase(std::remove_if(out.begin(), out.end(), [&](const std::string& id) { return skipped.count(id) > 0; }), out.end());
   return out;
 }
 

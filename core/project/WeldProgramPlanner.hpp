@@ -75,6 +75,10 @@ struct WeldProgramPlan {
                                                   const std::optional<kinematics::JointVector>& near = std::nullopt,
                                                   const Progress& progress = Progress::none());
 
+/// @brief Every section's id in the workpiece's program order (Workpiece::programOrder, then
+/// the sections it does not name in their own order), skipped ones included (the program tree).
+[[nodiscard]] std::vector<std::string> orderedSections(const CellModel& model);
+
 /// @brief The ids of the sections the program welds, in the workpiece's program order
 /// (Workpiece::programOrder, then the sections it does not name in their own order), the
 /// skipped ones left out; ids naming no section are ignored.

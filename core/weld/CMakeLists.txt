@@ -1,6 +1,6 @@
 weldcell_add_module(weld
   SOURCES WeldProcedure.cpp WeldPath.cpp RotationMap.cpp RotationOptimiser.cpp RotationCurve.cpp CurveFollowing.cpp RotationMapReport.cpp
-          CartesianTiming.cpp WeldProgram.cpp private/weld/detail/JointTable.cpp
+          CartesianTiming.cpp WeldProgram.cpp private/weld/detail/JointTable.cpp private/weld/detail/CellCheck.cpp
   DEPENDS weldcell_planning weldcell_collision weldcell_kinematics weldcell_geometry
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 # Internals: "weld/detail/X.hpp" from private/, an include root of this target only.

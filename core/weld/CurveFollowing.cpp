@@ -8,6 +8,7 @@
 #include "common/Units.hpp"
 #include "kinematics/ArmConfiguration.hpp"
 #include "kinematics/InverseKinematics.hpp"
+#include "weld/detail/CellCheck.hpp"
 #include "weld/detail/JointTable.hpp"
 
 namespace weldcell::weld {
@@ -40,28 +41,6 @@ std::array<const MapSolution*, kConfigurations> byConfiguration(const MapCell& c
   return out;
 }
 
-/// Checks every unchecked solution of a cell; those that collide leave it (as the lazy optimiser
-/// marks a map). True when one collided.
-bool checkCell(MapCell& cell, const ReachContext& context) {
-  std::optional<kinematics::JointVector> touching;
-  auto& sols = cell.solutions;
-  const std::size_t before = sols.size();
-  sols.erase(std::remove_if(sols.begin(), sols.end(),
-                            [&](MapSolution& s) {
-                              if (s.collisionChecked) return false;
-                              s.collisionChecked = true;
-                              if (context.collisionFree(s.q)) return false;
-                              touching = s.q;
-                              return true;
-                            }),
-             sols.end());
-  if (sols.empty() && cell.state == CellState::Reachable) {
-    cell.state = cell.singular ? CellState::Singular : CellState::Colliding;
-    if (cell.state == CellState::Colliding && touching && context.contactAt) cell.contact = context.contactAt(*touching);
-  }
-  return sols.size() != before;
-}
-
 /// One configuration followed along the columns: its joint path, cost, or why it cannot be.
 struct Candidate {
   bool feasible = false;
@@ -78,16 +57,19 @@ struct Candidate {
 /// (the map's columns are 5 deg apart; a curve between them would otherwise step the wrist by a
 /// whole column at once). Where the exact pose has no such solution within the limits and clear
 /// of the wrist singularity, the column's solution stays.
-void followExactly(std::vector<kinematics::JointVector>& q, int b, const kinematics::RobotModel& robot,
-                   const WeldPath& path, const RotationCurve& curve, const ReachContext& context) {
+void followExactly(std::vector<kinematics::JointVector>& q, std::vector<double>& rotations, int b,
+                   const kinematics::RobotModel& robot, const WeldPath& path, const RotationMap& map,
+                   const std::vector<int>& columns, const RotationCurve& curve, const ReachContext& context) {
   if (!robot.opw) return;
+  rotations.resize(q.size());
   kinematics::IkOptions o;
   o.solver = kinematics::IkSolverKind::Opw;
   o.includeTurns = false;
   for (std::size_t i = 0; i < q.size(); ++i) {
     const auto& p = path.points[i];
-    const geometry::Pose T_base_tcp =
-        context.T_base_part * p.T_part_tcp * Eigen::AngleAxisd(curve.at(p.station.arcLength), Eigen::Vector3d::UnitZ());
+    rotations[i] = map.rotations[static_cast<std::size_t>(columns[i])];  // the column's, unless solved below
+    const double rotation = curve.at(p.station.arcLength);
+    const geometry::Pose T_base_tcp = context.T_base_part * p.T_part_tcp * Eigen::AngleAxisd(rotation, Eigen::Vector3d::UnitZ());
     const geometry::Pose T_base_flange = T_base_tcp * context.T_flange_tcp.inverse();
     const auto ik = kinematics::solveIk(robot, T_base_flange, &q[i], o);
     const Eigen::Vector3d wrist = kinematics::opwWristCentre(*robot.opw, T_base_flange);
@@ -95,6 +77,7 @@ void followExactly(std::vector<kinematics::JointVector>& q, int b, const kinemat
       if (std::abs(s[4]) < context.singularityBound) continue;
       if (kinematics::armConfigurationAt(*robot.opw, s, wrist).cfx() != b) continue;
       q[i] = s;
+      rotations[i] = rotation;
       break;
     }
   }
@@ -172,7 +155,7 @@ Result<WeldSolution> followRotationCurve(const kinematics::RobotModel& robot, co
       const bool unchecked = std::any_of(cell.solutions.begin(), cell.solutions.end(),
                                          [](const MapSolution& s) { return !s.collisionChecked; });
       if (!unchecked) continue;
-      checkCell(cell, *context);
+      detail::checkCell(cell, *context);
       any = true;
     }
     return any;
@@ -220,7 +203,7 @@ Result<WeldSolution> followRotationCurve(const kinematics::RobotModel& robot, co
       piece.rotationIndex = columns;
       piece.configuration = nodes[0][static_cast<std::size_t>(b)]->configuration;
       for (int i = 0; i < n; ++i) piece.q.push_back(nodes[static_cast<std::size_t>(i)][static_cast<std::size_t>(b)]->q);
-      if (context) followExactly(piece.q, b, robot, path, curve, *context);
+      if (context) followExactly(piece.q, piece.rotations, b, robot, path, map, columns, curve, *context);
       for (int i = 1; i < n && c.stepPoint < 0; ++i) {
         const double ds_mm = std::max(1e3 * (path.points[static_cast<std::size_t>(i)].station.arcLength -
                                              path.points[static_cast<std::size_t>(i - 1)].station.arcLength),
@@ -279,7 +262,7 @@ Result<WeldSolution> followRotationCurve(const kinematics::RobotModel& robot, co
           s->collisionChecked = true;
           continue;
         }
-        checkCell(cell, *context);  // every unchecked solution of the cell, the colliding ones out
+        detail::checkCell(cell, *context);  // every unchecked solution of the cell, the colliding ones out
         collided = true;
       }
       if (collided) continue;

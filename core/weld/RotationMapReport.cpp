@@ -9,14 +9,6 @@
 namespace weldcell::weld {
 namespace {
 
-/// chosen[point] = the rotation column the solution welds it at, -1 where not welded.
-std::vector<int> chosenColumns(const RotationMap& map, const WeldSolution& solution) {
-  std::vector<int> chosen(static_cast<std::size_t>(map.pointCount), -1);
-  for (const auto& p : solution.pieces)
-    for (int i = p.first; i <= p.last; ++i) chosen[static_cast<std::size_t>(i)] = p.rotationIndex[static_cast<std::size_t>(i - p.first)];
-  return chosen;
-}
-
 const char* colour(CellState s) {
   switch (s) {
     case CellState::Reachable: return "#4caf50";
@@ -33,7 +25,7 @@ double round3(double v) { return std::round(v * 1e3) / 1e3; }
 }  // namespace
 
 std::string rotationMapCsv(const WeldPath& path, const RotationMap& map, const WeldSolution& solution) {
-  const auto chosen = chosenColumns(map, solution);
+  const auto chosen = solution.columns(map.pointCount);
   std::ostringstream o;
   o << "point,s_mm,psi_deg,zone,rotation_deg,state,solutions,chosen\n";
   for (int i = 0; i < map.pointCount; ++i) {
@@ -69,7 +61,7 @@ std::string rotationMapJson(const WeldPath& path, const RotationMap& map, const 
   nlohmann::ordered_json pieces = nlohmann::ordered_json::array();
   for (const auto& p : solution.pieces) {
     nlohmann::ordered_json r = nlohmann::ordered_json::array();
-    for (int c : p.rotationIndex) r.push_back(round3(units::radToDeg(map.rotations[static_cast<std::size_t>(c)])));
+    for (std::size_t k = 0; k < p.rotationIndex.size(); ++k) r.push_back(round3(units::radToDeg(pieceRotation(map, p, k))));
     pieces.push_back({{"first", p.first}, {"last", p.last}, {"configuration", p.configuration.describe()},
                       {"cfx", p.configuration.cfx()}, {"rotation_deg", r}});
   }

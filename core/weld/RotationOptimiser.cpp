@@ -8,6 +8,7 @@
 
 #include "common/Units.hpp"
 #include "kinematics/InverseKinematics.hpp"
+#include "weld/detail/CellCheck.hpp"
 #include "weld/detail/JointTable.hpp"
 
 namespace weldcell::weld {
@@ -307,24 +308,7 @@ namespace {
 
 /// Checks every unchecked solution of point i; those that collide leave their cell.
 void checkRow(RotationMap& map, int i, const ReachContext& context) {
-  for (int j = 0; j < map.rotationCount(); ++j) {
-    MapCell& cell = map.at(i, j);
-    auto& sols = cell.solutions;
-    std::optional<kinematics::JointVector> touching;
-    sols.erase(std::remove_if(sols.begin(), sols.end(),
-                              [&](MapSolution& s) {
-                                if (s.collisionChecked) return false;
-                                s.collisionChecked = true;
-                                if (context.collisionFree(s.q)) return false;
-                                touching = s.q;
-                                return true;
-                              }),
-               sols.end());
-    if (sols.empty() && cell.state == CellState::Reachable) {
-      cell.state = cell.singular ? CellState::Singular : CellState::Colliding;
-      if (cell.state == CellState::Colliding && touching && context.contactAt) cell.contact = context.contactAt(*touching);
-    }
-  }
+  for (int j = 0; j < map.rotationCount(); ++j) detail::checkCell(map.at(i, j), context);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 /// goes off, the torch retracts, re-orients and re-approaches), and spans no solution reaches
 /// are reported with their seam interval and reason.
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,9 @@ struct WeldPiece {
   int first = 0;
   int last = 0;
   std::vector<int> rotationIndex;           ///< per point of the piece, a column of the map
+  /// [rad] per point of the piece, the rotation `q` is solved at where it is not its column's
+  /// (a followed operator curve, CurveFollowing.hpp); empty: the columns' own.
+  std::vector<double> rotations;
   std::vector<kinematics::JointVector> q;   ///< per point of the piece
   kinematics::ArmConfiguration configuration;  ///< the same at every point
   double cost = 0.0;                        ///< motion + penalties [rad]
@@ -49,6 +53,11 @@ struct UnweldedSpan {
   std::string reason;  ///< e.g. "colliding at every rotation (tool - workpiece)"
 };
 
+/// @brief The rotation [rad] point k of `piece` is welded at: its own (a followed curve) or its column's.
+[[nodiscard]] inline double pieceRotation(const RotationMap& map, const WeldPiece& piece, std::size_t k) {
+  return k < piece.rotations.size() ? piece.rotations[k] : map.rotations[static_cast<std::size_t>(piece.rotationIndex[k])];
+}
+
 struct WeldSolution {
   std::vector<WeldPiece> pieces;     ///< in path order; one piece covering every point when whole
   std::vector<UnweldedSpan> gaps;    ///< spans not welded
@@ -56,6 +65,14 @@ struct WeldSolution {
     return gaps.empty() && pieces.size() == 1 && pieces.front().first == 0 && pieces.front().last == pointCount - 1;
   }
   std::string message;  ///< "welded whole", "split at s = 112 mm (configuration change)", ...
+  /// @brief The map column each of `pointCount` path points is welded at, -1 where not welded.
+  [[nodiscard]] std::vector<int> columns(int pointCount) const {
+    std::vector<int> c(static_cast<std::size_t>(std::max(0, pointCount)), -1);
+    for (const auto& p : pieces)
+      for (int i = p.first; i <= p.last && i < pointCount; ++i)
+        c[static_cast<std::size_t>(i)] = p.rotationIndex[static_cast<std::size_t>(i - p.first)];
+    return c;
+  }
 };
 
 /// @brief Optimises over `map` of `path` for `robot` (its limits; the map's solutions are its).

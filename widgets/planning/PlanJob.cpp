@@ -6,10 +6,9 @@
 #include "project/StopConfigurations.hpp"
 
 namespace weldcell::widgets {
-namespace {
 
-void finish(PlannedPath& path, const collision::CollisionWorld& world, const planning::CheckSettings& check,
-            const Progress& progress) {
+void finishPlannedPath(PlannedPath& path, const collision::CollisionWorld& world, const planning::CheckSettings& check,
+                       const Progress& progress) {
   const auto& m = *path.model;
   double t = 0.0;
   for (const auto& leg : path.result.legs) {
@@ -25,8 +24,6 @@ void finish(PlannedPath& path, const collision::CollisionWorld& world, const pla
   path.tcpWorld.reserve(path.result.trajectory.points.size());
   for (const auto& p : path.result.trajectory.points) path.tcpWorld.push_back(m.tcpInWorld(p.q).translation());
 }
-
-}  // namespace
 
 std::string PlannedPath::verdict() const {
   if (checkPerformed) return result.check.summary();
@@ -80,7 +77,7 @@ PlannedPath pathThroughWaypoints(const std::shared_ptr<const project::CellModel>
   planning::PlanSettings settings;
   if (auto r = project::planRequestFromCell(*model); r) settings = r->settings;
   wrapLeg(path, planning::finishPath(*world, model->tool.T_flange_tcp, waypoints, settings), from, to);
-  finish(path, *world, settings.check, Progress::none());
+  finishPlannedPath(path, *world, settings.check, Progress::none());
   return path;
 }
 
@@ -126,7 +123,7 @@ PlannedPath runPlanJob(const PlanJobSpec& spec, const Progress& progress) {
     r.goals = to->configurations;
     wrapLeg(path, planning::plan(*world, m.tool.T_flange_tcp, r, progress), spec.from, spec.to);
   }
-  finish(path, *world, spec.request.settings.check, progress);
+  finishPlannedPath(path, *world, spec.request.settings.check, progress);
   return path;
 }
 

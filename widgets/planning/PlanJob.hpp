@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "collision/CollisionWorld.hpp"
 #include "common/Progress.hpp"
 #include "widgets/planning/PlannedPath.hpp"
 
@@ -21,6 +22,11 @@ struct PlanJobSpec {
   std::string from = "home";      ///< transition: "home" or a goal name
   std::string to;                 ///< transition: a goal name (or "home")
 };
+
+/// @brief Completes a planned `path` for the view: each leg's start time (result.legs), where a
+/// failed dense check fails (planning::failingSpans with `check`) and the TCP path in the world.
+void finishPlannedPath(PlannedPath& path, const collision::CollisionWorld& world, const planning::CheckSettings& check,
+                       const Progress& progress = Progress::none());
 
 /// @brief Runs the job; a setup failure (no cell, unknown goal, no IK solution) gives a path
 /// with result.ok false, no legs and result.message saying why.

@@ -28,18 +28,6 @@ namespace {
 constexpr int kIdRole = Qt::UserRole;
 constexpr int kPassRole = Qt::UserRole + 1;
 
-/// Every section id in program order: the workpiece's order, then those it does not name.
-std::vector<std::string> fullOrder(const project::CellModel& m) {
-  std::vector<std::string> ids, all;
-  for (const auto& s : m.sections) all.push_back(project::sectionId(s));
-  for (const auto& id : m.cell.workpiece.programOrder)
-    if (std::find(all.begin(), all.end(), id) != all.end() && std::find(ids.begin(), ids.end(), id) == ids.end())
-      ids.push_back(id);
-  for (const auto& id : all)
-    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
-  return ids;
-}
-
 QString mm(double m) { return QString::number(1e3 * m, 'f', 0); }
 
 QString seconds(double s) { return QString::number(s, 'f', 1); }
@@ -172,7 +160,7 @@ void ProgramPanel::rebuild() {
   tree_->clear();
   if (model) {
     const auto& wp = model->cell.workpiece;
-    for (const auto& id : fullOrder(*model)) {
+    for (const auto& id : project::orderedSections(*model)) {
       auto* item = new QTreeWidgetItem(tree_);
       item->setText(Name, QString::fromStdString(id));
       item->setData(Name, kIdRole, QString::fromStdString(id));
@@ -295,11 +283,11 @@ void ProgramPanel::applyTree() {
     if (item->checkState(Name) == Qt::Unchecked) skipped.insert(item->data(Name, kIdRole).toString().toStdString());
   }
   const auto ids = order();
-  if (ids.size() != fullOrder(*model).size()) {  // a drop onto a row nested it: undo the drop
+  if (ids.size() != project::orderedSections(*model).size()) {  // a drop onto a row nested it: undo the drop
     rebuild();
     return;
   }
-  const bool reordered = ids != fullOrder(*model);
+  const bool reordered = ids != project::orderedSections(*model);
   const bool reticked = skipped != model->cell.workpiece.skippedSections;
   if (!reordered && !reticked) return;
   if (reordered) {

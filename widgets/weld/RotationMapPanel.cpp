@@ -14,17 +14,6 @@
 #include "widgets/weld/WeldWorkbench.hpp"
 
 namespace weldcell::widgets {
-namespace {
-
-std::vector<int> columnsOf(const weld::WeldSolution& s, std::size_t points) {
-  std::vector<int> c(points, -1);
-  for (const auto& p : s.pieces)
-    for (int i = p.first; i <= p.last; ++i) c[static_cast<std::size_t>(i)] = p.rotationIndex[static_cast<std::size_t>(i - p.first)];
-  return c;
-}
-
-}  // namespace
-
 RotationMapPanel::RotationMapPanel(WeldWorkbench* workbench, QWidget* parent)
     : QWidget(parent),
       workbench_(workbench),
@@ -116,7 +105,7 @@ void RotationMapPanel::onDragged(const weld::RotationCurve& curve, int point) {
   }
   accepted_ = curve;
   acceptedIsOperator_ = true;
-  map_->setChosen(columnsOf(*followed, w->path.points.size()), weldSolutionText(followed->message));
+  map_->setChosen(followed->columns(static_cast<int>(w->path.points.size())), weldSolutionText(followed->message));
   if (point >= 0 && !followed->pieces.empty()) {
     const auto& piece = followed->pieces.front();
     if (point >= piece.first && point <= piece.last)
@@ -134,9 +123,9 @@ void RotationMapPanel::onEdited(const weld::RotationCurve& curve) {
       const auto& curves = model->cell.workpiece.rotationCurves;
       const auto it = curves.find(w->id);
       if (it != curves.end()) {
-        if (const auto f = workbench_->follow(it->second)) map_->setChosen(columnsOf(*f, w->path.points.size()), weldSolutionText(f->message));
+        if (const auto f = workbench_->follow(it->second)) map_->setChosen(f->columns(static_cast<int>(w->path.points.size())), weldSolutionText(f->message));
       } else {
-        map_->setChosen(columnsOf(w->solution, w->path.points.size()), weldSolutionText(w->solution.message));
+        map_->setChosen(w->solution.columns(static_cast<int>(w->path.points.size())), weldSolutionText(w->solution.message));
       }
     }
   }

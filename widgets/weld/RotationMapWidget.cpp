@@ -30,14 +30,6 @@ QColor stateColour(weld::CellState s) {
   return Qt::gray;
 }
 
-std::vector<int> chosenColumns(const project::SectionWeld& w) {
-  std::vector<int> c(w.path.points.size(), -1);
-  for (const auto& p : w.solution.pieces)
-    for (int i = p.first; i <= p.last; ++i)
-      c[static_cast<std::size_t>(i)] = p.rotationIndex[static_cast<std::size_t>(i - p.first)];
-  return c;
-}
-
 }  // namespace
 
 RotationMapWidget::RotationMapWidget(QWidget* parent) : QWidget(parent) {
@@ -58,7 +50,7 @@ void RotationMapWidget::setWeld(std::shared_ptr<const WeldPreview> preview, cons
   operatorCurve_ = false;
   verdict_.clear();
   if (weld_ != nullptr) {
-    chosen_ = chosenColumns(*weld_);
+    chosen_ = weld_->solution.columns(static_cast<int>(weld_->path.points.size()));
     verdict_ = weldSolutionText(weld_->solution.message);
     if (!operatorCurve.empty()) {
       curve_ = operatorCurve;

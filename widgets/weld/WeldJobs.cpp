@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "planning/CheckSpans.hpp"
 #include "project/CellCollision.hpp"
 #include "weld/WeldProcedure.hpp"
+#include "widgets/planning/PlanJob.hpp"
 
 namespace weldcell::widgets {
 
@@ -107,14 +107,9 @@ PlannedPath runWeldProgramJob(std::shared_ptr<const project::CellModel> model, c
     a.pass = seg.pass;
     path.arcSpans.push_back(std::move(a));
   }
-  if (path.checkPerformed && !program.check.passed) {
-    progress.report(0.97, "locating check failures");
-    planning::CheckSettings check;
-    if (request) check = request->settings.check;
-    path.spans = planning::failingSpans(*world, model->tool.T_flange_tcp, program.trajectory, check);
-  }
-  path.tcpWorld.reserve(program.trajectory.points.size());
-  for (const auto& p : program.trajectory.points) path.tcpWorld.push_back(model->tcpInWorld(p.q).translation());
+  planning::CheckSettings check;
+  if (request) check = request->settings.check;
+  finishPlannedPath(path, *world, check, progress);  // the failing spans, the TCP path (no legs: the segments')
   path.weld = std::move(shared);
   return path;
 }

@@ -40,12 +40,13 @@ ordered_json sectionJson(const project::SectionWeld& w, bool points) {
     gaps.push_back({{"from_mm", g.sFrom * 1e3}, {"to_mm", g.sTo * 1e3}, {"reason", g.reason}});
   j["unwelded"] = gaps;
   if (!points) return j;
-  std::vector<int> column(w.path.points.size(), -1);
+  std::vector<double> rotation(w.path.points.size(), 0.0);  // [rad] the welded points'
   std::vector<const kinematics::JointVector*> q(w.path.points.size(), nullptr);
   for (const auto& p : w.solution.pieces)
     for (int i = p.first; i <= p.last; ++i) {
-      column[static_cast<std::size_t>(i)] = p.rotationIndex[static_cast<std::size_t>(i - p.first)];
-      q[static_cast<std::size_t>(i)] = &p.q[static_cast<std::size_t>(i - p.first)];
+      const auto k = static_cast<std::size_t>(i - p.first);
+      rotation[static_cast<std::size_t>(i)] = weld::pieceRotation(w.map, p, k);
+      q[static_cast<std::size_t>(i)] = &p.q[k];
     }
   ordered_json pts = ordered_json::array();
   for (std::size_t i = 0; i < w.path.points.size(); ++i) {
@@ -54,8 +55,8 @@ ordered_json sectionJson(const project::SectionWeld& w, bool points) {
                     {"psi_deg", units::radToDeg(pt.station.psi)},
                     {"zone", std::string(geometry::toString(pt.station.zone))},
                     {"tcp_part_m", {pt.T_part_tcp.translation().x(), pt.T_part_tcp.translation().y(), pt.T_part_tcp.translation().z()}}};
-    if (column[i] >= 0) {
-      jp["rotation_deg"] = units::radToDeg(w.map.rotations[static_cast<std::size_t>(column[i])]);
+    if (q[i] != nullptr) {
+      jp["rotation_deg"] = units::radToDeg(rotation[i]);
       jp["q_deg"] = degreesJson(*q[i]);
     } else {
       jp["rotation_deg"] = nullptr;

@@ -234,17 +234,21 @@ TEST(OperatorCurveProgram, TheProgramWeldsInItsOrderWithoutTheSkippedAndFollowsA
   for (std::size_t k = 0; k < followed.path.points.size(); ++k)
     EXPECT_EQ(piece.rotationIndex[k], weld::nearestColumn(followed.map, curve.at(followed.path.points[k].station.arcLength)))
         << "point " << k;
-  // the welded targets are the path's points at the curve's columns, with the followed joints
+  // the welded targets are the path's points at the rotation the followed joints were solved
+  // at (the curve's own, where it lies between columns), and the joints reach exactly them
   const weld::ProgramSegment* weldSegment = nullptr;
   for (const auto& seg : plan.program.segments)
     if (seg.kind == weld::SegmentKind::Weld && seg.section == 1) weldSegment = &seg;
   ASSERT_NE(weldSegment, nullptr);
   ASSERT_EQ(weldSegment->targets.size(), followed.path.points.size());
+  const geometry::Pose T_part_base = plan.program.T_base_part.inverse();
   for (std::size_t k = 0; k < weldSegment->targets.size(); ++k) {
-    const double phi = followed.map.rotations[static_cast<std::size_t>(piece.rotationIndex[k])];
+    const double phi = weld::pieceRotation(followed.map, piece, k);
     const Eigen::Matrix3d R = followed.path.points[k].T_part_tcp.linear() * Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     EXPECT_LT((weldSegment->targets[k].T_part_tcp.linear() - R).norm(), 1e-9) << "point " << k;
     EXPECT_TRUE(weldSegment->targets[k].q.isApprox(piece.q[k])) << "point " << k;
+    const geometry::Pose reached = T_part_base * kinematics::forwardKinematics(l.model.robot, piece.q[k]) * l.model.tool.T_flange_tcp;
+    EXPECT_LT(Eigen::AngleAxisd(reached.linear().transpose() * R).angle(), 1e-6) << "point " << k;
   }
 }
 
