@@ -14,3 +14,5 @@ foreach(src IN LISTS _bench_sources)
   string(TOLOWER ${_n} _n)
   weldcell_add_benchmark(bench_${_n} SOURCES ${src} LIBS weldcell_core)
 endforeach()
+# bench_meshload compares geometry's own readers with assimp (geometry/detail/MeshReaders.hpp).
+target_include_directories(bench_meshload PRIVATE ${PROJECT_SOURCE_DIR}/core/geometry/private)

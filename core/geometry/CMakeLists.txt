@@ -1,5 +1,7 @@
 weldcell_add_module(geometry
-  SOURCES Pose.cpp TriangleMesh.cpp MeshIO.cpp private/geometry/detail/MeshContentChecks.cpp private/geometry/detail/ObjChecks.cpp private/geometry/detail/ColladaChecks.cpp TubularJoint.cpp TubularJointMesh.cpp Seam.cpp WeldSection.cpp
+  SOURCES Pose.cpp TriangleMesh.cpp MeshIO.cpp private/geometry/detail/StlReader.cpp private/geometry/detail/PlyMeshReader.cpp
+          private/geometry/detail/ObjReader.cpp private/geometry/detail/PolygonTriangulation.cpp
+          private/geometry/detail/AssimpReader.cpp private/geometry/detail/ColladaChecks.cpp TubularJoint.cpp TubularJointMesh.cpp Seam.cpp WeldSection.cpp
           SeamGeometry.cpp
   DEPENDS weldcell_common
   PRIVATE_LIBS assimp::assimp)

@@ -1,21 +1,14 @@
 #include "geometry/MeshIO.hpp"
 
-#include <assimp/BaseImporter.h>
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <algorithm>
-#include <array>
 #include <cstring>
-#include <map>
-#include <set>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 #include "common/AtomicFile.hpp"
 #include "common/InputFile.hpp"
-#include "geometry/detail/MeshContentChecks.hpp"
+#include "geometry/detail/MeshReaders.hpp"
 
 namespace weldcell::geometry {
 namespace {
@@ -24,68 +17,6 @@ std::string lowerExtension(const std::filesystem::path& p) {
   std::string e = p.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return e;
-}
-
-Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
-  Eigen::Matrix4d M;
-  M << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
-  return M;
-}
-
-/// Walks the node tree; indices are checked against the scene (assimp validates too, this is
-/// the second line of defence). Returns false when the scene is inconsistent.
-bool collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& parent, TriangleMesh& out, int depth) {
-  if (node == nullptr || depth > 256) return false;
-  const Eigen::Matrix4d T = parent * toEigen(node->mTransformation);
-  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-    if (node->mMeshes[i] >= scene->mNumMeshes) return false;
-    const aiMesh* m = scene->mMeshes[node->mMeshes[i]];
-    const int offset = static_cast<int>(out.vertices.size());
-    for (unsigned v = 0; v < m->mNumVertices; ++v) {
-      const Eigen::Vector4d p = T * Eigen::Vector4d(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z, 1.0);
-      out.vertices.emplace_back(p.head<3>());
-    }
-    for (unsigned f = 0; f < m->mNumFaces; ++f) {
-      const aiFace& face = m->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines after triangulation
-      for (unsigned k = 0; k < 3; ++k)
-        if (face.mIndices[k] >= m->mNumVertices) return false;
-      out.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
-                                 offset + static_cast<int>(face.mIndices[2]));
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c)
-    if (!collect(scene, node->mChildren[c], T, out, depth + 1)) return false;
-  return true;
-}
-
-/// Triangles (after instancing) the node tree would produce; stops counting above `limit`.
-std::uint64_t countFaces(const aiScene* scene, const aiNode* node, std::uint64_t limit, int depth) {
-  if (node == nullptr || depth > 256) return 0;
-  std::uint64_t n = 0;
-  for (unsigned i = 0; i < node->mNumMeshes && n <= limit; ++i)
-    if (node->mMeshes[i] < scene->mNumMeshes) n += scene->mMeshes[node->mMeshes[i]]->mNumFaces;
-  for (unsigned c = 0; c < node->mNumChildren && n <= limit; ++c) n += countFaces(scene, node->mChildren[c], limit, depth + 1);
-  return n;
-}
-
-/// Only the importers of the formats we accept stay registered: assimp otherwise tries every
-/// reader it has (dozens, some rarely fuzzed) on a file its own reader refused.
-void restrictImporters(Assimp::Importer& importer) {
-  std::vector<Assimp::BaseImporter*> drop;
-  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
-    Assimp::BaseImporter* imp = importer.GetImporter(i);
-    std::set<std::string> exts;
-    imp->GetExtensionList(exts);
-    const bool ours = std::any_of(exts.begin(), exts.end(), [](const std::string& e) {
-      return e == "stl" || e == "obj" || e == "ply" || e == "dae";
-    });
-    if (!ours) drop.push_back(imp);
-  }
-  for (auto* imp : drop) {
-    importer.UnregisterLoader(imp);  // does not delete: the importer is ours now
-    delete imp;
-  }
 }
 
 std::string binaryStl(const TriangleMesh& mesh) {
@@ -121,21 +52,46 @@ std::string binaryPly(const TriangleMesh& mesh) {
   return s;
 }
 
-void weld(TriangleMesh& mesh) {
-  std::map<std::array<double, 3>, int> index;
-  std::vector<int> remap(mesh.vertices.size());
+/// A vertex position's exact bits (-0 read as +0), for the weld's hash table.
+struct PositionKey {
+  std::uint64_t bits[3];
+  explicit PositionKey(const Eigen::Vector3d& v) {
+    for (int k = 0; k < 3; ++k) {
+      const double c = v[k] + 0.0;  // -0.0 + 0.0 == +0.0: the same corner
+      std::memcpy(&bits[k], &c, sizeof c);
+    }
+  }
+  bool operator==(const PositionKey& o) const { return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2]; }
+};
+struct PositionHash {
+  std::size_t operator()(const PositionKey& k) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (const std::uint64_t b : k.bits) h = (h ^ b) * 0xff51afd7ed558ccdull, h ^= h >> 32;
+    return static_cast<std::size_t>(h);
+  }
+};
+
+/// Keeps the vertices the triangles use, in the file's order; with `merge`, one vertex per
+/// position (STL stores every triangle's corners apart), dropping the triangles that collapse to
+/// a repeated corner.
+void compact(TriangleMesh& mesh, bool merge) {
+  std::vector<int> remap(mesh.vertices.size(), -1);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) remap[static_cast<std::size_t>(t[k])] = 0;
+  std::unordered_map<PositionKey, int, PositionHash> index;
+  if (merge) index.reserve(mesh.vertices.size());
   std::vector<Eigen::Vector3d> kept;
+  kept.reserve(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const auto& v = mesh.vertices[i];
-    auto [it, inserted] = index.try_emplace({v.x(), v.y(), v.z()}, static_cast<int>(kept.size()));
-    if (inserted) kept.push_back(v);
-    remap[i] = it->second;
+    if (remap[i] < 0) continue;  // no triangle uses it
+    const Eigen::Vector3d& v = mesh.vertices[i];
+    remap[i] = merge ? index.try_emplace(PositionKey(v), static_cast<int>(kept.size())).first->second : static_cast<int>(kept.size());
+    if (remap[i] == static_cast<int>(kept.size())) kept.push_back(v);
   }
   std::vector<Eigen::Vector3i> triangles;
   triangles.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3i u(remap[static_cast<std::size_t>(t[0])], remap[static_cast<std::size_t>(t[1])],
-                            remap[static_cast<std::size_t>(t[2])]);
+    const Eigen::Vector3i u(remap[static_cast<std::size_t>(t[0])], remap[static_cast<std::size_t>(t[1])], remap[static_cast<std::size_t>(t[2])]);
     if (u[0] != u[1] && u[1] != u[2] && u[0] != u[2]) triangles.push_back(u);
   }
   mesh.vertices = std::move(kept);
@@ -155,34 +111,32 @@ Result<TriangleMesh> loadMesh(const std::filesystem::path& path, const MeshLoadO
   const auto& ok = supportedMeshExtensions();
   if (std::find(ok.begin(), ok.end(), ext) == ok.end())
     return Error::unsupported(name + ": unsupported mesh format '" + ext + "' (use STL, OBJ, PLY or DAE)");
-  auto bytes = checkInputFile(path, "mesh", options.maxFileBytes);
+  auto bytes = readInputFile(path, "mesh", options.maxFileBytes);
   if (!bytes) return bytes.error();
-  if (auto st = detail::checkMeshContent(path, ext, *bytes, options); !st) return st.error();
-
-  Assimp::Importer importer;
-  restrictImporters(importer);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, options.ignoreColladaUpAxis);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = nullptr;
-  try {
-    scene = importer.ReadFile(name, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                        aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  } catch (const std::exception& e) {
-    return Error::parse(name + ": cannot read mesh: " + e.what());
-  } catch (...) {
-    return Error::parse(name + ": cannot read mesh: the reader failed");
+  Result<TriangleMesh> read = Error::failed(name + ": no reader");
+  if (ext == ".stl") {
+    read = detail::readStl(name, *bytes, options);
+  } else if (ext == ".ply") {
+    read = detail::readPlyMesh(name, *bytes, options);
+  } else if (ext == ".obj") {
+    if (const auto nul = bytes->find('\0'); nul != std::string::npos)
+      return Error::parse(name + ": not a text OBJ file (a NUL byte at offset " + std::to_string(nul) + ")");
+    read = detail::readObj(name, *bytes, options);
+  } else {
+    // COLLADA (the ROS-Industrial robots' meshes) through assimp, after the checks of the
+    // defects assimp 5.2 was found to loop, crash or leak on
+    if (auto st = detail::checkColladaContent(path, *bytes); !st) return st.error();
+    read = detail::readWithAssimp(name, options, {"dae"});
   }
-  if (scene == nullptr || scene->mRootNode == nullptr)
-    return Error::parse(name + ": cannot read mesh: " + std::string(importer.GetErrorString()));
-  if (const auto faces = countFaces(scene, scene->mRootNode, options.maxTriangles, 0); faces > options.maxTriangles)
-    return Error::invalid(name + ": mesh has more than " + std::to_string(options.maxTriangles) + " triangles, over the limit");
-
-  TriangleMesh mesh;
-  if (!collect(scene, scene->mRootNode, Eigen::Matrix4d::Identity(), mesh, 0))
-    return Error::parse(name + ": inconsistent mesh (bad index or node tree too deep)");
+  if (!read) return read.error();
+  TriangleMesh mesh = std::move(*read);
   if (mesh.triangles.empty()) return Error::parse(name + ": mesh has no triangles");
   if (mesh.triangles.size() > options.maxTriangles)
     return Error::invalid(name + ": mesh has " + std::to_string(mesh.triangles.size()) + " triangles, over the limit");
+  if (!std::all_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const Eigen::Vector3i& t) {
+        return t.minCoeff() >= 0 && static_cast<std::size_t>(t.maxCoeff()) < mesh.vertices.size();
+      }))
+    return Error::parse(name + ": mesh has bad vertex indices");
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     auto& v = mesh.vertices[i];
     v = v.cwiseProduct(options.scale);
@@ -191,8 +145,7 @@ Result<TriangleMesh> loadMesh(const std::filesystem::path& path, const MeshLoadO
       return Error::invalid(name + ": mesh vertex " + std::to_string(i) + " lies " + std::to_string(v.cwiseAbs().maxCoeff()) +
                             " from the origin: absurd magnitude (limit 1e6)");
   }
-  if (!mesh.isValid()) return Error::parse(name + ": mesh has non-finite vertices or bad indices");
-  if (options.weldIdenticalVertices) weld(mesh);
+  compact(mesh, options.weldIdenticalVertices);
   if (mesh.triangles.empty()) return Error::parse(name + ": mesh has only degenerate triangles");
   if (!mesh.isValid()) return Error::parse(name + ": mesh has non-finite vertices or bad indices");
   return mesh;

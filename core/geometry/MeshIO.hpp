@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// @brief Reading meshes (STL, OBJ, PLY, DAE through assimp) and writing STL/PLY.
+/// @brief Reading meshes (STL, PLY and OBJ by WeldCell's own readers, COLLADA through assimp) and
+/// writing STL/PLY.
 
 #include <filesystem>
 
@@ -30,8 +31,12 @@ struct MeshLoadOptions {
 
 /// @brief Loads every triangle of a mesh file in its own units (metres for our files).
 ///
-/// Errors name the file: missing, empty, unsupported extension, unreadable by assimp, no
-/// triangles, non-finite vertices.
+/// STL (binary and ASCII), PLY (ASCII, binary in either byte order) and OBJ are read by
+/// WeldCell's own bounded readers (core/geometry/private/geometry/detail/), COLLADA by assimp
+/// behind the checks of the defects it was found to have. Vertices no triangle uses are dropped;
+/// with weldIdenticalVertices one vertex per position, in the file's order.
+/// Errors name the file and where (line or byte offset): missing, empty, over a limit,
+/// unsupported extension, malformed, no triangles, non-finite or absurd vertices.
 Result<TriangleMesh> loadMesh(const std::filesystem::path& path, const MeshLoadOptions& options = {});
 
 /// @brief Writes a mesh atomically; format by extension: .stl (binary) or .ply (binary).

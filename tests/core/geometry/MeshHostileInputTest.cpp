@@ -94,12 +94,6 @@ INSTANTIATE_TEST_SUITE_P(
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                 "element face 1\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
                 "malformed PLY header: element 'face' announces 1 item but has no property"},
-        // assimp 5.2 drops the properties after a comment (here y and z: a flat, wrong mesh)
-        Hostile{"comment-amid-properties.ply",
-                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nobj_info scanner 2\nproperty float y\n"
-                "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n"
-                "0 1 0\n3 0 1 2\n",
-                "PLY header line 5: a comment amid the properties of element 'vertex'"},
         // found by fuzz_mesh: faces over vertices without z made assimp 5.2 abort (ai_assert)
         Hostile{"no-z.ply",
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float r\n"
@@ -109,16 +103,31 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"non-text.ply",
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                 "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 \xcb\n0 1 0\n3 0 1 2\n",
-                "ASCII PLY body is not text: byte 0xcb at offset 164"},
+                "malformed ASCII PLY: vertex 1 holds '\xcb', which is not a number (offset 164)"},
         // found by fuzz_mesh: an ASCII body that ends early made assimp 5.2 leak
         Hostile{"short-body.ply",
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                 "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1\n",
-                "truncated ASCII PLY: 8 values, the header needs at least 10"},
+                "truncated PLY: the body ends in vertex 2 of 3"},
         Hostile{"word-in-body.ply",
                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                "end_header\n0 0 0\n1 0 .ply\n0 1 0\n",
-                "ASCII PLY body holds '.ply', which is not a number"},
+                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 .ply\n0 1 0\n3 0 1 2\n",
+                "vertex 1 holds '.ply', which is not a number"},
+        // found by fuzz_mesh (../shared/data/fuzz-found/fuzz_mesh-leak-1.ply): a corrupted element
+        // line, no face element, made assimp 5.2 leak
+        Hostile{"corrupted-element-line.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float r\n"
+                "element fa\xba\xba" "ce 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                "PLY has no faces"},
+        Hostile{"vertices-only.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                "end_header\n0 0 0\n1 0 0\n0 1 0\n",
+                "PLY has no faces (a point cloud? load it as a cloud, not as a mesh)"},
+        Hostile{"faces-without-index-list.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 1\nproperty uchar flags\nend_header\n0 0 0\n1 0 0\n0 1 0\n3\n",
+                "PLY faces have no 'vertex_indices' list"},
+        Hostile{"negative-face-list-count.ply", asciiTetraHeader + "3 0 2 1\n-1 0 1 3\n", "face 1 has a list count of -1"},
         // found by fuzz_mesh: a face with no index made assimp 5.2 abort (ai_assert in its triangulation)
         Hostile{"face-without-indices.ply", binaryPlyFaces({{}, {0, 2, 1}}), "face 0 has 0 vertex indices (a face needs at least 3)"},
         Hostile{"two-index-face.ply", asciiTetraHeader + "3 0 2 1\n2 0 1\n", "face 1 has 2 vertex indices"},
@@ -129,7 +138,7 @@ INSTANTIATE_TEST_SUITE_P(
                 std::string("ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty uchar blue\n"
                             "property list short int vertex_indices\nend_header\n") +
                     std::string("\x01\x03\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x02\xff\xff", 18),
-                "malformed PLY: vertex 1 has a list count of -1"},
+                "PLY has no faces"},
         Hostile{"negative-index.ply", asciiTetraHeader + "3 0 2 1\n3 0 -1 3\n", "face 1 names vertex -1"},
         Hostile{"face-list-cut-short.ply", binaryPlyFaces({{0, 2, 1}, {0, 1, 3}}).substr(0, 230),
                 "truncated PLY: the body ends in face 1 of 2"},
@@ -140,7 +149,7 @@ INSTANTIATE_TEST_SUITE_P(
         // found by fuzz_mesh: an index out of range in the second object made assimp 5.2 leak the first
         Hostile{"bad-index-second-object.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\no a\nf 1 2 3\no b\nf 1 8 3\n",
                 "line 7 names vertex '8', the file has 3"},
-        Hostile{"bad-relative-index.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n", "line 3 names vertex '-3', the file has 3"},
+        Hostile{"bad-relative-index.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n", "line 3 names vertex '-3', the file has 2 before it"},
         Hostile{"bad-normal-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n",
                 "line 5 names normal '2', the file has 1"},
         // found by fuzz_mesh: a vertex of two values, then two objects, made assimp 5.2 leak
@@ -148,9 +157,15 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"word-vertex.obj", "v 0 0 0\nv 1 0 x\nv 0 1 0\nf 1 2 3\n", "line 2: 'x' is not a number"},
         // found by fuzz_mesh: "f2 8 4" is a face to assimp 5.2 (index 8 out of range: a leak)
         Hostile{"glued-statement.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\nf2  8 3\n", "line 6: unknown statement 'f2'"},
-        // found by fuzz_mesh: assimp 5.2 skips an indented "v" line, so index 4 was out of range
-        Hostile{"indented-vertex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\n   v 0 0 1\nf 1 2 4\n",
-                "line 7 names vertex '4', the file has 3"},
+        Hostile{"free-form.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\ncstype bspline\nf 1 2 3\n",
+                "line 4: free-form geometry ('cstype') is not supported"},
+        Hostile{"four-part-corner.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n", "line 4: '1/1/1/1' has more than 3 indices"},
+        Hostile{"two-corner-face.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n", "line 3: a face with 2 vertices"},
+        Hostile{"facet-of-four.stl", "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\n"
+                "vertex 0 1 0\nendloop\nendfacet\nendsolid q\n", "malformed ASCII STL: line 7: a facet with more than 3 vertices"},
+        Hostile{"ascii-stl-ends-in-facet.stl", "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n",
+                "truncated ASCII STL: the file ends inside a facet"},
+        Hostile{"ascii-stl-word.stl", asciiStl("0 1 zero"), "line 6: 'zero' is not a number"},
         Hostile{"late-nul.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n\0v 0 0 1\n", 41), "not a text OBJ file"},
         Hostile{"zero-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "names vertex '0'"},
         Hostile{"not-collada.dae", "<?xml version=\"1.0\"?><X3D/>", "not a COLLADA file"},
@@ -281,6 +296,29 @@ TEST(MeshHostileInputTest, AValidBinaryStlStillLoads) {
   const auto r = loadMesh(dir / "ok.stl");
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->triangles.size(), 1u);
+}
+
+// Files refused before because assimp 5.2 misread them, read right by WeldCell's own readers.
+TEST(MeshHostileInputTest, ACommentAmidPlyPropertiesKeepsTheLaterOnes) {
+  // assimp 5.2 ended the vertex's properties at the comment: y and z dropped, a flat mesh
+  test::TempDir dir;
+  std::ofstream(dir / "comment.ply", std::ios::binary)
+      << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nobj_info scanner 2\nproperty float y\n"
+         "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 2\n3 0 1 2\n";
+  const auto r = loadMesh(dir / "comment.ply");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r->vertices.size(), 3u);
+  EXPECT_EQ(r->vertices[2], Eigen::Vector3d(0, 1, 2));
+}
+
+TEST(MeshHostileInputTest, AnIndentedObjStatementIsRead) {
+  // assimp 5.2 skipped an indented "v" line (and then leaked on the index past its vertices)
+  test::TempDir dir;
+  std::ofstream(dir / "indented.obj", std::ios::binary) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\n   v 0 0 1\n\tf 1 2 4\n";
+  const auto r = loadMesh(dir / "indented.obj");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->triangles.size(), 2u);
+  EXPECT_EQ(r->bounds().max().z(), 1.0);
 }
 
 }  // namespace

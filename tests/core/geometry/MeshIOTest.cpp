@@ -33,10 +33,9 @@ TEST(MeshIOTest, PlyRoundTripKeepsTopologyAndGeometry) {
   ASSERT_EQ(loaded->triangleCount(), mesh.triangleCount());
   ASSERT_EQ(loaded->vertexCount(), mesh.vertexCount());
   EXPECT_TRUE(loaded->isWatertight());
-  // assimp reads the doubles we write as floats
-  EXPECT_NEAR(loaded->signedVolume(), mesh.signedVolume(), 1e-5 * mesh.signedVolume());
-  for (std::size_t i = 0; i < mesh.vertexCount(); ++i)
-    ASSERT_LT((loaded->vertices[i] - mesh.vertices[i]).norm(), 1e-6) << i;
+  // the doubles we write are read back as doubles (assimp 5.2 read them as floats)
+  EXPECT_DOUBLE_EQ(loaded->signedVolume(), mesh.signedVolume());
+  for (std::size_t i = 0; i < mesh.vertexCount(); ++i) ASSERT_EQ(loaded->vertices[i], mesh.vertices[i]) << i;
   EXPECT_EQ(loaded->triangles, mesh.triangles);
 }
 

@@ -9,7 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include "geometry/detail/MeshContentChecks.hpp"
+#include <iomanip>
+
+#include "geometry/detail/MeshReaders.hpp"
 
 namespace weldcell::geometry::detail {
 namespace {
@@ -329,9 +331,27 @@ Status checkColladaNumberLists(const std::filesystem::path& path, const std::str
   return Status::success();
 }
 
+/// XML 1.0 allows no C0 control character but tab, line feed and carriage return (assimp 5.2's
+/// COLLADA reader loops without end, growing memory, on one inside a <p> index list).
+Status checkColladaControlCharacters(const std::filesystem::path& path, const std::string& text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+      std::ostringstream m;
+      m << path.string() << ": not well-formed XML (a control character): byte 0x" << std::hex << std::setw(2)
+        << std::setfill('0') << static_cast<int>(c) << std::dec << " at offset " << i;
+      return Error::parse(m.str());
+    }
+  }
+  return Status::success();
+}
+
 }  // namespace
 
 Status checkColladaContent(const std::filesystem::path& path, const std::string& text) {
+  if (text.substr(0, 64u << 10).find("<COLLADA") == std::string::npos)
+    return Error::parse(path.string() + ": not a COLLADA file (no <COLLADA> element)");
+  if (auto st = checkColladaControlCharacters(path, text); !st) return st;
   if (auto st = checkColladaReferences(path, text); !st) return st;
   if (auto st = checkColladaAccessors(path, text); !st) return st;
   if (auto st = checkColladaNumberLists(path, text); !st) return st;

@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// @brief Private to core/geometry: WeldCell's own readers of the simple mesh formats (STL,
+/// PLY, OBJ), and assimp for COLLADA behind its checks.
+///
+/// Each reader takes the whole file, is bounded by the load options (triangles, polygon size)
+/// and returns the mesh as the file holds it (every vertex, polygons triangulated); loadMesh
+/// scales, checks and welds it. Every error starts with the file's name and says where: the
+/// line (text formats) or the byte offset (binary ones), and the problem.
+
+#include <filesystem>
+#include <set>
+#include <string>
+#include <string_view>
+
+#include "common/Result.hpp"
+#include "geometry/MeshIO.hpp"
+#include "geometry/TriangleMesh.hpp"
+
+namespace weldcell::geometry::detail {
+
+/// @brief Binary STL (84-byte header, 50 bytes per triangle) or ASCII STL ("solid ..."), told
+/// apart by the size the binary header announces, then by the "solid" keyword.
+Result<TriangleMesh> readStl(const std::string& file, std::string_view bytes, const MeshLoadOptions& options);
+
+/// @brief PLY, ASCII or binary (either byte order): the vertex element's x, y, z (any scalar
+/// type; other properties skipped), the face element's vertex_indices (or vertex_index) lists,
+/// polygons triangulated; every other element skipped.
+Result<TriangleMesh> readPlyMesh(const std::string& file, std::string_view bytes, const MeshLoadOptions& options);
+
+/// @brief Wavefront OBJ: v, vn, vt, f with every index form (v, v/vt, v/vt/vn, v//vn, negative
+/// indices relative to the vertices read so far), polygons triangulated; groups, objects,
+/// smoothing groups, materials, lines and points ignored (one note to the diagnostics sink).
+Result<TriangleMesh> readObj(const std::string& file, std::string_view bytes, const MeshLoadOptions& options);
+
+/// @brief A file through assimp 5.2 with only the importers of `extensions` registered
+/// ("dae" in loadMesh; the tests and the benchmark also compare the simple formats with it).
+/// Node transforms applied. The caller checks the file before (COLLADA: checkColladaContent).
+Result<TriangleMesh> readWithAssimp(const std::string& file, const MeshLoadOptions& options,
+                                    const std::set<std::string>& extensions);
+
+/// @brief COLLADA text: a <COLLADA> element, no control character (XML 1.0 allows none but
+/// tab, LF, CR), references resolve, data arrays and accessors agree, numbers where
+/// assimp reads numbers, index lists as long as their counts and inputs say (each a defect assimp 5.2 loops, crashes or leaks on; found by fuzz_mesh).
+Status checkColladaContent(const std::filesystem::path& path, const std::string& text);
+
+/// @brief Concave faces with more corners are refused (ear clipping is O(n^3) at worst).
+inline constexpr std::size_t kMaxConcaveCorners = 1024;
+
+/// @brief Triangles of a polygon given by vertex indices into `vertices`: a triangle as is, a
+/// convex polygon as a fan from its first corner (as assimp's triangulation does), a concave one
+/// by ear clipping in its Newell plane (a self-intersecting rest, or a degenerate polygon, as a
+/// fan: its zero-area triangles are dropped by loadMesh's weld). Appends to `out`; false (nothing
+/// appended) for a concave polygon of more than kMaxConcaveCorners corners.
+bool triangulatePolygon(const std::vector<Eigen::Vector3d>& vertices, const std::vector<int>& polygon,
+                        std::vector<Eigen::Vector3i>& out);
+
+}  // namespace weldcell::geometry::detail
