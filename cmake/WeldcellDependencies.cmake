@@ -24,6 +24,19 @@ find_package(TBB REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search octree features filters
              registration sample_consensus segmentation)
 
+# OpenCASCADE 7.6 (STEP and IGES in, core/geometry's Step*.cpp only). Its config adds
+# OCC_CONVERT_SIGNALS, HAVE_TK and other definitions to the directory it is found from, i.e. to
+# every target (and every ccache key): they are taken back off. Its imported targets carry no
+# include directory; weldcell::occt adds it as SYSTEM (OCCT's headers are not warning-clean).
+get_directory_property(_defs_before_occt COMPILE_DEFINITIONS)
+find_package(OpenCASCADE 7.6 REQUIRED COMPONENTS FoundationClasses ModelingData ModelingAlgorithms DataExchange)
+set_directory_properties(PROPERTIES COMPILE_DEFINITIONS "${_defs_before_occt}")
+add_library(weldcell_occt INTERFACE)
+add_library(weldcell::occt ALIAS weldcell_occt)
+target_include_directories(weldcell_occt SYSTEM INTERFACE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(weldcell_occt INTERFACE TKSTEP TKIGES TKXSBase TKShHealing TKMesh TKBO TKPrim
+                      TKTopAlgo TKGeomAlgo TKBRep TKGeomBase TKG3d TKG2d TKMath TKernel)
+
 # PCL's imported targets (pcl_io, ...) carry VTK::GUISupportQt, i.e. Qt5, in their interface.
 # weldcell::pcl links the PCL shared libraries themselves (whose own dependencies are Qt-free)
 # with PCL's headers, FLANN and Boost, and nothing else.
