@@ -1,7 +1,7 @@
 weldcell_add_module(geometry
   SOURCES Pose.cpp TriangleMesh.cpp MeshIO.cpp private/geometry/detail/MeshContentChecks.cpp private/geometry/detail/ObjChecks.cpp private/geometry/detail/ColladaChecks.cpp TubularJoint.cpp TubularJointMesh.cpp Seam.cpp WeldSection.cpp
-          SeamGeometry.cpp
+          SeamGeometry.cpp StepTubes.cpp StepReader.cpp StepSeam.cpp
   DEPENDS weldcell_common
-  PRIVATE_LIBS assimp::assimp)
+  PRIVATE_LIBS assimp::assimp weldcell::occt)
 # Internals: "geometry/detail/X.hpp" from private/, an include root of this target only.
 target_include_directories(weldcell_geometry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)
