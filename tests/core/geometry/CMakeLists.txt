@@ -1,5 +1,9 @@
 weldcell_add_gtest(weldcell_geometry_tests
   SOURCES TubularJointTest.cpp TubularJointMeshTest.cpp SeamTest.cpp WeldSectionTest.cpp MeshIOTest.cpp
-    MeshHostileInputTest.cpp SeamGeometryTest.cpp
+    MeshHostileInputTest.cpp SeamGeometryTest.cpp StepTubesTest.cpp StepReaderTest.cpp StepTestFiles.cpp
   LABELS core
-  LIBS weldcell_geometry)
+  LIBS weldcell_geometry weldcell::occt)
+# The test files' STEP writer is the binary's one OpenCASCADE file: compiled on its own, not in a
+# unity batch (OCCT's headers are slow), and it shares the reader's OCCT session (geometry's detail).
+set_source_files_properties(StepTestFiles.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+target_include_directories(weldcell_geometry_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/geometry/private)
