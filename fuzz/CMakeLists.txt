@@ -14,4 +14,6 @@ weldcell_add_fuzzer(fuzz_cloud FuzzCloud.cpp weldcell_project weldcell_export)
 weldcell_add_fuzzer(fuzz_urdf FuzzUrdf.cpp weldcell_project weldcell_export)
 weldcell_add_fuzzer(fuzz_project FuzzProject.cpp weldcell_project weldcell_export)
 weldcell_add_fuzzer(fuzz_trajectory FuzzTrajectory.cpp weldcell_project weldcell_export)
-add_custom_target(fuzzers DEPENDS fuzz_mesh fuzz_cloud fuzz_urdf fuzz_project fuzz_trajectory)
+# fuzz_step calls geometry only (the other loaders of Harness.hpp are inline and unused there).
+weldcell_add_fuzzer(fuzz_step FuzzStep.cpp weldcell_geometry)
+add_custom_target(fuzzers DEPENDS fuzz_mesh fuzz_cloud fuzz_urdf fuzz_project fuzz_trajectory fuzz_step)

@@ -13,6 +13,8 @@
 #include "export/JsonTrajectory.hpp"
 #include "export/RapidWriter.hpp"
 #include "geometry/MeshIO.hpp"
+#include "geometry/StepReader.hpp"
+#include "geometry/StepSeam.hpp"
 #include "kinematics/UrdfLoader.hpp"
 #include "perception/CloudIO.hpp"
 #include "project/ProjectFile.hpp"
@@ -28,6 +30,29 @@ inline bool meshInput(const std::uint8_t* data, std::size_t size) {
   options.maxTriangles = 200'000;
   const auto mesh = geometry::loadMesh(files[data[0] % 4].write(data + 1, size - 1), options);
   return !mesh.ok() || (mesh->isValid() && !mesh->triangles.empty());
+}
+
+/// A STEP file (IGES is off in readStep: OCCT 7.6's IGES parser is not safe). What loads is a
+/// valid mesh with finite tubes; a joint found gets its exact seams computed (they may fail).
+inline bool stepInput(const std::uint8_t* data, std::size_t size) {
+  static FuzzFile file(".step");
+  geometry::StepReadOptions options;
+  options.maxFileBytes = 1u << 20;
+  options.maxTriangles = 200'000;
+  options.chordTolerance = 1e-3;
+  const auto part = geometry::readStep(file.write(data, size), options);
+  if (!part.ok()) return true;
+  if (part->mesh.empty() || !part->mesh.isValid()) return false;
+  for (const auto& t : part->tubes)
+    if (!t.axisPoint.allFinite() || !t.axis.allFinite() || !(t.radius > 0.0) || !(t.halfLength >= 0.0)) return false;
+  if (!part->joint.ok()) return true;
+  for (std::size_t b = 0; b < part->joint->braces.size() && b < 4; ++b) {
+    const auto seam = geometry::stepSeam(*part->joint, b, 16);
+    if (!seam.ok()) continue;
+    for (const auto& p : *seam)
+      if (!p.position.allFinite() || !p.tangent.allFinite()) return false;
+  }
+  return true;
 }
 
 /// First byte: 0 PCD, 1 PLY (mod 2); the rest is the file.

@@ -1,6 +1,6 @@
 weldcell_add_module(geometry
   SOURCES Pose.cpp TriangleMesh.cpp MeshIO.cpp private/geometry/detail/MeshContentChecks.cpp private/geometry/detail/ObjChecks.cpp private/geometry/detail/ColladaChecks.cpp TubularJoint.cpp TubularJointMesh.cpp Seam.cpp WeldSection.cpp
-          SeamGeometry.cpp StepTubes.cpp StepReader.cpp StepSeam.cpp
+          SeamGeometry.cpp StepTubes.cpp StepReader.cpp StepSeam.cpp private/geometry/detail/StepReferences.cpp
   DEPENDS weldcell_common
   PRIVATE_LIBS assimp::assimp weldcell::occt)
 # Internals: "geometry/detail/X.hpp" from private/, an include root of this target only.

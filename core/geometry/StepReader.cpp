@@ -9,12 +9,31 @@
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <IGESControl_Reader.hxx>
+#include <IGESData_UndefinedEntity.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_InterfaceModel.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_Printer.hxx>
 #include <Poly_Triangulation.hxx>
 #include <STEPControl_Reader.hxx>
+#include <StepData_UndefinedEntity.hxx>
+#include <StepGeom_Axis2Placement3d.hxx>
+#include <StepGeom_CartesianPoint.hxx>
+#include <StepGeom_Direction.hxx>
+#include <StepGeom_ElementarySurface.hxx>
+#include <StepGeom_Line.hxx>
+#include <StepGeom_Vector.hxx>
+#include <StepShape_ConnectedFaceSet.hxx>
+#include <StepShape_EdgeCurve.hxx>
+#include <StepShape_EdgeLoop.hxx>
+#include <StepShape_FaceBound.hxx>
+#include <StepShape_FaceSurface.hxx>
+#include <StepShape_Loop.hxx>
+#include <StepShape_ManifoldSolidBrep.hxx>
+#include <StepShape_OrientedEdge.hxx>
+#include <StepShape_VertexPoint.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -35,6 +54,7 @@
 #include "common/Diagnostics.hpp"
 #include "common/InputFile.hpp"
 #include "geometry/detail/OcctSession.hpp"
+#include "geometry/detail/StepReferences.hpp"
 
 namespace weldcell::geometry {
 
@@ -98,24 +118,25 @@ std::string lowerExtension(const std::filesystem::path& p) {
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 
-/// The ISO-10303-21 header and end marker, before OCCT sees the file.
-Status checkStepFile(const std::filesystem::path& path, const std::string& name, std::uintmax_t size) {
-  auto head = readFileHead(path, 4096);
-  if (!head) return head.error().withContext(name);
-  std::string_view h(*head);
+/// The ISO-10303-21 header, the end marker and the entity references, before OCCT sees the file.
+Status checkStepFile(const std::filesystem::path& path, const std::string& name) {
+  auto text = readFileFrom(path, 0);
+  if (!text) return text.error().withContext(name);
+  std::string_view h(*text);
   if (h.substr(0, 3) == "\xEF\xBB\xBF") h.remove_prefix(3);
   while (!h.empty() && isSpace(h.front())) h.remove_prefix(1);
   if (h.substr(0, 13) != "ISO-10303-21;")
     return Error::parse(name + ": not a STEP file (it does not start with ISO-10303-21;)");
-  if (h.find("HEADER;") == std::string_view::npos)
+  if (h.substr(0, 4096).find("HEADER;") == std::string_view::npos)
     return Error::parse(name + ": not a STEP file (no HEADER; section after ISO-10303-21;)");
-  auto tail = readFileFrom(path, size > 4096 ? size - 4096 : 0);
-  if (!tail) return tail.error().withContext(name);
-  std::string_view t(*tail);
+  std::string_view t(*text);
   while (!t.empty() && (isSpace(t.back()) || t.back() == '\0')) t.remove_suffix(1);
   constexpr std::string_view kEnd = "END-ISO-10303-21;";
   if (t.size() < kEnd.size() || t.substr(t.size() - kEnd.size()) != kEnd)
     return Error::parse(name + ": truncated or damaged STEP file (it does not end with END-ISO-10303-21;)");
+  const std::string_view exchange(h.data(), static_cast<std::size_t>(t.data() + t.size() - h.data()));
+  if (const std::string broken = detail::checkStepReferences(exchange); !broken.empty())
+    return Error::parse(name + ": damaged STEP file: " + broken);
   return {};
 }
 
@@ -194,6 +215,79 @@ std::optional<CylinderFace> cylinderOf(const TopoDS_Face& face, std::size_t part
   return f;
 }
 
+/// OCCT's translator dereferences what the file's entities reference without checking, so a
+/// reference to an entity of the wrong type (left null by the parser, which records a failure)
+/// crashes it (found by fuzz_step: a segmentation fault in StepShape_OrientedEdge::EdgeElement).
+/// Refuse a file with such failures before the transfer; entities of types OCCT does not know are
+/// skipped, not failures.
+Status checkLoadedEntities(const XSControl_Reader& reader, const std::string& name) {
+  const Handle(Interface_InterfaceModel) model = reader.Model();
+  if (model.IsNull()) return Error::parse(name + ": OpenCASCADE read no model from it");
+  if (const Handle(Interface_Check)& global = model->GlobalCheck(); !global.IsNull() && global->HasFailed())
+    return Error::parse(name + ": damaged: " + global->CFail(1));
+  for (int i = 1; i <= model->NbEntities(); ++i) {
+    const Handle(Interface_Check)& check = model->Check(i, Standard_True);
+    if (check.IsNull() || !check->HasFailed()) continue;
+    const Handle(Standard_Transient)& entity = model->Value(i);
+    if (entity.IsNull() || entity->IsKind(STANDARD_TYPE(StepData_UndefinedEntity)) ||
+        entity->IsKind(STANDARD_TYPE(IGESData_UndefinedEntity)))
+      continue;
+    const Handle(TCollection_HAsciiString) label = model->StringLabel(entity);
+    return Error::parse(name + ": damaged: entity " + (label.IsNull() ? std::to_string(i) : label->ToCString()) + " (" +
+                        entity->DynamicType()->Name() + "): " + check->CFail(1));
+  }
+  return {};
+}
+
+bool isPoint3d(const Handle(StepGeom_CartesianPoint)& p) { return !p.IsNull() && p->NbCoordinates() == 3; }
+
+/// What OCCT's STEP translator dereferences unchecked, checked: the B-rep's topology references
+/// the right kinds (an oriented edge an edge curve, a vertex a 3D point, ...) and nothing it needs
+/// is unset. Parsed entities of acceptable types can still be nonsense here (fuzz_step: a vertex
+/// on a 2D point crashed StepToTopoDS_TranslateVertex).
+Status checkBrepEntities(const Handle(Interface_InterfaceModel)& model, const std::string& name) {
+  for (int i = 1; i <= model->NbEntities(); ++i) {
+    const Handle(Standard_Transient)& e = model->Value(i);
+    const char* bad = nullptr;
+    if (auto v = Handle(StepShape_VertexPoint)::DownCast(e)) {
+      if (!isPoint3d(Handle(StepGeom_CartesianPoint)::DownCast(v->VertexGeometry()))) bad = "a vertex not on a 3D point";
+    } else if (auto oe = Handle(StepShape_OrientedEdge)::DownCast(e)) {
+      if (!Handle(StepShape_EdgeCurve)::DownCast(oe->EdgeElement())) bad = "an oriented edge of no edge curve";
+    } else if (auto ec = Handle(StepShape_EdgeCurve)::DownCast(e)) {
+      if (!Handle(StepShape_VertexPoint)::DownCast(ec->EdgeStart()) ||
+          !Handle(StepShape_VertexPoint)::DownCast(ec->EdgeEnd()) || ec->EdgeGeometry().IsNull())
+        bad = "an edge curve without its vertices or curve";
+    } else if (auto loop = Handle(StepShape_EdgeLoop)::DownCast(e)) {
+      for (int k = 1; k <= loop->NbEdgeList() && bad == nullptr; ++k)
+        if (loop->EdgeListValue(k).IsNull()) bad = "an edge loop with an unset edge";
+    } else if (auto fb = Handle(StepShape_FaceBound)::DownCast(e)) {
+      if (fb->Bound().IsNull()) bad = "a face bound without its loop";
+    } else if (auto fs = Handle(StepShape_FaceSurface)::DownCast(e)) {
+      if (fs->FaceGeometry().IsNull()) bad = "a face without its surface";
+      for (int k = 1; k <= fs->NbBounds() && bad == nullptr; ++k)
+        if (fs->BoundsValue(k).IsNull()) bad = "a face with an unset bound";
+    } else if (auto cfs = Handle(StepShape_ConnectedFaceSet)::DownCast(e)) {
+      for (int k = 1; k <= cfs->NbCfsFaces() && bad == nullptr; ++k)
+        if (cfs->CfsFacesValue(k).IsNull()) bad = "a shell with an unset face";
+    } else if (auto brep = Handle(StepShape_ManifoldSolidBrep)::DownCast(e)) {
+      if (brep->Outer().IsNull()) bad = "a solid without its shell";
+    } else if (auto ax = Handle(StepGeom_Axis2Placement3d)::DownCast(e)) {
+      if (!isPoint3d(ax->Location())) bad = "a 3D placement not at a 3D point";
+    } else if (auto line = Handle(StepGeom_Line)::DownCast(e)) {
+      if (line->Pnt().IsNull() || line->Dir().IsNull() || line->Dir()->Orientation().IsNull())  // 2D in pcurves
+        bad = "a line without its point or direction";
+    } else if (auto es = Handle(StepGeom_ElementarySurface)::DownCast(e)) {
+      if (es->Position().IsNull()) bad = "a surface without its placement";
+    }
+    if (bad != nullptr) {
+      const Handle(TCollection_HAsciiString) label = model->StringLabel(e);
+      return Error::parse(name + ": damaged STEP file: entity " + (label.IsNull() ? std::to_string(i) : label->ToCString()) +
+                          " is " + bad);
+    }
+  }
+  return {};
+}
+
 struct Part {
   TopoDS_Shape shape;
   const char* kind;
@@ -217,6 +311,9 @@ Result<StepPart> readLocked(const std::filesystem::path& path, const std::string
     return Error::parse(name + ": OpenCASCADE could not read it as " + (format == Format::Step ? "STEP" : "IGES") +
                         (why.empty() ? std::string() : ": " + why));
   }
+  if (auto loaded = checkLoadedEntities(*reader, name); !loaded) return loaded.error();
+  if (format == Format::Step)
+    if (auto brep = checkBrepEntities(reader->Model(), name); !brep) return brep.error();
   const int roots = reader->TransferRoots();
   if (roots <= 0 || reader->NbShapes() <= 0) return Error::parse(name + ": no shape in it (nothing to transfer)");
   TopoDS_Shape shape = reader->OneShape();
@@ -343,9 +440,12 @@ Result<StepPart> readStep(const std::filesystem::path& path, const StepReadOptio
   const std::string ext = lowerExtension(path);
   const Format format = (ext == ".igs" || ext == ".iges") ? Format::Iges : Format::Step;
   const char* kind = format == Format::Step ? "STEP" : "IGES";
+  if (format == Format::Iges && !options.readIges)
+    return Error::unsupported(name + ": IGES files are not read (OpenCASCADE 7.6's IGES parser crashes on damaged "
+                              "files); export the part as STEP");
   auto size = checkInputFile(path, kind, options.maxFileBytes);
   if (!size) return size.error();
-  if (auto ok = format == Format::Step ? checkStepFile(path, name, *size) : checkIgesFile(path, name, *size); !ok)
+  if (auto ok = format == Format::Step ? checkStepFile(path, name) : checkIgesFile(path, name, *size); !ok)
     return ok.error();
 
   detail::silenceOcct();

@@ -30,6 +30,10 @@ struct StepReadOptions {
   double angularTolerance = 0.35;
   /// Refuse parts whose tessellation has more triangles than this.
   std::size_t maxTriangles = 20'000'000;
+  /// Read IGES files (.igs, .iges) too. Off by default: OpenCASCADE 7.6's IGES parser crashes
+  /// (segmentation fault in IGESGeom_BSplineCurve::Init) on damaged files and leaks on every
+  /// B-rep it reads (found by fuzzing); its STEP reader is guarded, its IGES one cannot be.
+  bool readIges = false;
   /// How cylindrical faces are grouped into tubes and tubes into a joint.
   TubeFindOptions tubes{};
 };
@@ -57,12 +61,15 @@ struct StepPart {
 /// @brief True when the extension of `path` is one of supportedStepExtensions() (any case).
 [[nodiscard]] bool isStepPath(const std::filesystem::path& path);
 
-/// @brief Reads a STEP file (or an IGES file, by its extension .igs/.iges) in metres, whatever
-/// length unit the file declares; tessellates every face and finds the tubes and the joint.
+/// @brief Reads a STEP file (or, with options.readIges, an IGES file, by its extension .igs/.iges)
+/// in metres, whatever length unit the file declares; tessellates every face and finds the tubes
+/// and the joint.
 ///
-/// Errors name the file: missing, empty or too large (checkInputFile), not a STEP file (no
+/// Errors name the file: IGES while readIges is off, missing, empty or too large
+/// (checkInputFile), not a STEP file (no
 /// ISO-10303-21 header) or not an IGES file (no start section), truncated (no
-/// END-ISO-10303-21), OpenCASCADE could not read it or transfer anything, no shape or face,
+/// END-ISO-10303-21), damaged (an entity OCCT's parser failed on, e.g. a reference to an entity
+/// of the wrong type), OpenCASCADE could not read it or transfer anything, no shape or face,
 /// absurd size (beyond kAbsurdMagnitude, or too fine a tolerance for its size), nothing
 /// tessellated, too many triangles, invalid options.
 Result<StepPart> readStep(const std::filesystem::path& path, const StepReadOptions& options = {});

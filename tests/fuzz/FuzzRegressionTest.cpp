@@ -40,7 +40,8 @@ TEST_P(FuzzRegression, EveryCorpusFileIsHandled) {
 INSTANTIATE_TEST_SUITE_P(Loaders, FuzzRegression,
                          ::testing::Values(Target{"fuzz_mesh", meshInput}, Target{"fuzz_cloud", cloudInput},
                                            Target{"fuzz_urdf", urdfInput}, Target{"fuzz_project", projectInput},
-                                           Target{"fuzz_trajectory", trajectoryInput}),
+                                           Target{"fuzz_trajectory", trajectoryInput},
+                                           Target{"fuzz_step", stepInput}),
                          [](const auto& param) { return std::string(param.param.name); });
 
 }  // namespace

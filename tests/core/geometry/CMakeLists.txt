@@ -1,6 +1,6 @@
 weldcell_add_gtest(weldcell_geometry_tests
   SOURCES TubularJointTest.cpp TubularJointMeshTest.cpp SeamTest.cpp WeldSectionTest.cpp MeshIOTest.cpp
-    MeshHostileInputTest.cpp SeamGeometryTest.cpp StepTubesTest.cpp StepReaderTest.cpp StepTestFiles.cpp
+    MeshHostileInputTest.cpp SeamGeometryTest.cpp StepTubesTest.cpp StepReferencesTest.cpp StepReaderTest.cpp StepTestFiles.cpp
   LABELS core
   LIBS weldcell_geometry weldcell::occt)
 # The test files' STEP writer is the binary's one OpenCASCADE file: compiled on its own, not in a

@@ -256,11 +256,17 @@ TEST_F(StepReaderTest, SeparateSolidsReachingIntoTheChordMakeTheSameJoint) {
   expectJointOf(part, p, "compound");
 }
 
-TEST_F(StepReaderTest, IgesComesWithTheSameCode) {
+TEST_F(StepReaderTest, IgesComesWithTheSameCodeWhenTurnedOn) {
   const auto p = TubularJointParameters::defaults(TubularJointType::T);
   JointFile file{test::step_files::jointTubes(p, true)};
   file.iges = true;
-  const StepPart part = readOk(writeFile(dir, "t.igs", file));
+  const auto path = writeFile(dir, "t.igs", file);
+  auto off = readStep(path);
+  ASSERT_FALSE(off.ok()) << "IGES is off by default";
+  EXPECT_NE(off.error().message.find("IGES files are not read"), std::string::npos) << off.error().message;
+  StepReadOptions withIges;
+  withIges.readIges = true;
+  const StepPart part = readOk(path, withIges);
   EXPECT_FALSE(part.mesh.empty());
   expectJointOf(part, p, "iges");
 }
@@ -324,7 +330,9 @@ TEST_F(StepReaderTest, NotStepTruncatedAndCorruptFilesAreNamed) {
   test::writeText(dir / "text.step", "solid joint\nfacet normal 0 0 1\n");
   expectError(dir / "text.step", "not a STEP file");
   test::writeText(dir / "text.iges", "hello\n");
-  expectError(dir / "text.iges", "not an IGES file");
+  StepReadOptions withIges;
+  withIges.readIges = true;
+  expectError(dir / "text.iges", "not an IGES file", withIges);
 
   const auto p = TubularJointParameters::defaults(TubularJointType::T);
   const auto path = writeFile(dir, "t.step", {test::step_files::jointTubes(p, false)});
@@ -404,7 +412,9 @@ TEST(StepSeedFiles, CommittedFilesLoadWithTheirJoint) {
     }
     ASSERT_TRUE(std::filesystem::exists(path)) << path << " (WELDCELL_UPDATE_GOLDEN=1 writes it)";
     EXPECT_LT(std::filesystem::file_size(path), 50'000u);
-    const StepPart part = readOk(path);
+    StepReadOptions options;
+    options.readIges = seed.file.iges;
+    const StepPart part = readOk(path, options);
     ASSERT_TRUE(part.joint.ok()) << part.joint.error().message;
     EXPECT_EQ(part.joint->braces.size(), seed.braces);
     EXPECT_NEAR(part.joint->chord.radius, 0.25, 1e-6);
