@@ -29,7 +29,14 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search octree feature
 # every target (and every ccache key): they are taken back off. Its imported targets carry no
 # include directory; weldcell::occt adds it as SYSTEM (OCCT's headers are not warning-clean).
 get_directory_property(_defs_before_occt COMPILE_DEFINITIONS)
-find_package(OpenCASCADE 7.6 REQUIRED COMPONENTS FoundationClasses ModelingData ModelingAlgorithms DataExchange)
+# (no version in find_package: OCCT's version file accepts only the exact version, 7.6.3; the
+# Visualization and ApplicationFramework components only because DataExchange's XCAF targets
+# name theirs: nothing of them is linked)
+find_package(OpenCASCADE REQUIRED COMPONENTS FoundationClasses ModelingData ModelingAlgorithms Visualization
+             ApplicationFramework DataExchange)
+if("${OpenCASCADE_MAJOR_VERSION}.${OpenCASCADE_MINOR_VERSION}" VERSION_LESS 7.6)
+  message(FATAL_ERROR "OpenCASCADE 7.6 or newer needed, found ${OpenCASCADE_MAJOR_VERSION}.${OpenCASCADE_MINOR_VERSION}")
+endif()
 set_directory_properties(PROPERTIES COMPILE_DEFINITIONS "${_defs_before_occt}")
 add_library(weldcell_occt INTERFACE)
 add_library(weldcell::occt ALIAS weldcell_occt)
