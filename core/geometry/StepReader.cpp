@@ -23,7 +23,11 @@
 #include <StepGeom_CartesianPoint.hxx>
 #include <StepGeom_Direction.hxx>
 #include <StepGeom_ElementarySurface.hxx>
+#include <StepGeom_Curve.hxx>
 #include <StepGeom_Line.hxx>
+#include <StepGeom_Pcurve.hxx>
+#include <StepGeom_SurfaceCurve.hxx>
+#include <StepRepr_DefinitionalRepresentation.hxx>
 #include <StepGeom_Vector.hxx>
 #include <StepShape_ConnectedFaceSet.hxx>
 #include <StepShape_EdgeCurve.hxx>
@@ -244,7 +248,7 @@ bool isPoint3d(const Handle(StepGeom_CartesianPoint)& p) { return !p.IsNull() &&
 /// What OCCT's STEP translator dereferences unchecked, checked: the B-rep's topology references
 /// the right kinds (an oriented edge an edge curve, a vertex a 3D point, ...) and nothing it needs
 /// is unset. Parsed entities of acceptable types can still be nonsense here (fuzz_step: a vertex
-/// on a 2D point crashed StepToTopoDS_TranslateVertex).
+/// on a 2D point crashed StepToTopoDS_TranslateVertex, a pcurve of a point StepToGeom::MakeCurve2d).
 Status checkBrepEntities(const Handle(Interface_InterfaceModel)& model, const std::string& name) {
   for (int i = 1; i <= model->NbEntities(); ++i) {
     const Handle(Standard_Transient)& e = model->Value(i);
@@ -276,6 +280,13 @@ Status checkBrepEntities(const Handle(Interface_InterfaceModel)& model, const st
     } else if (auto line = Handle(StepGeom_Line)::DownCast(e)) {
       if (line->Pnt().IsNull() || line->Dir().IsNull() || line->Dir()->Orientation().IsNull())  // 2D in pcurves
         bad = "a line without its point or direction";
+    } else if (auto pc = Handle(StepGeom_Pcurve)::DownCast(e)) {
+      const Handle(StepRepr_DefinitionalRepresentation) rep = pc->ReferenceToCurve();
+      if (pc->BasisSurface().IsNull() || rep.IsNull() || rep->NbItems() < 1 ||
+          !Handle(StepGeom_Curve)::DownCast(rep->ItemsValue(1)))
+        bad = "a curve on a surface (pcurve) without its surface or 2D curve";
+    } else if (auto sc = Handle(StepGeom_SurfaceCurve)::DownCast(e)) {
+      if (sc->Curve3d().IsNull()) bad = "a surface curve without its 3D curve";
     } else if (auto es = Handle(StepGeom_ElementarySurface)::DownCast(e)) {
       if (es->Position().IsNull()) bad = "a surface without its placement";
     }
