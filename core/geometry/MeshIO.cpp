@@ -8,6 +8,7 @@
 
 #include "common/AtomicFile.hpp"
 #include "common/InputFile.hpp"
+#include "geometry/StepReader.hpp"
 #include "geometry/detail/MeshReaders.hpp"
 
 namespace weldcell::geometry {
@@ -101,7 +102,7 @@ void compact(TriangleMesh& mesh, bool merge) {
 }  // namespace
 
 const std::vector<std::string>& supportedMeshExtensions() {
-  static const std::vector<std::string> e{".stl", ".obj", ".ply", ".dae"};
+  static const std::vector<std::string> e{".stl", ".obj", ".ply", ".dae", ".step", ".stp"};
   return e;
 }
 
@@ -110,7 +111,13 @@ Result<TriangleMesh> loadMesh(const std::filesystem::path& path, const MeshLoadO
   const std::string ext = lowerExtension(path);
   const auto& ok = supportedMeshExtensions();
   if (std::find(ok.begin(), ok.end(), ext) == ok.end())
-    return Error::unsupported(name + ": unsupported mesh format '" + ext + "' (use STL, OBJ, PLY or DAE)");
+    return Error::unsupported(name + ": unsupported mesh format '" + ext + "' (use STL, OBJ, PLY, DAE or STEP)");
+  if (ext == ".step" || ext == ".stp") {  // the B-rep through OpenCASCADE, tessellated, in metres
+    auto part = readStep(path, StepReadOptions{.maxFileBytes = options.maxFileBytes, .maxTriangles = options.maxTriangles});
+    if (!part) return part.error();
+    for (auto& v : part->mesh.vertices) v = v.cwiseProduct(options.scale);
+    return std::move(part->mesh);
+  }
   auto bytes = readInputFile(path, "mesh", options.maxFileBytes);
   if (!bytes) return bytes.error();
   Result<TriangleMesh> read = Error::failed(name + ": no reader");

@@ -33,7 +33,8 @@ struct MeshLoadOptions {
 ///
 /// STL (binary and ASCII), PLY (ASCII, binary in either byte order) and OBJ are read by
 /// WeldCell's own bounded readers (core/geometry/private/geometry/detail/), COLLADA by assimp
-/// behind the checks of the defects it was found to have. Vertices no triangle uses are dropped;
+/// behind the checks of the defects it was found to have, STEP (.step, .stp) through
+/// OpenCASCADE (readStep: tessellated at its default chord tolerance, in metres). Vertices no triangle uses are dropped;
 /// with weldIdenticalVertices one vertex per position, in the file's order.
 /// Errors name the file and where (line or byte offset): missing, empty, over a limit,
 /// unsupported extension, malformed, no triangles, non-finite or absurd vertices.
