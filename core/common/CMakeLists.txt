@@ -1,3 +1,3 @@
 weldcell_add_module(common
-  SOURCES AtomicFile.cpp Diagnostics.cpp InputFile.cpp NiceTicks.cpp PlyHeader.cpp PlyBody.cpp
+  SOURCES AtomicFile.cpp DataPaths.cpp Diagnostics.cpp InputFile.cpp NiceTicks.cpp PlyHeader.cpp PlyBody.cpp
   DEPENDS Threads::Threads)
