@@ -30,6 +30,7 @@ if(WELDCELL_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(translations)
 endif()
+add_subdirectory(packaging)  # cmake --install: the binaries and their data; the build tree's share/weldcell
 if(WELDCELL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
