@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDockWidget>
+#include <QIcon>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
@@ -13,6 +14,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "common/DataPaths.hpp"
 #include "common/Version.hpp"
 #include "widgets/clouds/CloudPanel.hpp"
 #include "widgets/flow/FlowDocks.hpp"
@@ -46,14 +48,15 @@ struct GuiOptions {
   QCommandLineOption programAtStart{"program",
                                     "Plan the weld program once the project is open (a --screenshot waits for it)"};
   QCommandLineOption sectionAtStart{"section", "Show weld section ID: its procedure and its optimisation map", "ID"};
+  QCommandLineOption demo{"demo", "Open the bundled TKY demo cell (projects/tky-demo in the data folder)"};
 
   void addTo(QCommandLineParser& parser) const {
     parser.setApplicationDescription("WeldCell: offline programming for robotic welding of tubular joints");
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument("project", "A .wcell project file to open");
-    for (const auto* o : {&screenshot, &screenshotWindow, &registration, &language, &benchmark, &benchmarkPoints,
-                          &planAtStart, &programAtStart, &sectionAtStart})
+    for (const auto* o : {&demo, &screenshot, &screenshotWindow, &registration, &language, &benchmark,
+                          &benchmarkPoints, &planAtStart, &programAtStart, &sectionAtStart})
       parser.addOption(*o);
   }
 };
@@ -110,17 +113,28 @@ int main(int argc, char** argv) {
   options.addTo(parser);
   parser.process(app);
   const auto& [screenshot, language, benchmark, benchmarkPoints, screenshotWindow, registration, planAtStart,
-               programAtStart, sectionAtStart] = options;
+               programAtStart, sectionAtStart, demo] = options;
+  QGuiApplication::setDesktopFileName("weldcell");            // weldcell.desktop: the window's name on Wayland
+  QApplication::setWindowIcon(QIcon::fromTheme("weldcell"));  // installed: share/icons/hicolor
+
+  QString projectFile = parser.positionalArguments().value(0);
+  if (projectFile.isEmpty() && parser.isSet(demo)) {
+    const auto file = weldcell::demoProjectFile();
+    if (!file) {
+      std::cerr << "weldcell: --demo: " << file.error().message << '\n';
+      return 1;
+    }
+    projectFile = QString::fromStdString(file->string());
+  }
 
   installTranslations(app, parser.value(language));
   applyDarkPalette(darkPaletteSetting());
 
   MainWindow window;
   window.show();
-  const QStringList args = parser.positionalArguments();
-  if (!args.isEmpty() && !window.openProject(args.first(), parser.isSet(screenshot))) {
+  if (!projectFile.isEmpty() && !window.openProject(projectFile, parser.isSet(screenshot))) {
     if (parser.isSet(screenshot)) {
-      std::cerr << "weldcell: cannot open " << args.first().toStdString() << '\n';
+      std::cerr << "weldcell: cannot open " << projectFile.toStdString() << '\n';
       return 1;
     }
   }

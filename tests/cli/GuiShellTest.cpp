@@ -18,6 +18,7 @@ TEST(GuiShellTest, HelpWorksWithoutADisplay) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("--screenshot"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--language"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--demo"), std::string::npos) << r.out;
   EXPECT_EQ(r.err.find("platform plugin"), std::string::npos) << r.err;
 }
 
@@ -42,6 +43,14 @@ TEST(GuiShellTest, GuiStartWithoutADisplaySaysWhatToDo) {
   EXPECT_EQ(r.err.find("platform plugin"), std::string::npos) << r.err;
   // one line
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+}
+
+TEST(GuiShellTest, DemoWithoutADataFolderSaysWhereToPointIt) {
+  TempDir empty;
+  const auto r = runProgram(WELDCELL_GUI, {"--demo"},
+                            "env QT_QPA_PLATFORM=offscreen WELDCELL_DATA_DIR=" + shellQuote(empty.path().string()));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("weldcell: --demo: WELDCELL_DATA_DIR=" + empty.path().string()), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -60,5 +60,36 @@ TEST(InfoCommandTest, ProjectWhoseRobotIsMissingFailsNamingBoth) {
   EXPECT_NE(r.err.find("nowhere.urdf"), std::string::npos) << r.err;
 }
 
+// Without a project, info shows the bundled demo cell, found from the binary's folder: the build
+// tree's share/weldcell links to the sources' resources/ and projects/ (as installed, common/DataPaths).
+TEST(InfoCommandTest, WithoutAProjectShowsTheBundledDemoCellFromTheDataFolder) {
+  const auto r = runProgram(WELDCELL_CLI, {"info", "--json"}, "env -u WELDCELL_DATA_DIR");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const std::string project = j["project"].get<std::string>();
+  const std::string tail = "share/weldcell/projects/tky-demo/tky-demo.wcell";
+  ASSERT_GE(project.size(), tail.size()) << project;
+  EXPECT_EQ(project.substr(project.size() - tail.size()), tail) << project;
+  EXPECT_EQ(j["robot"]["name"], "abb_irb2600");
+  EXPECT_EQ(j["tool"]["name"], "swan_neck_torch");
+}
+
+TEST(InfoCommandTest, TheDataFolderCanBeNamedInTheEnvironment) {
+  const auto r =
+      runProgram(WELDCELL_CLI, {"info", "--json"}, "env WELDCELL_DATA_DIR=" + shellQuote(sourceDir().string()));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["project"].get<std::string>(),
+            (sourceDir() / "projects/tky-demo/tky-demo.wcell").lexically_normal().string());
+}
+
+TEST(InfoCommandTest, ADataFolderWithoutResourcesIsNamedInTheError) {
+  TempDir dir;
+  const auto r = runProgram(WELDCELL_CLI, {"info"}, "env WELDCELL_DATA_DIR=" + shellQuote(dir.path().string()));
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("WELDCELL_DATA_DIR=" + dir.path().string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no resources/ folder"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace weldcell::test

@@ -9,6 +9,7 @@
 
 #include "Command.hpp"
 #include "ProgramSummary.hpp"
+#include "common/DataPaths.hpp"
 #include "common/Units.hpp"
 #include "common/Version.hpp"
 #include "project/CellPerception.hpp"
@@ -20,7 +21,7 @@ namespace demo_command {  // file-local (named: the CLI is a unity build)
 using nlohmann::ordered_json;
 
 struct Options {
-  std::string project = std::string(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell";
+  std::string project;  ///< empty: the bundled demo cell in the data folder (common/DataPaths)
   std::string out = "weldcell-demo-output";
   double offsetX = 0.0;   ///< [m] towards or away from the arm (it welds every section whole to ~+0.08 m)
   double offsetY = 0.1;   ///< [m] along the bench, the part sliding on its saddles
@@ -29,7 +30,13 @@ struct Options {
   bool json = false;
 };
 
-int run(const Options& o, const Context& ctx) {
+int run(const Options& options, const Context& ctx) {
+  Options o = options;
+  if (o.project.empty()) {
+    auto demo = demoProjectFile();
+    if (!demo) return ctx.fail(demo.error().withContext("demo"));
+    o.project = demo->string();
+  }
   auto model = project::loadCellModel(o.project);
   if (!model) return ctx.fail(model.error());
 
@@ -96,7 +103,7 @@ int run(const Options& o, const Context& ctx) {
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   auto opt = std::make_shared<Options>();
-  sub.add_option("--project", opt->project, "Project to run on (default: the bundled TKY demo cell)");
+  sub.add_option("--project", opt->project, "Project to run on (default: the bundled TKY demo cell, projects/tky-demo in the data folder)");
   sub.add_option("--out", opt->out, "Folder for the RAPID, CSV and JSON outputs");
   sub.add_option("--offset-x", opt->offsetX, "Displacement of the real workpiece along x [m]");
   sub.add_option("--offset-y", opt->offsetY, "Displacement of the real workpiece along y [m]");

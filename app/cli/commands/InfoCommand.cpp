@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "Command.hpp"
+#include "common/DataPaths.hpp"
 #include "common/Units.hpp"
 #include "geometry/Pose.hpp"
 #include "project/CellModel.hpp"
@@ -169,12 +170,18 @@ void printText(std::ostream& out, const project::CellModel& m) {
 }
 
 struct Options {
-  std::string project;
+  std::string project;  ///< empty: the bundled demo cell in the data folder (common/DataPaths)
   bool json = false;
 };
 
 int run(const Options& o, const Context& ctx) {
-  auto model = project::loadCellModel(o.project);
+  std::filesystem::path file = o.project;
+  if (file.empty()) {
+    auto demo = demoProjectFile();
+    if (!demo) return ctx.fail(demo.error().withContext("info"));
+    file = *demo;
+  }
+  auto model = project::loadCellModel(file);
   if (!model) return ctx.fail(model.error());
   if (o.json) ctx.out << infoJson(*model).dump(2) << '\n';
   else printText(ctx.out, *model);
@@ -183,7 +190,7 @@ int run(const Options& o, const Context& ctx) {
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   auto opt = std::make_shared<Options>();
-  sub.add_option("PROJECT", opt->project, "The project file (.wcell)")->required();
+  sub.add_option("PROJECT", opt->project, "The project file (.wcell; default: the bundled TKY demo cell)");
   sub.add_flag("--json", opt->json, "Print JSON (lengths in metres, angles in degrees)");
   return [opt](const Context& ctx) { return run(*opt, ctx); };
 }
