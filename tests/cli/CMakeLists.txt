@@ -30,3 +30,15 @@ if(WELDCELL_BUILD_GUI)
   target_compile_definitions(weldcell_gui_shell_tests PRIVATE WELDCELL_GUI="$<TARGET_FILE:weldcell>")
   add_dependencies(weldcell_gui_shell_tests weldcell)
 endif()
+
+# cmake --install of this build into a temporary prefix; the installed weldcell-cli, run from
+# another folder, finds the demo cell and the robot in <prefix>/share/weldcell (InstallTest.cmake).
+set(_gui OFF)
+if(TARGET weldcell)
+  set(_gui ON)
+endif()
+add_test(NAME cli.InstallTest.InstalledCliFindsItsDataFromAnotherFolder
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-test/prefix
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test/work -DGUI=${_gui} -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallTest.cmake)
+set_tests_properties(cli.InstallTest.InstalledCliFindsItsDataFromAnotherFolder PROPERTIES
+  LABELS core TIMEOUT 120 ENVIRONMENT_MODIFICATION "WELDCELL_DATA_DIR=unset:")
