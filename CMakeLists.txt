@@ -43,3 +43,4 @@ if(WELDCELL_BUILD_FUZZERS)
   endif()
   add_subdirectory(fuzz)
 endif()
+include(WeldcellPackage)  # CPack: the .deb

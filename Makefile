@@ -2,13 +2,14 @@
 #   make run    install, build, open the GUI on the demo cell (headless demo without a display)
 #   make test   install, build, run the whole test suite through ctest
 #   make bench  build and run the benchmarks
+#   make package  build the release (package preset) and its Debian package, build/package/weldcell_*.deb
 #   make asan   build the asan preset (ASan + UBSan, GUI off) and run the core and CLI tests
 #               (those labelled slow run once, in make test)
 #   make fuzz   build the libFuzzer targets and run each FUZZ_SECONDS (default 600), see scripts/fuzz
 PRESET ?= $(if $(CI),ci,dev)
 JOBS   ?= $(shell nproc)
 
-.PHONY: run test build deps bench asan fuzz format clean
+.PHONY: run test build deps bench package asan fuzz format clean
 
 deps:
 	@./scripts/install-deps
@@ -22,6 +23,11 @@ run: build
 
 test: build
 	./scripts/run-tests build/$(PRESET) $(PRESET)
+
+package: deps
+	cmake --preset package
+	cmake --build --preset package -j $(JOBS)
+	@ls -l build/package/weldcell_*.deb
 
 asan: deps
 	cmake --preset asan
