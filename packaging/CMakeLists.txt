@@ -31,7 +31,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ DESTINATION ${WELDCELL_INSTAL
         PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)  # make_meshes.py: the meshes' generator
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/projects/ DESTINATION ${WELDCELL_INSTALL_DATADIR}/projects
         PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)  # make_tky_demo.py: the demo's generator
-install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/weldcell RENAME copyright)  # not DOCDIR: doc/WeldCell
 
 set(_man_pages weldcell-cli)
 if(TARGET weldcell)
