@@ -30,7 +30,9 @@ the bundled ABB IRB 2600-class robot, a swan-neck torch and the TKY demo cell.")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Nothing to add by hand: Qt's xcb platform and GLX plugins, which the GUI loads with dlopen, are
 # in libqt6gui6 (not qt6-qpa-plugins, which holds vnc and tuio), a dependency shlibdeps finds.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n")  # Qt's own strings in German
+# Loaded when there, not needed: Qt's own strings in German, the SVG icon plugin (the window's
+# icon; the PNG does without), Xcursor's cursor themes (seen with LD_DEBUG=files).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n, libqt6svg6, libxcursor1")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "xvfb, xauth")                # screenshots without a display
 # `package_source`: the sources as a tarball, without the build trees and Git's folder
 set(CPACK_SOURCE_GENERATOR TGZ)
