@@ -23,6 +23,8 @@ struct FoundTube {
   double halfLength = 0.0;                              ///< [m] extent along the axis on each side of axisPoint
   double residual = 0.0;  ///< [m] RMS distance of its surface samples to the cylinder (0 for an exact B-rep face)
   std::size_t support = 0;  ///< surface samples (mesh) or B-rep faces (STEP) it was found from
+  /// [m] outer radius minus the radius of its concentric bore; 0 when no bore was found.
+  double wallThickness = 0.0;
 };
 
 /// @brief Where the tubes came from.

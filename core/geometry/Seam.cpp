@@ -45,19 +45,40 @@ SeamPoint seamPoint(const BraceAxis& brace, double radius, double chordRadius, d
   return p;
 }
 
+Status checkBraceIndex(const JointGeometry& joint, int brace) {
+  if (brace < 0 || brace >= static_cast<int>(joint.braces.size()))
+    return Error::invalid("seam: brace " + std::to_string(brace) + " does not exist (the joint has " +
+                          std::to_string(joint.braces.size()) + ")");
+  return {};
+}
+
+SeamPoint toPartFrame(const JointGeometry& joint, const SeamPoint& p) {
+  if (joint.chordFrameIsPartFrame()) return p;
+  const Eigen::Matrix3d R = joint.T_part_chord.linear();
+  SeamPoint q = p;
+  q.position = joint.T_part_chord * p.position;
+  q.tangent = R * p.tangent;
+  q.chordNormal = R * p.chordNormal;
+  q.braceNormal = R * p.braceNormal;
+  return q;
+}
+
 Result<std::vector<SeamPoint>> sampleSeam(const TubularJointParameters& params, int brace, int count) {
   if (count < 3) return Error::invalid("seam: point count " + std::to_string(count) + " is below 3");
-  auto axes = resolveBraces(params);
-  if (!axes) return axes.error();
-  if (brace < 0 || brace >= static_cast<int>(axes->size()))
-    return Error::invalid("seam: brace " + std::to_string(brace) + " does not exist (the joint has " +
-                          std::to_string(axes->size()) + ")");
-  const BraceAxis& axis = (*axes)[static_cast<std::size_t>(brace)];
-  const double R = 0.5 * params.chordOuterDiameter;
+  auto joint = jointGeometry(params);
+  if (!joint) return joint.error();
+  return sampleSeam(*joint, brace, count);
+}
+
+Result<std::vector<SeamPoint>> sampleSeam(const JointGeometry& joint, int brace, int count) {
+  if (count < 3) return Error::invalid("seam: point count " + std::to_string(count) + " is below 3");
+  if (auto s = checkBraceIndex(joint, brace); !s) return s.error();
+  const BraceAxis& axis = joint.braces[static_cast<std::size_t>(brace)];
   std::vector<SeamPoint> points;
   points.reserve(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k)
-    points.push_back(seamPoint(axis, axis.outerRadius, R, 2.0 * units::kPi * k / count));
+    points.push_back(
+        toPartFrame(joint, seamPoint(axis, axis.outerRadius, joint.chordRadius, 2.0 * units::kPi * k / count)));
   return points;
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/Result.hpp"
+#include "geometry/JointGeometry.hpp"
 #include "geometry/TubularJoint.hpp"
 
 namespace weldcell::geometry {
@@ -39,5 +40,15 @@ struct SeamPoint {
 /// @brief `count` seam points of brace `brace` (outer surfaces), t = 2 pi k / count.
 /// Errors: invalid parameters, brace index out of range, count < 3.
 [[nodiscard]] Result<std::vector<SeamPoint>> sampleSeam(const TubularJointParameters& params, int brace, int count);
+
+/// @brief The same for any joint (parametric or found): the points in the part frame.
+[[nodiscard]] Result<std::vector<SeamPoint>> sampleSeam(const JointGeometry& joint, int brace, int count);
+
+/// @brief A seam point computed in the chord frame (seamPoint of joint.braces[i]), in the part
+/// frame: unchanged (bit for bit) when the chord frame is the part frame.
+[[nodiscard]] SeamPoint toPartFrame(const JointGeometry& joint, const SeamPoint& chordFramePoint);
+
+/// @brief "seam: brace 3 does not exist (the joint has 2)" when `brace` is out of range.
+[[nodiscard]] Status checkBraceIndex(const JointGeometry& joint, int brace);
 
 }  // namespace weldcell::geometry

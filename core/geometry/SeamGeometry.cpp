@@ -170,18 +170,21 @@ AwsZone awsZone(double psi, double t) {
 
 Result<std::vector<SeamStation>> sampleSeamByArcLength(const TubularJointParameters& params, int brace,
                                                       double tStart, double tEnd, double spacing) {
-  auto axes = resolveBraces(params);
-  if (!axes) return axes.error();
-  if (brace < 0 || brace >= static_cast<int>(axes->size()))
-    return Error::invalid("seam: brace " + std::to_string(brace) + " does not exist (the joint has " +
-                          std::to_string(axes->size()) + ")");
+  auto joint = jointGeometry(params);
+  if (!joint) return joint.error();
+  return sampleSeamByArcLength(*joint, brace, tStart, tEnd, spacing);
+}
+
+Result<std::vector<SeamStation>> sampleSeamByArcLength(const JointGeometry& joint, int brace, double tStart,
+                                                      double tEnd, double spacing) {
+  if (auto s = checkBraceIndex(joint, brace); !s) return s.error();
   if (!std::isfinite(tStart) || !std::isfinite(tEnd) || !(tEnd > tStart))
     return Error::invalid("seam: the end t " + std::to_string(tEnd) + " rad must lie after the start t " +
                           std::to_string(tStart) + " rad");
   if (!std::isfinite(spacing) || !(spacing > 0.0 && spacing <= 1.0))
     return Error::invalid("seam: spacing must be in (0, 1000] mm, found " +
                           std::to_string(units::mToMm(spacing)) + " mm");
-  const SeamCurve curve((*axes)[static_cast<std::size_t>(brace)], 0.5 * params.chordOuterDiameter, tStart, tEnd);
+  const SeamCurve curve(joint.braces[static_cast<std::size_t>(brace)], joint.chordRadius, tStart, tEnd);
   const double length = curve.length();
   constexpr double kMaxStations = 1e7;
   if (length / spacing > kMaxStations)
@@ -189,7 +192,7 @@ Result<std::vector<SeamStation>> sampleSeamByArcLength(const TubularJointParamet
                           std::to_string(units::mToMm(length)) + " mm");
   auto station = [&](double t, double s) {
     SeamStation st;
-    st.point = curve.point(t);
+    st.point = toPartFrame(joint, curve.point(t));
     st.arcLength = s;
     st.psi = localDihedralAngle(st.point);
     st.zone = awsZone(st.psi, t);

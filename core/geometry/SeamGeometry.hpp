@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/Result.hpp"
+#include "geometry/JointGeometry.hpp"
 #include "geometry/Seam.hpp"
 #include "geometry/TubularJoint.hpp"
 
@@ -53,6 +54,10 @@ struct SeamStation {
 /// shorter; at least two stations). Arc length integrated numerically to < 1e-6 relative error.
 /// Errors: invalid joint parameters, a brace out of range, tEnd <= tStart, spacing not in (0, 1 m].
 [[nodiscard]] Result<std::vector<SeamStation>> sampleSeamByArcLength(const TubularJointParameters& params, int brace,
+                                                                     double tStart, double tEnd, double spacing);
+
+/// @brief The same for any joint (parametric or found): the stations' points in the part frame.
+[[nodiscard]] Result<std::vector<SeamStation>> sampleSeamByArcLength(const JointGeometry& joint, int brace,
                                                                      double tStart, double tEnd, double spacing);
 
 }  // namespace weldcell::geometry

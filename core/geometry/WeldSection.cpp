@@ -23,6 +23,18 @@ std::string placeName(double t, double side) {
   return std::string(heelSide ? "heel" : "toe") + " flank " + sideName;
 }
 
+Status checkSettings(const WeldSectionSettings& settings) {
+  if (settings.sectionsPerBrace < 1 || settings.sectionsPerBrace > 360)
+    return Error::invalid("sectionsPerBrace: " + std::to_string(settings.sectionsPerBrace) + " is outside 1..360");
+  if (!std::isfinite(settings.standoff) || settings.standoff < 0.0)
+    return Error::invalid("standoff: must be a non-negative length [m]");
+  if (!std::isfinite(settings.workAngle) || std::abs(settings.workAngle) >= 0.5 * kPi)
+    return Error::invalid("workAngle: must be within (-90, 90) deg");
+  if (!std::isfinite(settings.travelAngle) || std::abs(settings.travelAngle) >= 0.5 * kPi)
+    return Error::invalid("travelAngle: must be within (-90, 90) deg");
+  return {};
+}
+
 }  // namespace
 
 Pose approachPose(const SeamPoint& p, const WeldSectionSettings& settings) {
@@ -50,22 +62,20 @@ Pose approachPose(const SeamPoint& p, const WeldSectionSettings& settings) {
 
 Result<std::vector<WeldSection>> makeWeldSections(const TubularJointParameters& params,
                                                   const WeldSectionSettings& settings) {
-  if (settings.sectionsPerBrace < 1 || settings.sectionsPerBrace > 360)
-    return Error::invalid("sectionsPerBrace: " + std::to_string(settings.sectionsPerBrace) + " is outside 1..360");
-  if (!std::isfinite(settings.standoff) || settings.standoff < 0.0)
-    return Error::invalid("standoff: must be a non-negative length [m]");
-  if (!std::isfinite(settings.workAngle) || std::abs(settings.workAngle) >= 0.5 * kPi)
-    return Error::invalid("workAngle: must be within (-90, 90) deg");
-  if (!std::isfinite(settings.travelAngle) || std::abs(settings.travelAngle) >= 0.5 * kPi)
-    return Error::invalid("travelAngle: must be within (-90, 90) deg");
-  auto axes = resolveBraces(params);
-  if (!axes) return axes.error();
-  const double R = 0.5 * params.chordOuterDiameter;
+  if (auto s = checkSettings(settings); !s) return s.error();
+  auto joint = jointGeometry(params);
+  if (!joint) return joint.error();
+  return makeWeldSections(*joint, settings);
+}
+
+Result<std::vector<WeldSection>> makeWeldSections(const JointGeometry& joint, const WeldSectionSettings& settings) {
+  if (auto s = checkSettings(settings); !s) return s.error();
+  const double R = joint.chordRadius;
   const int n = settings.sectionsPerBrace;
   const double width = 2.0 * kPi / n;
   std::vector<WeldSection> sections;
-  for (std::size_t b = 0; b < axes->size(); ++b) {
-    const BraceAxis& axis = (*axes)[b];
+  for (std::size_t b = 0; b < joint.braces.size(); ++b) {
+    const BraceAxis& axis = joint.braces[b];
     const double side = axis.e2.y();
     std::vector<WeldSection> mine;
     std::map<std::string, int> uses;
@@ -77,8 +87,8 @@ Result<std::vector<WeldSection>> makeWeldSections(const TubularJointParameters& 
       s.brace = static_cast<int>(b);
       s.tStart = centre - 0.5 * width;
       s.tEnd = centre + 0.5 * width;
-      s.start = seamPoint(axis, axis.outerRadius, R, s.tStart);
-      s.end = seamPoint(axis, axis.outerRadius, R, s.tEnd);
+      s.start = toPartFrame(joint, seamPoint(axis, axis.outerRadius, R, s.tStart));
+      s.end = toPartFrame(joint, seamPoint(axis, axis.outerRadius, R, s.tEnd));
       s.T_part_approach = approachPose(s.start, settings);
       mine.push_back(std::move(s));
     }

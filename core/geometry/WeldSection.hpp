@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "common/Result.hpp"
+#include "geometry/JointGeometry.hpp"
 #include "geometry/Pose.hpp"
 #include "geometry/Seam.hpp"
 #include "geometry/TubularJoint.hpp"
@@ -39,7 +40,7 @@ struct WeldSectionSettings {
 
 struct WeldSection {
   std::string name;                         ///< "crown heel", "saddle +y", ...; unique within a brace
-  int brace = 0;                            ///< index into TubularJointParameters::braces
+  int brace = 0;                            ///< index into the joint's braces (JointGeometry::braces)
   double tStart = 0;                        ///< [rad] seam parameter at the start
   double tEnd = 0;                          ///< [rad] > tStart
   SeamPoint start;                          ///< the seam at tStart
@@ -53,6 +54,11 @@ struct WeldSection {
 /// @brief Every brace's sections, brace by brace, in order of t.
 /// Errors: invalid joint parameters; settings out of range (named).
 [[nodiscard]] Result<std::vector<WeldSection>> makeWeldSections(const TubularJointParameters& params,
+                                                                const WeldSectionSettings& settings = {});
+
+/// @brief The same for any joint (parametric or found); seam points and approach poses in the
+/// part frame, the names' "+y"/"-y" the side in the chord frame.
+[[nodiscard]] Result<std::vector<WeldSection>> makeWeldSections(const JointGeometry& joint,
                                                                 const WeldSectionSettings& settings = {});
 
 }  // namespace weldcell::geometry

@@ -40,12 +40,14 @@ struct Clearance {
   std::string body;       ///< "the chord", "the brace", "brace 1"
 };
 
-Clearance clearanceOf(const Eigen::Vector3d& tcp, const geometry::TubularJointParameters& joint,
-                      const std::vector<geometry::BraceAxis>& axes, int ownBrace) {
+Clearance clearanceOf(const Eigen::Vector3d& tcpInPart, const geometry::JointGeometry& joint, int ownBrace) {
+  const std::vector<geometry::BraceAxis>& axes = joint.braces;
+  const Eigen::Vector3d tcp =
+      joint.chordFrameIsPartFrame() ? tcpInPart : Eigen::Vector3d(joint.T_part_chord.inverse() * tcpInPart);
   Clearance nearest{std::numeric_limits<double>::infinity(), ""};
-  // The chord: the outer cylinder about the x axis over its length.
+  // The chord: the outer cylinder about the x axis of the chord frame over its length.
   if (std::abs(tcp.x()) <= 0.5 * joint.chordLength) {
-    const double d = std::hypot(tcp.y(), tcp.z()) - 0.5 * joint.chordOuterDiameter;
+    const double d = std::hypot(tcp.y(), tcp.z()) - joint.chordRadius;
     if (d < nearest.distance) nearest = {d, "the chord"};
   }
   // Each brace: its outer cylinder from the chord axis (below the seam it is inside the chord
@@ -86,23 +88,37 @@ Result<WeldPath> makeWeldPath(const geometry::TubularJointParameters& joint, con
   if (pass < 0 || pass >= static_cast<int>(procedure.passes.size()))
     return Error::invalid(name + ": pass: " + std::to_string(pass) + " does not exist (the procedure has " +
                           std::to_string(procedure.passes.size()) + " passes)");
-  auto axes = geometry::resolveBraces(joint);
-  if (!axes) return axes.error().withContext(name);
-  if (section.brace < 0 || section.brace >= static_cast<int>(axes->size()))
+  auto geometry = geometry::jointGeometry(joint);
+  if (!geometry) return geometry.error().withContext(name);
+  return makeWeldPath(*geometry, section, name, procedure, pass);
+}
+
+Result<WeldPath> makeWeldPath(const geometry::JointGeometry& joint, const geometry::WeldSection& section,
+                              const std::string& name, const WeldProcedure& procedure, int pass) {
+  if (auto s = validate(procedure, name); !s) return s.error();
+  if (pass < 0 || pass >= static_cast<int>(procedure.passes.size()))
+    return Error::invalid(name + ": pass: " + std::to_string(pass) + " does not exist (the procedure has " +
+                          std::to_string(procedure.passes.size()) + " passes)");
+  if (section.brace < 0 || section.brace >= static_cast<int>(joint.braces.size()))
     return Error::invalid(name + ": brace: " + std::to_string(section.brace) + " does not exist (the joint has " +
-                          std::to_string(axes->size()) + ")");
+                          std::to_string(joint.braces.size()) + ")");
 
   // The groove: the passes stay within the brace wall's thickness of the root.
   const WeldPass& weldPass = procedure.passes[static_cast<std::size_t>(pass)];
-  const double wall = joint.braces[static_cast<std::size_t>(section.brace)].wallThickness;
+  const std::size_t b = static_cast<std::size_t>(section.brace);
+  const double wall = b < joint.braceWalls.size() ? joint.braceWalls[b] : 0.0;
   const std::string field = name + ": passes[" + std::to_string(pass) + "].";
-  if (!(std::abs(weldPass.lateralOffset) <= wall))
+  if (!(wall > 0.0) && (weldPass.lateralOffset != 0.0 || weldPass.normalOffset != 0.0))
+    return Error::invalid(field + (weldPass.lateralOffset != 0.0 ? "lateral_offset" : "normal_offset") +
+                          ": the brace's wall thickness is unknown (no bore was found in the imported part), so "
+                          "the groove is unknown: a pass offset must be 0");
+  if (!(std::abs(weldPass.lateralOffset) <= wall) && wall > 0.0)
     return Error::invalid(field + "lateral_offset: " + mm(weldPass.lateralOffset) +
                           " mm is outside the groove (|offset| <= brace wall " + mm(wall) + " mm)");
   if (!(weldPass.normalOffset >= 0.0))
     return Error::invalid(field + "normal_offset: must not be negative (into the root) [mm], found " +
                           mm(weldPass.normalOffset));
-  if (!(weldPass.normalOffset <= wall))
+  if (!(weldPass.normalOffset <= wall) && wall > 0.0)
     return Error::invalid(field + "normal_offset: " + mm(weldPass.normalOffset) +
                           " mm is outside the groove (offset <= brace wall " + mm(wall) + " mm)");
 
@@ -120,7 +136,7 @@ Result<WeldPath> makeWeldPath(const geometry::TubularJointParameters& joint, con
   double worstAt = 0.0;
   for (const geometry::SeamStation& station : *stations) {
     WeldPathPoint point{station, torchPose(station, procedure, weldPass)};
-    const Clearance c = clearanceOf(point.T_part_tcp.translation(), joint, *axes, section.brace);
+    const Clearance c = clearanceOf(point.T_part_tcp.translation(), joint, section.brace);
     if (c.distance < worst.distance) {
       worst = c;
       worstAt = station.arcLength;

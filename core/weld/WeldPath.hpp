@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/Result.hpp"
+#include "geometry/JointGeometry.hpp"
 #include "geometry/Pose.hpp"
 #include "geometry/SeamGeometry.hpp"
 #include "geometry/TubularJoint.hpp"
@@ -50,5 +51,10 @@ struct WeldPath {
 [[nodiscard]] Result<WeldPath> makeWeldPath(const geometry::TubularJointParameters& joint,
                                             const geometry::WeldSection& section, const std::string& name,
                                             const WeldProcedure& procedure, int pass = 0);
+
+/// @brief The same for any joint (parametric or found), poses in the part frame. Where a
+/// brace's wall thickness is unknown (a found tube without a bore) the pass offsets must be 0.
+[[nodiscard]] Result<WeldPath> makeWeldPath(const geometry::JointGeometry& joint, const geometry::WeldSection& section,
+                                            const std::string& name, const WeldProcedure& procedure, int pass = 0);
 
 }  // namespace weldcell::weld

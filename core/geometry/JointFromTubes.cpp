@@ -1,0 +1,207 @@
+#include "geometry/JointFromTubes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "common/Diagnostics.hpp"
+#include "common/Units.hpp"
+#include "geometry/JointGeometry.hpp"
+#include "geometry/Seam.hpp"
+
+namespace weldcell::geometry {
+namespace {
+
+using units::kPi;
+
+std::string mmOf(double m) {
+  std::ostringstream s;
+  s.precision(4);
+  s << units::mToMm(m);
+  return s.str();
+}
+
+std::string tubeName(std::size_t i, const FoundTube& t) {
+  return "tube " + std::to_string(i) + " (radius " + mmOf(t.radius) + " mm)";
+}
+
+/// The chord's direction as jointGeometry takes it (largest component positive).
+Eigen::Vector3d chordDirection(const FoundTube& chord) {
+  Eigen::Vector3d x = chord.axis.normalized();
+  Eigen::Index largest = 0;
+  x.cwiseAbs().maxCoeff(&largest);
+  return x[largest] < 0.0 ? Eigen::Vector3d(-x) : x;
+}
+
+/// The brace's axis in the chord frame of a joint made of the chord and it alone.
+BraceAxis axisOnChord(const FoundTube& chord, const FoundTube& brace) {
+  auto g = jointGeometry(FoundJoint{chord, {brace}, TubeSource::Mesh});
+  return g ? g->braces.front() : BraceAxis{};
+}
+
+/// A brace's footprint outline on the chord, unrolled: (x, R * angle from `reference`).
+std::vector<Eigen::Vector2d> footprint(const BraceAxis& a, double R, double reference) {
+  std::vector<Eigen::Vector2d> outline;
+  constexpr int kPoints = 96;
+  for (int k = 0; k < kPoints; ++k) {
+    const Eigen::Vector3d p = seamPoint(a, a.outerRadius, R, 2.0 * kPi * k / kPoints).position;
+    const double angle = std::remainder(std::atan2(p.y(), p.z()) - reference, 2.0 * kPi);
+    outline.emplace_back(p.x(), R * angle);
+  }
+  return outline;
+}
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+bool segmentsCross(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r, const Eigen::Vector2d& s) {
+  const double d1 = cross2(q - p, r - p), d2 = cross2(q - p, s - p);
+  const double d3 = cross2(s - r, p - r), d4 = cross2(s - r, q - r);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
+        p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
+      in = !in;
+  return in;
+}
+
+bool overlap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  if (inside(a, b.front()) || inside(b, a.front())) return true;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j)
+      if (segmentsCross(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) return true;
+  return false;
+}
+
+}  // namespace
+
+Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSource source,
+                                  const JointFromTubesSettings& settings) {
+  if (tubes.empty()) return Error::failed("joint: no tube found");
+  for (std::size_t i = 0; i < tubes.size(); ++i) {
+    const FoundTube& t = tubes[i];
+    if (!t.axisPoint.allFinite() || !t.axis.allFinite() || t.axis.norm() < 1e-9 || !(t.radius > 0.0) ||
+        !std::isfinite(t.radius) || !(t.halfLength > 0.0) || !std::isfinite(t.halfLength))
+      return Error::invalid("joint: tube " + std::to_string(i) + " is not a finite cylinder with a positive radius and length");
+  }
+  if (tubes.size() == 1)
+    return Error::failed("joint: only one tube found (" + tubeName(0, tubes[0]) +
+                         "): a joint needs a chord and at least one brace");
+  std::size_t chordIndex = 0;
+  for (std::size_t i = 1; i < tubes.size(); ++i) {
+    const FoundTube& a = tubes[i];
+    const FoundTube& b = tubes[chordIndex];
+    if (a.radius > b.radius || (a.radius == b.radius && a.halfLength > b.halfLength)) chordIndex = i;
+  }
+  FoundJoint joint;
+  joint.source = source;
+  joint.chord = tubes[chordIndex];
+  joint.chord.axis = chordDirection(joint.chord);
+  const FoundTube& chord = joint.chord;
+  const double R = chord.radius;
+  const Eigen::Vector3d x = chord.axis;
+
+  struct Candidate {
+    FoundTube tube;
+    std::size_t index;
+    double along;    ///< origin's x in the chord frame
+    double azimuth;  ///< around the chord axis from a fixed reference
+  };
+  std::vector<Candidate> braces;
+  std::vector<std::string> reasons;
+  // A fixed reference around the chord axis for the order: the part's z (or y) across it.
+  Eigen::Vector3d ref = Eigen::Vector3d::UnitZ() - x.z() * x;
+  if (ref.norm() < 0.1) ref = Eigen::Vector3d::UnitY() - x.y() * x;
+  ref.normalize();
+  const Eigen::Vector3d ref2 = x.cross(ref);
+  for (std::size_t i = 0; i < tubes.size(); ++i) {
+    if (i == chordIndex) continue;
+    FoundTube t = tubes[i];
+    const std::string name = tubeName(i, t);
+    Eigen::Vector3d d = t.axis.normalized();
+    const double cosAngle = std::abs(d.dot(x));
+    if (cosAngle > std::cos(settings.minBraceAngle)) {
+      reasons.push_back(name + " is parallel to the chord");
+      continue;
+    }
+    if (t.radius >= R)
+      return Error::invalid("joint: " + name + " is as wide as the chord (radius " + mmOf(R) +
+                            " mm): which one is the chord is ambiguous");
+    // Closest approach of the two axes: the chord's at lambda, the tube's at mu from axisPoint.
+    const Eigen::Vector3d w = t.axisPoint - chord.axisPoint;
+    const double b = d.dot(x);
+    const double denom = 1.0 - b * b;
+    const double mu = (b * w.dot(x) - w.dot(d)) / denom;
+    const double lambda = (w.dot(x) - b * w.dot(d)) / denom;
+    const double offset = ((t.axisPoint + mu * d) - (chord.axisPoint + lambda * x)).norm();
+    if (mu > 0.0) d = -d;  // the chord behind the brace: its axis points away from the chord
+    t.axis = d;
+    if (offset > R + t.radius) {
+      reasons.push_back(name + " does not touch the chord: its axis passes " + mmOf(offset) + " mm from the chord axis");
+      continue;
+    }
+    if (offset + t.radius > R + settings.endTolerance)
+      return Error::invalid("joint: " + name + " is eccentric by " + mmOf(offset) +
+                            " mm and overhangs the chord: a brace must land whole on the chord (offset + radius <= " +
+                            mmOf(R) + " mm, the chord radius)");
+    const BraceAxis a = axisOnChord(chord, t);
+    double lo = 1e300, hi = -1e300;
+    for (int k = 0; k < 72; ++k) {
+      const double s = seamAxialCoordinate(a, a.outerRadius, R, 2.0 * kPi * k / 72.0);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    const double nearEnd = a.length - 2.0 * t.halfLength;
+    const double tol = settings.endTolerance + settings.endToleranceFraction * t.radius;
+    if (nearEnd < lo - tol) {
+      reasons.push_back(name + " reaches " + mmOf(lo - nearEnd) + " mm into the chord (a through-tube, not a brace ending on it)");
+      continue;
+    }
+    if (nearEnd > hi + tol) {
+      reasons.push_back(name + " ends " + mmOf(nearEnd - hi) + " mm short of the chord surface");
+      continue;
+    }
+    if (std::abs(a.origin.x()) > chord.halfLength + tol) {
+      reasons.push_back(name + " meets the chord's axis beyond the chord's end");
+      continue;
+    }
+    const Eigen::Vector3d o = a.origin;  // chord frame; its x does not depend on the frame's z
+    const Eigen::Vector3d across = d - d.dot(x) * x;
+    double azimuth = std::atan2(across.dot(ref2), across.dot(ref));
+    if (azimuth < 0.0) azimuth += 2.0 * kPi;
+    braces.push_back({t, i, o.x(), azimuth});
+  }
+  if (braces.empty()) {
+    std::string why;
+    for (const auto& r : reasons) why += (why.empty() ? "" : "; ") + r;
+    return Error::failed("joint: no tube ends on the chord (tube " + std::to_string(chordIndex) + ", radius " + mmOf(R) +
+                         " mm): " + why);
+  }
+  for (const auto& r : reasons) diagnostics::warning("geometry", "joint: left out: " + r);
+  std::stable_sort(braces.begin(), braces.end(), [](const Candidate& p, const Candidate& q) {
+    const double px = std::round(p.along * 1e3), qx = std::round(q.along * 1e3);
+    return px != qx ? px < qx : p.azimuth < q.azimuth;
+  });
+  for (const auto& c : braces) joint.braces.push_back(c.tube);
+
+  // Brace on brace: their footprints on the chord must not intersect.
+  auto geometry = jointGeometry(joint);
+  if (!geometry) return geometry.error().withContext("joint");
+  for (std::size_t i = 0; i < geometry->braces.size(); ++i)
+    for (std::size_t j = i + 1; j < geometry->braces.size(); ++j) {
+      const BraceAxis& a = geometry->braces[i];
+      const double reference = std::atan2(a.d.y(), a.d.z());
+      if (overlap(footprint(a, R, reference), footprint(geometry->braces[j], R, reference)))
+        return Error::invalid("joint: the footprints on the chord of brace " + std::to_string(i) + " (" +
+                              tubeName(braces[i].index, braces[i].tube) + ") and brace " + std::to_string(j) + " (" +
+                              tubeName(braces[j].index, braces[j].tube) +
+                              ") overlap: a brace landing on another brace is not supported");
+    }
+  return joint;
+}
+
+}  // namespace weldcell::geometry

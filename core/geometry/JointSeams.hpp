@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// @brief From an imported part to its seams in one call, for the GUI's import and
+/// `weldcell-cli seams`: load the part, find its tubes, the joint they make and every brace's
+/// seam. A mesh (STL, PLY, OBJ, DAE: loadMesh) is fitted with cylinders (TubeFit.hpp); a part
+/// whose tubes come from elsewhere (a STEP reader's cylindrical faces) enters at
+/// jointFromTubes / jointSeams with its FoundJoint.
+
+#include <filesystem>
+#include <vector>
+
+#include "common/Progress.hpp"
+#include "common/Result.hpp"
+#include "geometry/FoundTubes.hpp"
+#include "geometry/JointFromTubes.hpp"
+#include "geometry/JointGeometry.hpp"
+#include "geometry/Seam.hpp"
+#include "geometry/TriangleMesh.hpp"
+#include "geometry/TubeFit.hpp"
+
+namespace weldcell::geometry {
+
+struct JointSeamSettings {
+  TubeFitSettings fit;
+  JointFromTubesSettings joint;
+  int seamPoints = 360;  ///< points per brace seam, >= 3
+};
+
+/// @brief A part's tubes, joint and seams, everything in the part's own frame [m].
+struct JointSeams {
+  std::vector<FoundTube> tubes;  ///< every tube found (chord, braces and any left out)
+  FoundJoint joint;
+  JointGeometry geometry;
+  std::vector<std::vector<SeamPoint>> seams;  ///< per brace of `joint`, seamPoints each
+  std::vector<double> seamLengths;            ///< [m] per brace, the closed seam's arc length
+};
+
+/// @brief Seams and their lengths of a found joint (however it was found).
+[[nodiscard]] Result<JointSeams> jointSeams(const FoundJoint& joint, const JointSeamSettings& settings = {});
+
+/// @brief A mesh's tubes → joint → seams. Errors: the fit's, the joint's; cancelled.
+[[nodiscard]] Result<JointSeams> findJointSeams(const TriangleMesh& mesh, const JointSeamSettings& settings = {},
+                                                const Progress& progress = Progress::none());
+
+/// @brief The same from a part file; errors name the file (loading, fitting, the joint).
+/// STEP files (.step, .stp) are refused until a STEP reader is built in.
+[[nodiscard]] Result<JointSeams> findJointSeams(const std::filesystem::path& part, const JointSeamSettings& settings = {},
+                                                const Progress& progress = Progress::none());
+
+}  // namespace weldcell::geometry
