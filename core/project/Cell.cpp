@@ -38,4 +38,20 @@ std::string sectionId(const geometry::WeldSection& section) {
   return "b" + std::to_string(section.brace) + "_" + name;
 }
 
+Result<geometry::JointGeometry> workpieceJoint(const Workpiece& workpiece) {
+  if (workpiece.joint) return geometry::jointGeometry(*workpiece.joint);
+  if (workpiece.foundJoint) return geometry::jointGeometry(*workpiece.foundJoint);
+  return Error::invalid("workpiece '" + workpiece.name +
+                        "' has no seam: a mesh workpiece needs the tubes found in it (weldcell-cli seams, the "
+                        "import) or give tubular_joint parameters");
+}
+
+Result<std::vector<geometry::WeldSection>> workpieceSections(const Workpiece& workpiece) {
+  // The parametric joint through its own overload: the sections exactly as before.
+  if (workpiece.joint) return geometry::makeWeldSections(*workpiece.joint, workpiece.sections);
+  auto joint = workpieceJoint(workpiece);
+  if (!joint) return joint.error();
+  return geometry::makeWeldSections(*joint, workpiece.sections);
+}
+
 }  // namespace weldcell::project

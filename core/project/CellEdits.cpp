@@ -112,18 +112,34 @@ Result<Cell> setWorkpieceMesh(const Cell& cell, const std::filesystem::path& mes
   if (mesh.empty()) return Error::invalid(cellName(cell) + ": a mesh workpiece needs a file");
   Cell out = cell;
   out.workpiece.joint.reset();
+  out.workpiece.foundJoint.reset();  // tubes found in another file
   out.workpiece.mesh = std::filesystem::absolute(mesh);
   if (!mesh.stem().empty()) out.workpiece.name = mesh.stem().string();
   for (auto& g : out.goals) g.source.reset();
   return out;
 }
 
-Result<std::vector<std::string>> weldSectionIds(const Cell& cell) {
-  if (!cell.workpiece.joint)
+Result<Cell> setWorkpieceFoundJoint(const Cell& cell, const std::optional<geometry::FoundJoint>& joint) {
+  if (cell.workpiece.joint)
     return Error::invalid(cellName(cell) + ": workpiece '" + cell.workpiece.name +
-                          "' has no weld sections (a mesh workpiece has no seam yet: give tubular_joint parameters)");
-  auto sections = geometry::makeWeldSections(*cell.workpiece.joint, cell.workpiece.sections);
-  if (!sections) return sections.error().withContext(cellName(cell) + ": workpiece.weld_sections");
+                          "' is a parametric joint: found tubes belong to a mesh workpiece");
+  if (joint)
+    if (auto g = geometry::jointGeometry(*joint); !g) return g.error().withContext(cellName(cell) + ": workpiece.found_tubes");
+  Cell out = cell;
+  out.workpiece.foundJoint = joint;
+  for (auto& g : out.goals) g.source.reset();  // the sections they came from are gone or new
+  return out;
+}
+
+Result<std::vector<std::string>> weldSectionIds(const Cell& cell) {
+  if (!cell.workpiece.hasSeams())
+    return Error::invalid(cellName(cell) + ": workpiece '" + cell.workpiece.name +
+                          "' has no weld sections (a mesh workpiece needs the tubes found in it, or give "
+                          "tubular_joint parameters)");
+  auto sections = workpieceSections(cell.workpiece);
+  if (!sections)
+    return sections.error().withContext(cellName(cell) +
+                                        (cell.workpiece.joint ? ": workpiece.weld_sections" : ": workpiece.found_tubes"));
   std::vector<std::string> ids;
   for (const auto& section : *sections) ids.push_back(sectionId(section));
   if (ids.empty()) return Error::invalid(cellName(cell) + ": workpiece '" + cell.workpiece.name + "' has no weld sections");

@@ -40,6 +40,11 @@ namespace weldcell::project {
 /// sections lose their source (they stay where they are), the part pose is kept.
 [[nodiscard]] Result<Cell> setWorkpieceMesh(const Cell& cell, const std::filesystem::path& mesh);
 
+/// @brief Stores the tubes found in the mesh workpiece (geometry::findJointSeams, the GUI's
+/// import), or forgets them (nullopt): its weld sections follow. Goals lose their source
+/// section. Errors: a parametric workpiece; tubes that make no joint (named).
+[[nodiscard]] Result<Cell> setWorkpieceFoundJoint(const Cell& cell, const std::optional<geometry::FoundJoint>& joint);
+
 /// @brief The ids of the workpiece's weld sections ("b0_crown_heel", ...), brace by brace, as
 /// CellModel::sections makes them (sectionId()). Error for a mesh workpiece (no sections) or
 /// joint parameters that give none.

@@ -149,6 +149,11 @@ Result<CellModel> loadCellModel(const Cell& cell, const CellModelOptions& option
     auto mesh = geometry::loadMesh(cell.workpiece.mesh);
     if (!mesh) return mesh.error().withContext(name + ": workpiece.mesh");
     m.workpiece = std::move(*mesh);
+    if (cell.workpiece.foundJoint) {
+      auto sections = workpieceSections(cell.workpiece);
+      if (!sections) return sections.error().withContext(name + ": workpiece.found_tubes");
+      m.sections = std::move(*sections);
+    }
   }
   if (progress.cancelled()) return Error::cancelled();
 
@@ -212,12 +217,19 @@ Result<CellModel> rebuildCellModel(const CellModel& previous, const Cell& cell, 
       if (!sections) return sections.error().withContext(name + ": workpiece.weld_sections");
       m.sections = std::move(*sections);
     }
-  } else if (!old.workpiece.joint && old.workpiece.mesh == w.mesh) {
-    m.workpiece = previous.workpiece;
   } else {
-    auto mesh = geometry::loadMesh(w.mesh);
-    if (!mesh) return mesh.error().withContext(name + ": workpiece.mesh");
-    m.workpiece = std::move(*mesh);
+    if (!old.workpiece.joint && old.workpiece.mesh == w.mesh) {
+      m.workpiece = previous.workpiece;
+    } else {
+      auto mesh = geometry::loadMesh(w.mesh);
+      if (!mesh) return mesh.error().withContext(name + ": workpiece.mesh");
+      m.workpiece = std::move(*mesh);
+    }
+    if (w.foundJoint) {
+      auto sections = workpieceSections(w);
+      if (!sections) return sections.error().withContext(name + ": workpiece.found_tubes");
+      m.sections = std::move(*sections);
+    }
   }
 
   for (std::size_t i = 0; i < cell.fixtures.size(); ++i) {

@@ -21,9 +21,10 @@ geometry::Pose basePart(const CellModel& model) {
 }
 
 Status checkWeldable(const CellModel& model) {
-  if (!model.cell.workpiece.joint || model.sections.empty())
+  if (!model.cell.workpiece.hasSeams() || model.sections.empty())
     return Error::invalid(model.cell.sourcePath.string() + ": workpiece '" + model.cell.workpiece.name +
-                          "' has no weld sections (a mesh workpiece has no seam yet: give tubular_joint parameters)");
+                          "' has no weld sections (a mesh workpiece needs the tubes found in it, or give "
+                          "tubular_joint parameters)");
   return Status::success();
 }
 
@@ -174,7 +175,15 @@ Result<SectionWeld> planSectionWeld(const CellModel& model, const collision::Col
   w.id = sectionId(section);
   w.section = sectionIndex;
   w.pass = pass;
-  auto path = weld::makeWeldPath(*model.cell.workpiece.joint, section, w.id, model.cell.workpiece.procedureFor(w.id), pass);
+  const Workpiece& part = model.cell.workpiece;
+  Result<weld::WeldPath> path = Error::invalid("no joint");
+  if (part.joint) {
+    path = weld::makeWeldPath(*part.joint, section, w.id, part.procedureFor(w.id), pass);
+  } else {
+    auto joint = workpieceJoint(part);
+    if (!joint) return joint.error();
+    path = weld::makeWeldPath(*joint, section, w.id, part.procedureFor(w.id), pass);
+  }
   if (!path) return path.error();
   w.path = std::move(*path);
   weld::ReachContext ctx;

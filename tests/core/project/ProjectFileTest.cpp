@@ -190,7 +190,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"NoVersion", R"({"format": "weldcell-project"})", "version: missing"},
         BadFile{"VersionNotInteger", R"({"format": "weldcell-project", "version": "2"})", "version: expected an integer"},
         BadFile{"FutureVersion", R"({"format": "weldcell-project", "version": 7})",
-                "written by a newer WeldCell (version 7); this build reads up to 4"},
+                "written by a newer WeldCell (version 7); this build reads up to 5"},
         BadFile{"VersionZero", R"({"format": "weldcell-project", "version": 0})", "version: 0 is not"},
         BadFile{"NoRobot", R"({"format": "weldcell-project", "version": 2, "workpiece": {"mesh": "p.stl"}})", "robot: missing (required)"},
         BadFile{"NoWorkpiece", R"({"format": "weldcell-project", "version": 2, "robot": {"urdf": "a.urdf"}})", "workpiece: missing (required)"},

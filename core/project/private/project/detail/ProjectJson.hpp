@@ -10,7 +10,7 @@
 
 namespace weldcell::project::detail {
 
-inline constexpr int kCurrentVersion = 4;
+inline constexpr int kCurrentVersion = 5;
 inline constexpr const char* kFormatName = "weldcell-project";
 
 /// @brief Reads a current-version document; relative paths resolve against `baseDir`.
@@ -36,6 +36,11 @@ void migrateV2ToV3(Json& doc);
 /// version number changes. Never throws.
 void migrateV3ToV4(Json& doc);
 
+/// @brief Rewrites a version-4 document into version 5 in place: version 5 adds a mesh
+/// workpiece's optional `found_tubes` (the tubes found in it), absent meaning what version 4
+/// did (no seams), so only the version number changes. Never throws.
+void migrateV4ToV5(Json& doc);
+
 /// @brief A weld procedure ("weld_procedure", or a section override): members absent take
 /// `base`'s values; unknown members are kept in `r`'s overlay. Not validated (see below).
 weld::WeldProcedure weldProcedureFromJson(JsonObjectReader& r, const weld::WeldProcedure& base);
@@ -49,6 +54,11 @@ void requireValidProcedure(const weld::WeldProcedure& p, const std::string& cont
 /// @brief Tubular joint parameters <-> JSON (the "tubular_joint" member).
 geometry::TubularJointParameters tubularJointFromJson(JsonObjectReader& r);
 Json tubularJointToJson(const geometry::TubularJointParameters& p);
+
+/// @brief The tubes found in a mesh workpiece <-> JSON (the "found_tubes" member). Reading
+/// checks every field (FieldError naming it) and that the tubes make a joint.
+geometry::FoundJoint foundJointFromJson(JsonObjectReader& r);
+Json foundJointToJson(const geometry::FoundJoint& joint);
 
 /// @brief "a/b.stl" relative to `baseDir` when `p` is absolute and below a common root; "" for empty.
 std::string relativePathString(const std::filesystem::path& p, const std::filesystem::path& baseDir);

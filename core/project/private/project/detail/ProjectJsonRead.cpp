@@ -135,6 +135,10 @@ Workpiece readWorkpiece(JsonObjectReader& r, const path& base) {
   } else {
     r.object("tubular_joint", [&](JsonObjectReader& j) { w.joint = tubularJointFromJson(j); });
   }
+  if (r.has("found_tubes")) {
+    if (hasJoint) fail(r.field("found_tubes"), "belongs to a mesh workpiece (the tubes found in it), not a tubular_joint");
+    r.object("found_tubes", [&](JsonObjectReader& f) { w.foundJoint = foundJointFromJson(f); });
+  }
   r.object("weld_sections", [&](JsonObjectReader& s) {
     const long long n = s.integer("per_brace", w.sections.sectionsPerBrace);
     if (n < 1 || n > 360) fail(s.field("per_brace"), "must be in [1, 360]");

@@ -83,6 +83,7 @@ Json cellToJson(const Cell& cell, const std::filesystem::path& base) {
   wp["name"] = cell.workpiece.name;
   if (cell.workpiece.joint) wp["tubular_joint"] = tubularJointToJson(*cell.workpiece.joint);
   else wp["mesh"] = relativePathString(cell.workpiece.mesh, base);
+  if (cell.workpiece.foundJoint && !cell.workpiece.joint) wp["found_tubes"] = foundJointToJson(*cell.workpiece.foundJoint);
   const auto& ws = cell.workpiece.sections;
   wp["weld_sections"] = Json{{"per_brace", ws.sectionsPerBrace},
                              {"standoff", ws.standoff},

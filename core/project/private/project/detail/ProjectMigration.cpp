@@ -163,4 +163,6 @@ void migrateV2ToV3(Json& doc) {
 
 void migrateV3ToV4(Json& doc) { doc["version"] = 4; }
 
+void migrateV4ToV5(Json& doc) { doc["version"] = 5; }
+
 }  // namespace weldcell::project::detail
