@@ -40,13 +40,29 @@ BraceAxis axisOnChord(const FoundTube& chord, const FoundTube& brace) {
   return g ? g->braces.front() : BraceAxis{};
 }
 
-/// A brace's footprint outline on the chord, unrolled: (x, R * angle from `reference`).
+constexpr int kFootprintPoints = 96;
+
+/// The azimuth about the chord axis of the middle of a brace's footprint [rad].
+double footprintAzimuth(const BraceAxis& a, double R) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (int k = 0; k < kFootprintPoints; ++k) {
+    const Eigen::Vector3d p = seamPoint(a, a.outerRadius, R, 2.0 * kPi * k / kFootprintPoints).position;
+    sum += Eigen::Vector2d(p.y(), p.z());
+  }
+  return std::atan2(sum.x(), sum.y());
+}
+
+/// A brace's footprint outline on the chord, unrolled: (x, R * angle from `reference`), the
+/// angle measured from the footprint's own middle so that the outline stays in one piece (a
+/// footprint spans less than pi around the chord) and shifted by that middle's azimuth from
+/// `reference` in (-pi, pi].
 std::vector<Eigen::Vector2d> footprint(const BraceAxis& a, double R, double reference) {
+  const double middle = footprintAzimuth(a, R);
+  const double shift = std::remainder(middle - reference, 2.0 * kPi);
   std::vector<Eigen::Vector2d> outline;
-  constexpr int kPoints = 96;
-  for (int k = 0; k < kPoints; ++k) {
-    const Eigen::Vector3d p = seamPoint(a, a.outerRadius, R, 2.0 * kPi * k / kPoints).position;
-    const double angle = std::remainder(std::atan2(p.y(), p.z()) - reference, 2.0 * kPi);
+  for (int k = 0; k < kFootprintPoints; ++k) {
+    const Eigen::Vector3d p = seamPoint(a, a.outerRadius, R, 2.0 * kPi * k / kFootprintPoints).position;
+    const double angle = shift + std::remainder(std::atan2(p.y(), p.z()) - middle, 2.0 * kPi);
     outline.emplace_back(p.x(), R * angle);
   }
   return outline;
@@ -194,7 +210,7 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
   for (std::size_t i = 0; i < geometry->braces.size(); ++i)
     for (std::size_t j = i + 1; j < geometry->braces.size(); ++j) {
       const BraceAxis& a = geometry->braces[i];
-      const double reference = std::atan2(a.d.y(), a.d.z());
+      const double reference = footprintAzimuth(a, R);
       if (overlap(footprint(a, R, reference), footprint(geometry->braces[j], R, reference)))
         return Error::invalid("joint: the footprints on the chord of brace " + std::to_string(i) + " (" +
                               tubeName(braces[i].index, braces[i].tube) + ") and brace " + std::to_string(j) + " (" +
