@@ -66,7 +66,7 @@ Status checkConfigurations(CellModel& m) {
     const std::string field = "goals[" + std::to_string(g) + "]";
     if (goal.preferredConfiguration && goal.preferredConfiguration->size() != dof)
       return mismatch(field + ".preferred_solution_deg", goal.preferredConfiguration->size());
-    if (goal.source && m.cell.workpiece.isParametric()) {
+    if (goal.source && m.cell.workpiece.hasSeams()) {
       bool found = false;
       for (const auto& s : m.sections) found = found || s.brace == goal.source->brace;
       const int perBrace = m.cell.workpiece.sections.sectionsPerBrace;

@@ -21,8 +21,8 @@ WeldPreview runWeldPreview(std::shared_ptr<const project::CellModel> model, cons
     preview.message = "no cell is open";
     return preview;
   }
-  if (!model->cell.workpiece.isParametric() || model->sections.empty()) {
-    preview.message = "the workpiece has no weld sections (a mesh workpiece)";
+  if (!model->cell.workpiece.hasSeams() || model->sections.empty()) {
+    preview.message = "the workpiece has no weld sections (a mesh workpiece without the tubes found in it)";
     return preview;
   }
   progress.report(0.0, "building the collision world");

@@ -44,8 +44,9 @@ int run(const Options& o, const Context& ctx) {
     collisionFree = project::collisionCheckOf(*world);
   }
   if (o.fromSections) {
-    if (!model->cell.workpiece.isParametric())
-      return ctx.fail(o.project + ": --from-sections needs a tubular-joint workpiece (this one is a mesh)");
+    if (!model->cell.workpiece.hasSeams())
+      return ctx.fail(o.project + ": --from-sections needs a tubular-joint workpiece or a mesh with the tubes found in it "
+                                  "(this one is a mesh without)");
     project::SectionGoalOptions so;
     so.collisionFree = collisionFree;
     model->cell.goals = project::goalsFromSections(*model, so);

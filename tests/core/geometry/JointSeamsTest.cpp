@@ -151,7 +151,7 @@ TEST(JointSeamsTest, NoiseAndHolesStillFit) {
   TriangleMesh mesh = fj::jointMesh(p);
   fj::addNoise(mesh, 0.0003, 7);
   const double before = fj::area(mesh);
-  fj::punchHoles(mesh, 25, 0.04, 11);
+  fj::punchHoles(mesh, 30, 0.1, 11);
   EXPECT_LT(fj::area(mesh), 0.97 * before) << "the holes remove a few per cent of the surface";
   auto found = throughStl(mesh);
   ASSERT_TRUE(found.ok()) << found.error().message;
@@ -166,12 +166,14 @@ TEST(JointSeamsTest, NoiseAndHolesStillFit) {
 
 TEST(JointSeamsTest, TooMuchMissingIsAClearError) {
   const P p = P::defaults(TubularJointType::T);
-  // The brace cut down to a 60 deg strip along its length: not a tube any more.
+  // The brace (everything within its radius + 5 mm of its axis above z = 0.2 m, down into the
+  // chord) cut down to a 60 deg strip along its length: not a tube any more.
   TriangleMesh mesh = fj::jointMesh(p);
   std::erase_if(mesh.triangles, [&](const Eigen::Vector3i& t) {
     const Eigen::Vector3d c = (mesh.vertices[static_cast<std::size_t>(t[0])] + mesh.vertices[static_cast<std::size_t>(t[1])] +
                                mesh.vertices[static_cast<std::size_t>(t[2])]) / 3.0;
-    return c.z() > 0.26 && std::abs(std::atan2(c.y(), c.x())) > units::degToRad(30.0);
+    return c.z() > 0.2 && std::hypot(c.x(), c.y()) < 0.1365 + 0.005 &&
+           std::abs(std::atan2(c.y(), c.x())) > units::degToRad(30.0);
   });
   auto found = throughStl(mesh);
   ASSERT_FALSE(found.ok());
