@@ -77,6 +77,14 @@ ordered_json infoJson(const project::CellModel& m) {
     wp["weld_sections"] = m.sections.size();
   } else {
     wp["mesh"] = c.workpiece.mesh.string();
+    if (const auto& f = c.workpiece.foundJoint) {
+      ordered_json braces = ordered_json::array();
+      for (const auto& b : f->braces) braces.push_back({{"radius", b.radius}, {"residual", b.residual}});
+      wp["found_tubes"] = {{"source", std::string(geometry::toString(f->source))},
+                           {"chord_radius", f->chord.radius},
+                           {"braces", braces}};
+      wp["weld_sections"] = m.sections.size();
+    }
   }
   wp["triangles"] = m.workpiece.triangleCount();
   wp["pose"] = poseJson(c.workpiece.T_world_part);
@@ -141,6 +149,9 @@ void printText(std::ostream& out, const project::CellModel& m) {
     out << ", " << m.sections.size() << " weld sections";
   } else {
     out << "mesh " << c.workpiece.mesh.string();
+    if (const auto& f = c.workpiece.foundJoint)
+      out << std::setprecision(4) << ", found tubes: chord radius " << f->chord.radius << " m, " << f->braces.size()
+          << " brace(s), " << m.sections.size() << " weld sections";
   }
   out << ", " << m.workpiece.triangleCount() << " triangles\n  at " << poseText(c.workpiece.T_world_part) << '\n';
   out << "Fixtures (" << c.fixtures.size() << "):\n";
