@@ -49,9 +49,12 @@ void expectTube(const FoundTube& t, const Eigen::Vector3d& point, const Eigen::V
   EXPECT_LT(t.residual, 0.0002);
 }
 
-TEST(JointSeamsTest, ParametricTYAndKJointsReimportedFromStlHaveTheirSeams) {
-  for (auto type : {TubularJointType::T, TubularJointType::Y, TubularJointType::K}) {
-    SCOPED_TRACE(std::string(toString(type)));
+/// One joint type per test (each fit is a second or so; under the sanitizers much more).
+class JointSeamsTypeTest : public ::testing::TestWithParam<TubularJointType> {};
+
+TEST_P(JointSeamsTypeTest, TheParametricJointReimportedFromStlHasItsSeams) {
+  {
+    const TubularJointType type = GetParam();
     const P p = P::defaults(type);
     auto found = throughStl(fj::jointMesh(p));
     ASSERT_TRUE(found.ok()) << found.error().message;
@@ -84,11 +87,10 @@ TEST(JointSeamsTest, ParametricTYAndKJointsReimportedFromStlHaveTheirSeams) {
   }
 }
 
-TEST(JointSeamsTest, TheFileFrameDoesNotMatter) {
+TEST_P(JointSeamsTypeTest, TheFileFrameDoesNotMatter) {
   const Pose T = fj::someFileFrame();
-  for (auto type : {TubularJointType::Y, TubularJointType::K}) {
-    SCOPED_TRACE(std::string(toString(type)));
-    const P p = P::defaults(type);
+  {
+    const P p = P::defaults(GetParam());
     TriangleMesh mesh = fj::jointMesh(p);
     mesh.transform(T);
     auto found = throughStl(mesh);
@@ -97,7 +99,11 @@ TEST(JointSeamsTest, TheFileFrameDoesNotMatter) {
   }
 }
 
-TEST(JointSeamsTest, XAndKtJointsMergedFromSeveralFindEveryBrace) {
+INSTANTIATE_TEST_SUITE_P(TYK, JointSeamsTypeTest,
+                         ::testing::Values(TubularJointType::T, TubularJointType::Y, TubularJointType::K),
+                         [](const ::testing::TestParamInfo<TubularJointType>& typeInfo) { return std::string(toString(typeInfo.param)); });
+
+TEST(JointSeamsTest, AnXJointFindsBothBraces) {
   // X: a T joint and the same turned half a turn about the chord axis: braces above and below,
   // coaxial (one cylinder for RANSAC, two tubes apart along it).
   P t = P::defaults(TubularJointType::T);
@@ -113,7 +119,9 @@ TEST(JointSeamsTest, XAndKtJointsMergedFromSeveralFindEveryBrace) {
   auto expected = analyticSeams(t);
   expected.push_back(fj::moved(expected[0], half));
   EXPECT_LT(fj::worstSeamError(found->seams, expected), kSeamTolerance);
+}
 
+TEST(JointSeamsTest, AMultiplanarKtJointFindsEveryBrace) {
   // KT: three braces on one chord, the middle one upright, and a fourth out of their plane.
   std::vector<P> parts;
   for (auto [position, angle, lean] : {std::tuple{-0.9, 45.0, BraceLean::MinusX}, std::tuple{0.0, 90.0, BraceLean::PlusX},
@@ -140,7 +148,7 @@ TEST(JointSeamsTest, XAndKtJointsMergedFromSeveralFindEveryBrace) {
   side.transform(quarter);
   kt.append(side);
   ktSeams.push_back(fj::moved(ktSeams[1], quarter));
-  found = throughStl(kt);
+  auto found = throughStl(kt);
   ASSERT_TRUE(found.ok()) << found.error().message;
   ASSERT_EQ(found->joint.braces.size(), 4u);
   EXPECT_LT(fj::worstSeamError(found->seams, ktSeams), kSeamTolerance);
