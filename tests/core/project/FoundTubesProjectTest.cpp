@@ -135,6 +135,19 @@ TEST(FoundTubesProjectTest, VersionFourMigratesAndBadFieldsAreNamed) {
   ASSERT_TRUE(project::saveProject(*migrated, dir / "v5.wcell").ok());
   EXPECT_EQ(nlohmann::json::parse(readFile(dir / "v5.wcell").value())["version"], 5);
 
+  // Unknown members of the tubes survive a save, and go with the tubes when they are forgotten.
+  auto extra = j;
+  extra["workpiece"]["found_tubes"]["fitted_by"] = "someone";
+  writeText(dir / "extra.wcell", extra.dump(2));
+  auto withExtra = project::loadProject(dir / "extra.wcell");
+  ASSERT_TRUE(withExtra.ok()) << withExtra.error().message;
+  ASSERT_TRUE(project::saveProject(*withExtra, dir / "extra2.wcell").ok());
+  EXPECT_EQ(nlohmann::json::parse(readFile(dir / "extra2.wcell").value())["workpiece"]["found_tubes"]["fitted_by"], "someone");
+  auto forgotten = project::setWorkpieceFoundJoint(*withExtra, std::nullopt);
+  ASSERT_TRUE(forgotten.ok());
+  ASSERT_TRUE(project::saveProject(*forgotten, dir / "extra3.wcell").ok());
+  EXPECT_FALSE(nlohmann::json::parse(readFile(dir / "extra3.wcell").value())["workpiece"].contains("found_tubes"));
+
   struct Bad {
     std::string pointer;
     nlohmann::json value;

@@ -153,6 +153,9 @@ Json cellToJson(const Cell& cell, const std::filesystem::path& base) {
                       {"velocity_scale", p.velocityScale},
                       {"acceleration_scale", p.accelerationScale}};
   mergeOverlay(j, cell.extra);
+  // Tubes forgotten since the load (a new mesh, a refit to come) leave no unknown members of
+  // theirs behind as a `found_tubes` that would not load.
+  if (!cell.workpiece.foundJoint || cell.workpiece.joint) j["workpiece"].erase("found_tubes");
   return j;
 }
 
