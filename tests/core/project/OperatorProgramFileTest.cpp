@@ -51,7 +51,7 @@ TEST(OperatorProgramFileTest, CurvesOrderAndSkipsRoundTripInTheFileUnits) {
   const project::Cell original = demoWithProgram();
   ASSERT_TRUE(project::saveProject(original, file).ok());
   const ordered_json j = programJson(file);
-  EXPECT_EQ(j["version"], 4);
+  EXPECT_EQ(j["version"], project::currentProjectVersion());
   const ordered_json& wp = j["workpiece"];
   EXPECT_EQ(wp["rotation_curves"]["b0_crown_heel"],
             ordered_json::parse(R"([{"s": 0.0, "rotation_deg": -20.0}, {"s": 0.012, "rotation_deg": 35.0},
@@ -93,7 +93,7 @@ TEST(OperatorProgramFileTest, Version3LoadsAsItWasAndSavesAsVersion4) {
   EXPECT_TRUE(cell->workpiece.skippedSections.empty());
   auto text = project::serializeProject(*cell, demoCellFile().parent_path() / "v3.wcell");
   ASSERT_TRUE(text.ok()) << text.error().message;
-  EXPECT_EQ(ordered_json::parse(*text)["version"], 4);
+  EXPECT_EQ(ordered_json::parse(*text)["version"], project::currentProjectVersion());  // 5 since found_tubes
   // the same members in a version-3 file are read as version 4 reads them (the migration changes nothing)
   const std::string v3With = demoTextWith(3, [](ordered_json& wp) { wp["program_order"] = {"b0_saddle_+y"}; });
   auto with = project::parseProject(v3With, demoCellFile().parent_path() / "v3.wcell");
