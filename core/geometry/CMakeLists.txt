@@ -4,6 +4,8 @@ weldcell_add_module(geometry
           private/geometry/detail/AssimpReader.cpp private/geometry/detail/ColladaChecks.cpp TubularJoint.cpp TubularJointMesh.cpp Seam.cpp WeldSection.cpp
           SeamGeometry.cpp StepTubes.cpp StepReader.cpp StepSeam.cpp
           private/geometry/detail/StepReferences.cpp
+          JointGeometry.cpp SurfaceSampling.cpp TubeFit.cpp private/geometry/detail/CylinderLeastSquares.cpp
+          JointFromTubes.cpp JointSeams.cpp
   DEPENDS weldcell_common
   PRIVATE_LIBS assimp::assimp weldcell::occt)
 # Internals: "geometry/detail/X.hpp" from private/, an include root of this target only.

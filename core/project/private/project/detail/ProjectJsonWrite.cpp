@@ -83,6 +83,7 @@ Json cellToJson(const Cell& cell, const std::filesystem::path& base) {
   wp["name"] = cell.workpiece.name;
   if (cell.workpiece.joint) wp["tubular_joint"] = tubularJointToJson(*cell.workpiece.joint);
   else wp["mesh"] = relativePathString(cell.workpiece.mesh, base);
+  if (cell.workpiece.foundJoint && !cell.workpiece.joint) wp["found_tubes"] = foundJointToJson(*cell.workpiece.foundJoint);
   const auto& ws = cell.workpiece.sections;
   wp["weld_sections"] = Json{{"per_brace", ws.sectionsPerBrace},
                              {"standoff", ws.standoff},
@@ -152,6 +153,9 @@ Json cellToJson(const Cell& cell, const std::filesystem::path& base) {
                       {"velocity_scale", p.velocityScale},
                       {"acceleration_scale", p.accelerationScale}};
   mergeOverlay(j, cell.extra);
+  // Tubes forgotten since the load (a new mesh, a refit to come) leave no unknown members of
+  // theirs behind as a `found_tubes` that would not load.
+  if (!cell.workpiece.foundJoint || cell.workpiece.joint) j["workpiece"].erase("found_tubes");
   return j;
 }
 
