@@ -1,12 +1,11 @@
 #include "geometry/JointSeams.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <string>
 
 #include "common/Units.hpp"
 #include "geometry/MeshIO.hpp"
 #include "geometry/SeamGeometry.hpp"
+#include "geometry/StepReader.hpp"
 
 namespace weldcell::geometry {
 
@@ -44,10 +43,19 @@ Result<JointSeams> findJointSeams(const TriangleMesh& mesh, const JointSeamSetti
 
 Result<JointSeams> findJointSeams(const std::filesystem::path& part, const JointSeamSettings& settings,
                                   const Progress& progress) {
-  std::string ext = part.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".step" || ext == ".stp")
-    return Error::unsupported(part.string() + ": STEP parts need the STEP reader, which this build does not have");
+  if (isStepPath(part)) {
+    // the B-rep's own cylinders: exact tubes, no fit
+    progress.report(0.0, "reading the STEP part");
+    auto step = readStep(part);
+    if (!step) return step.error();
+    if (progress.cancelled()) return Error::cancelled();
+    if (!step->joint) return step->joint.error().withContext(part.string());
+    auto seams = jointSeams(*step->joint, settings);
+    if (!seams) return seams.error().withContext(part.string());
+    seams->tubes = std::move(step->tubes);
+    progress.report(1.0, "seams found");
+    return seams;
+  }
   progress.report(0.0, "loading the part");
   auto mesh = loadMesh(part);
   if (!mesh) return mesh.error();

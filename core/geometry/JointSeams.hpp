@@ -2,9 +2,9 @@
 /// @file
 /// @brief From an imported part to its seams in one call, for the GUI's import and
 /// `weldcell-cli seams`: load the part, find its tubes, the joint they make and every brace's
-/// seam. A mesh (STL, PLY, OBJ, DAE: loadMesh) is fitted with cylinders (TubeFit.hpp); a part
-/// whose tubes come from elsewhere (a STEP reader's cylindrical faces) enters at
-/// jointFromTubes / jointSeams with its FoundJoint.
+/// seam. A mesh (STL, PLY, OBJ, DAE: loadMesh) is fitted with cylinders (TubeFit.hpp); a STEP
+/// part's tubes are its B-rep's cylindrical faces (StepReader.hpp), through the same
+/// jointFromTubes; a joint found elsewhere enters at jointSeams.
 
 #include <filesystem>
 #include <vector>
@@ -42,8 +42,8 @@ struct JointSeams {
 [[nodiscard]] Result<JointSeams> findJointSeams(const TriangleMesh& mesh, const JointSeamSettings& settings = {},
                                                 const Progress& progress = Progress::none());
 
-/// @brief The same from a part file; errors name the file (loading, fitting, the joint).
-/// STEP files (.step, .stp) are refused until a STEP reader is built in.
+/// @brief The same from a part file; errors name the file (loading, fitting, the joint). A STEP
+/// part (.step, .stp: readStep) gives its B-rep's cylinders, exact (residual 0), no fit.
 [[nodiscard]] Result<JointSeams> findJointSeams(const std::filesystem::path& part, const JointSeamSettings& settings = {},
                                                 const Progress& progress = Progress::none());
 

@@ -227,6 +227,31 @@ class MainWindowTest : public QObject {
     QVERIFY(std::abs(again.cellModel()->cell.workbench.T_world_bench.translation().x() - c.workbench.T_world_bench.translation().x()) < 1e-9);
   }
 
+  void anImportedStepPartBecomesTheWorkpieceWithItsSeams() {
+    // the import's first choice: the part's tubes found (a STEP B-rep's cylinders), stored with
+    // the workpiece in the same undo step; its weld sections follow
+    MainWindow w;
+    QVERIFY(w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true));
+    const QString step = QString(WELDCELL_SOURCE_DIR) + "/tests/data/step/t-joint.step";
+    QVERIFY(w.importFile(step, "workpiece-seams"));
+    const auto& wp = w.cellModel()->cell.workpiece;
+    QVERIFY(!wp.isParametric());
+    QVERIFY(wp.foundJoint.has_value());
+    QCOMPARE(wp.foundJoint->braces.size(), std::size_t{1});
+    QCOMPARE(wp.foundJoint->source, weldcell::geometry::TubeSource::Step);
+    QVERIFY(w.cellModel()->workpiece.triangleCount() > 100);
+    QCOMPARE(w.undoStack()->count(), 1);
+    QCOMPARE(w.undoStack()->undoText(), QString("Import workpiece t-joint.step with its seams"));
+    // a part without tubes: nothing changes, the reason is logged
+    QVERIFY(!w.importFile(QString(WELDCELL_SOURCE_DIR) + "/resources/tools/swan_neck_torch/meshes/swan_neck_torch.stl",
+                          "workpiece-seams"));
+    QVERIFY(w.logDock()->text().contains("No seams found"));
+    QCOMPARE(w.undoStack()->count(), 1);
+    QVERIFY(w.cellModel()->cell.workpiece.foundJoint.has_value());
+    w.undoStack()->undo();
+    QVERIFY(w.cellModel()->cell.workpiece.isParametric());
+  }
+
   void importedMeshBecomesAFixtureAndCloudsAreRouted() {
     MainWindow w;
     QVERIFY(w.openProject(QString(WELDCELL_SOURCE_DIR) + "/projects/tky-demo/tky-demo.wcell", true));

@@ -310,7 +310,7 @@ bool MainWindow::importFile(const QString& path, const QString& as) {
   const ImportKind kind = importKindOf(path);
   if (kind == ImportKind::Project) return openProject(path, !as.isEmpty());
   if (kind == ImportKind::Unknown) {
-    showError(tr("Cannot import"), tr("%1: not a project, mesh (STL, OBJ, PLY, DAE) or cloud (PCD, PLY)").arg(path), !as.isEmpty());
+    showError(tr("Cannot import"), tr("%1: not a project, part (STEP, STL, OBJ, PLY, DAE) or cloud (PCD, PLY)").arg(path), !as.isEmpty());
     return false;
   }
   const QString role = kind == ImportKind::Cloud ? QString("cloud") : askImportRole(this, path, kind, as);
@@ -326,7 +326,7 @@ bool MainWindow::importFile(const QString& path, const QString& as) {
     return true;
   }
   QString error;
-  if (!importMesh(document_, path, role, &error)) {
+  if (!importMesh(document_, path, role, &error, this, !as.isEmpty())) {
     showError(tr("Cannot import"), error, !as.isEmpty());
     return false;
   }

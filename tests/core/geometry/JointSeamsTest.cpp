@@ -199,11 +199,28 @@ TEST(JointSeamsTest, TooMuchMissingIsAClearError) {
   EXPECT_NE(found.error().message.find("tube fit:"), std::string::npos) << found.error().message;
 }
 
-TEST(JointSeamsTest, StepPartsAreRefusedUntilAStepReaderIsBuiltIn) {
-  auto found = findJointSeams(std::filesystem::path("part.STEP"));
-  ASSERT_FALSE(found.ok());
-  EXPECT_EQ(found.error().code, Error::Code::Unsupported);
-  EXPECT_NE(found.error().message.find("STEP"), std::string::npos);
+TEST(JointSeamsTest, AStepPartGivesItsExactTubesAndTheAnalyticSeam) {
+  // the committed seed: a T joint written by OpenCASCADE from the parametric defaults
+  auto found = findJointSeams(weldcell::test::sourceDir() / "tests/data/step/t-joint.step");
+  ASSERT_TRUE(found.ok()) << found.error().message;
+  EXPECT_EQ(found->joint.source, TubeSource::Step);
+  ASSERT_EQ(found->joint.braces.size(), 1u);
+  EXPECT_EQ(found->joint.chord.residual, 0.0);
+  const auto p = TubularJointParameters::defaults(TubularJointType::T);
+  EXPECT_NEAR(found->joint.chord.radius, 0.5 * p.chordOuterDiameter, 1e-6);
+  EXPECT_NEAR(found->joint.braces[0].radius, 0.5 * p.braces[0].outerDiameter, 1e-6);
+  // every seam point on both cylinders
+  const FoundTube& c = found->joint.chord;
+  const FoundTube& b = found->joint.braces[0];
+  auto radial = [](const FoundTube& t, const Eigen::Vector3d& q) { return ((q - t.axisPoint) - (q - t.axisPoint).dot(t.axis) * t.axis).norm(); };
+  ASSERT_FALSE(found->seams[0].empty());
+  for (const auto& s : found->seams[0]) {
+    EXPECT_NEAR(radial(c, s.position), c.radius, 1e-6);
+    EXPECT_NEAR(radial(b, s.position), b.radius, 1e-6);
+  }
+  auto missing = findJointSeams(std::filesystem::path("/nonexistent/part.STEP"));
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("/nonexistent/part.STEP"), std::string::npos) << missing.error().message;
 }
 
 TEST(JointSeamsTest, CancelStops) {
