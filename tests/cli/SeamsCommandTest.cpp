@@ -68,6 +68,22 @@ TEST(SeamsCommandTest, PrintsTheTubesAndWritesTheSeamCsv) {
   EXPECT_NE(text.out.find("seam length"), std::string::npos) << text.out;
 }
 
+TEST(SeamsCommandTest, AStepPartGivesItsExactTubes) {
+  // the committed seed: a K joint written by OpenCASCADE (AP203) from the parametric defaults
+  const auto r = runCli({"seams", (sourceDir() / "tests/data/step/k-joint-ap203.step").string(), "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["source"], "step");
+  ASSERT_EQ(j["tubes"].size(), 3u);
+  EXPECT_EQ(j["tubes"][0]["role"], "chord");
+  EXPECT_NEAR(j["tubes"][0]["radius_m"].get<double>(), 0.25, 1e-6);
+  for (int b = 1; b <= 2; ++b) {
+    EXPECT_EQ(j["tubes"][static_cast<std::size_t>(b)]["role"], "brace");
+    EXPECT_NEAR(j["tubes"][static_cast<std::size_t>(b)]["radius_m"].get<double>(), 0.1365, 1e-6);
+    EXPECT_EQ(j["tubes"][static_cast<std::size_t>(b)]["residual_m"].get<double>(), 0.0);
+  }
+}
+
 TEST(SeamsCommandTest, ErrorsAreNamedWithTheirExitCodes) {
   TempDir dir;
   auto r = runCli({"seams", (dir / "missing.stl").string()});
@@ -77,9 +93,9 @@ TEST(SeamsCommandTest, ErrorsAreNamedWithTheirExitCodes) {
   EXPECT_EQ(r.exitCode, 2) << r.err;
   r = runCli({"seams", "x.stl", "--points", "2"});
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  r = runCli({"seams", "part.step"});
+  r = runCli({"seams", (dir / "part.step").string()});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("STEP"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("part.step"), std::string::npos) << r.err;
   // A lone tube: a T joint whose brace is a 1 cm stub is one tube, not a joint.
   const auto ply = dir / "tube.ply";
   ASSERT_EQ(runCli({"joint", "--type", "T", "--brace-length", "0.26", "--brace-diameter", "0.05", "--out",

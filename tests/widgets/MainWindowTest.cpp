@@ -17,6 +17,7 @@
 #include "TestData.hpp"
 #include "widgets/document/CellDocument.hpp"
 #include "widgets/registration/RegistrationPanel.hpp"
+#include "widgets/scene/CellScene.hpp"
 #include "widgets/shell/AboutDialog.hpp"
 #include "widgets/shell/DockTitles.hpp"
 #include "widgets/shell/LogDock.hpp"
@@ -238,10 +239,12 @@ class MainWindowTest : public QObject {
     QVERIFY(!wp.isParametric());
     QVERIFY(wp.foundJoint.has_value());
     QCOMPARE(wp.foundJoint->braces.size(), std::size_t{1});
-    QCOMPARE(wp.foundJoint->source, weldcell::geometry::TubeSource::Step);
+    QVERIFY(wp.foundJoint->source == weldcell::geometry::TubeSource::Step);
     QVERIFY(w.cellModel()->workpiece.triangleCount() > 100);
     QCOMPARE(w.undoStack()->count(), 1);
     QCOMPARE(w.undoStack()->undoText(), QString("Import workpiece t-joint.step with its seams"));
+    QCOMPARE(w.cellModel()->sections.size(), std::size_t{4});  // crown heel, saddles, crown toe
+    QVERIFY(w.scene()->propCount("seams") > 0);
     // a part without tubes: nothing changes, the reason is logged
     QVERIFY(!w.importFile(QString(WELDCELL_SOURCE_DIR) + "/resources/tools/swan_neck_torch/meshes/swan_neck_torch.stl",
                           "workpiece-seams"));

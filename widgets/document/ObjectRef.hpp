@@ -24,9 +24,11 @@ struct ObjectRef {
       case Kind::Fixture: return in(cell.fixtures.size());
       case Kind::Sensor: return in(cell.sensors.size());
       case Kind::Goal: return in(cell.goals.size());
-      case Kind::Section:  // the weld sections of a parametric workpiece: braces x sections per brace
-        return cell.workpiece.joint &&
-               in(cell.workpiece.joint->braces.size() * static_cast<std::size_t>(std::max(0, cell.workpiece.sections.sectionsPerBrace)));
+      case Kind::Section: {  // the weld sections of a workpiece with seams: braces x sections per brace
+        const auto& w = cell.workpiece;
+        const std::size_t braces = w.joint ? w.joint->braces.size() : w.foundJoint ? w.foundJoint->braces.size() : 0;
+        return in(braces * static_cast<std::size_t>(std::max(0, w.sections.sectionsPerBrace)));
+      }
       default: return true;
     }
   }

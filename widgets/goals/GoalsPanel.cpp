@@ -284,7 +284,7 @@ void GoalsPanel::addFromSections() {
   const auto model = doc_->model();
   if (!model) return;
   if (model->sections.empty()) {
-    emit statusMessage(tr("The workpiece has no weld sections (it is not a parametric joint)"));
+    emit statusMessage(tr("The workpiece has no weld sections (a parametric joint, or a part imported with its seams, has them)"));
     return;
   }
   project::SectionGoalOptions options;

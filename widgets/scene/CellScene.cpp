@@ -17,6 +17,7 @@
 
 #include "common/Units.hpp"
 #include "geometry/Seam.hpp"
+#include "project/Workpiece.hpp"
 #include "widgets/scene/RobotActors.hpp"
 #include "widgets/scene/VtkConvert.hpp"
 
@@ -254,7 +255,8 @@ void CellScene::addGoals(const project::CellModel& m) {
 }
 
 void CellScene::addSeams(const project::CellModel& m) {
-  const auto& joint = m.cell.workpiece.joint;
+  if (!m.cell.workpiece.hasSeams()) return;
+  auto joint = project::workpieceJoint(m.cell.workpiece);  // parametric, or the tubes found in a mesh or STEP part
   if (!joint) return;
   for (int b = 0; b < static_cast<int>(joint->braces.size()); ++b) {
     auto seam = geometry::sampleSeam(*joint, b, 180);

@@ -1,5 +1,5 @@
-// weldcell-cli seams: an imported part's tubes (cylinders fitted to its mesh), the joint they
-// make and every brace's seam, as text, JSON and a seam CSV.
+// weldcell-cli seams: an imported part's tubes (a STEP B-rep's cylinders, or cylinders fitted to
+// its mesh), the joint they make and every brace's seam, as text, JSON and a seam CSV.
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -132,7 +132,8 @@ int run(const Options& o, const Context& ctx) {
 
 std::function<int(const Context&)> setup(CLI::App& sub) {
   auto o = std::make_shared<Options>();
-  sub.add_option("PART", o->part, "The part: a mesh file (.stl, .ply, .obj, .dae) of a tubular joint")->required();
+  sub.add_option("PART", o->part, "The part: a STEP file (.step, .stp) or a mesh (.stl, .ply, .obj, .dae) of a tubular joint")
+      ->required();
   sub.add_flag("--json", o->json, "Print the tubes as JSON");
   sub.add_option("--seam", o->seam,
                  "CSV file for the seam points (brace, position, tangent, chord and brace normals; metres, "
