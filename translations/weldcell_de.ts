@@ -404,19 +404,24 @@
         <translation>x %1, y %2, z %3 mm; Rollen %4°, Nicken %5°, Gieren %6°</translation>
     </message>
     <message>
-        <location filename="../widgets/shell/FileImport.cpp" line="+22"/>
-        <source>Projects, meshes and clouds (*.wcell *.stl *.obj *.dae *.ply *.pcd);;All files (*)</source>
-        <translation>Projekte, Netze und Punktwolken (*.wcell *.stl *.obj *.dae *.ply *.pcd);;Alle Dateien (*)</translation>
+        <location filename="../widgets/shell/FileImport.cpp" line="+24"/>
+        <source>Projects, meshes and clouds (*.wcell *.step *.stp *.stl *.obj *.dae *.ply *.pcd);;All files (*)</source>
+        <translation>Projekte, Bauteile und Punktwolken (*.wcell *.step *.stp *.stl *.obj *.dae *.ply *.pcd);;Alle Dateien (*)</translation>
     </message>
     <message>
         <location line="+5"/>
-        <source>Workpiece (replaces the current one)</source>
-        <translation>Werkstück (ersetzt das aktuelle)</translation>
+        <source>Workpiece with its seams (find the tubes and their intersections)</source>
+        <translation>Werkstück mit seinen Nähten (Rohre und ihre Verschneidungen finden)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fixture</source>
+        <translation>Vorrichtung</translation>
     </message>
     <message>
         <location line="+0"/>
-        <source>Fixture</source>
-        <translation>Vorrichtung</translation>
+        <source>Workpiece without seams</source>
+        <translation>Werkstück ohne Nähte</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -430,8 +435,8 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>Import the file as:</source>
-        <translation>Datei importieren als:</translation>
+        <source>Import the file as (replacing the current workpiece):</source>
+        <translation>Datei importieren als (ersetzt das aktuelle Werkstück):</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -439,12 +444,27 @@
         <translation>Vor dem Import von %1 ein Projekt öffnen</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+10"/>
+        <source>Finding the seams of %1</source>
+        <translation>Nähte von %1 werden gesucht</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No seams found: %1 (import it as a workpiece without seams to use it as it is)</source>
+        <translation>Keine Nähte gefunden: %1 (als Werkstück ohne Nähte importieren, um es so zu verwenden)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Import workpiece %1 with its seams</source>
+        <translation>Werkstück %1 mit seinen Nähten importieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Import workpiece %1</source>
         <translation>Werkstück %1 importieren</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Import fixture %1</source>
         <translation>Vorrichtung %1 importieren</translation>
     </message>
@@ -1355,8 +1375,8 @@
     </message>
     <message>
         <location line="+26"/>
-        <source>The workpiece has no weld sections (it is not a parametric joint)</source>
-        <translation>Das Werkstück hat keine Schweißabschnitte (es ist kein parametrischer Rohrknoten)</translation>
+        <source>The workpiece has no weld sections (a parametric joint, or a part imported with its seams, has them)</source>
+        <translation>Das Werkstück hat keine Nahtabschnitte (ein parametrischer Knoten oder ein mit seinen Nähten importiertes Bauteil hat sie)</translation>
     </message>
     <message>
         <location line="+15"/>
@@ -1654,12 +1674,7 @@
         <translation>Import nicht möglich</translation>
     </message>
     <message>
-        <location line="-17"/>
-        <source>%1: not a project, mesh (STL, OBJ, PLY, DAE) or cloud (PCD, PLY)</source>
-        <translation>%1: weder Projekt noch Netz (STL, OBJ, PLY, DAE) noch Punktwolke (PCD, PLY)</translation>
-    </message>
-    <message>
-        <location line="+12"/>
+        <location line="-5"/>
         <source>Point cloud %1</source>
         <translation>Punktwolke %1</translation>
     </message>
@@ -1701,7 +1716,12 @@
         <translation>Änderung abgelehnt</translation>
     </message>
     <message>
-        <location line="+257"/>
+        <location line="+249"/>
+        <source>%1: not a project, part (STEP, STL, OBJ, PLY, DAE) or cloud (PCD, PLY)</source>
+        <translation>%1: kein Projekt, Bauteil (STEP, STL, OBJ, PLY, DAE) und keine Punktwolke (PCD, PLY)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Cannot load cloud</source>
         <translation>Punktwolke kann nicht geladen werden</translation>
     </message>
@@ -1931,7 +1951,7 @@
 <context>
     <name>weldcell::widgets::ProgramPanel</name>
     <message>
-        <location filename="../widgets/weld/ProgramPanel.cpp" line="+53"/>
+        <location filename="../widgets/weld/ProgramPanel.cpp" line="+41"/>
         <source>Plan &amp;Program</source>
         <translation>&amp;Programm planen</translation>
     </message>
@@ -2841,7 +2861,7 @@
 <context>
     <name>weldcell::widgets::RotationMapPanel</name>
     <message>
-        <location filename="../widgets/weld/RotationMapPanel.cpp" line="+33"/>
+        <location filename="../widgets/weld/RotationMapPanel.cpp" line="+22"/>
         <source>&amp;Optimise</source>
         <translation>&amp;Optimieren</translation>
     </message>
@@ -2899,7 +2919,7 @@
 <context>
     <name>weldcell::widgets::RotationMapWidget</name>
     <message>
-        <location filename="../widgets/weld/RotationMapWidget.cpp" line="+47"/>
+        <location filename="../widgets/weld/RotationMapWidget.cpp" line="+39"/>
         <source>Drag a control point to change the torch rotation; double-click adds one, right-click removes it</source>
         <translation>Einen Stützpunkt ziehen, um die Brennerdrehung zu ändern; Doppelklick fügt einen hinzu, Rechtsklick entfernt ihn</translation>
     </message>
