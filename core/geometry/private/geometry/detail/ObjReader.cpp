@@ -97,7 +97,7 @@ Result<TriangleMesh> readObj(const std::string& file, std::string_view text, con
             long long index = 0;
             const auto [p, ec] = std::from_chars(field.data(), field.data() + field.size(), index);
             const long long have = soFar[part];
-            if (ec != std::errc() || p != field.data() + field.size() || index == 0 || (index < 0 && -index > have))
+            if (ec != std::errc() || p != field.data() + field.size() || index == 0 || (index < 0 && index < -have))
               return Error::parse(file + ": malformed OBJ: line " + std::to_string(lineNo) + " names " + names[part] + " '" +
                                   std::string(field.substr(0, 20)) + "', the file has " + std::to_string(have) +
                                   (index < 0 ? " before it" : " so far"));

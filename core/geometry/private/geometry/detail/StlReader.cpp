@@ -29,14 +29,10 @@ class StlLine {
 
 bool parseNumber(std::string_view w, double& v) {
   if (w.size() > 1 && w[0] == '+') w.remove_prefix(1);
-  if (w == "inf" || w == "-inf" || w == "nan" || w == "-nan") {  // read, then refused as not finite by loadMesh
-    v = w[0] == 'n' || w[1] == 'n' ? std::numeric_limits<double>::quiet_NaN()
-                                   : (w[0] == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity());
-    return true;
-  }
+  // from_chars reads inf and nan too: refused as not finite by loadMesh, with the vertex named
   const auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
   if (ec == std::errc::result_out_of_range && p == w.data() + w.size()) {
-    v = std::numeric_limits<double>::infinity();  // 1e999: not finite, refused by loadMesh
+    v = w[0] == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();  // 1e999
     return true;
   }
   return ec == std::errc() && p == w.data() + w.size();
