@@ -3,8 +3,8 @@
 /// @brief From an imported part to its seams in one call, for the GUI's import and
 /// `weldcell-cli seams`: load the part, find its tubes, the joint they make and every brace's
 /// seam. A mesh (STL, PLY, OBJ, DAE: loadMesh) is fitted with cylinders (TubeFit.hpp); a STEP
-/// part's tubes are its B-rep's cylindrical faces (StepReader.hpp), through the same
-/// jointFromTubes; a joint found elsewhere enters at jointSeams.
+/// part's tubes are its B-rep's cylindrical faces and its joint readStep's (StepReader.hpp,
+/// StepTubes' findJoint); a joint found elsewhere enters at jointSeams.
 
 #include <filesystem>
 #include <vector>

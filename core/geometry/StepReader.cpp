@@ -1,7 +1,5 @@
 #include "geometry/StepReader.hpp"
 
-#include "geometry/JointFromTubes.hpp"
-
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
@@ -428,7 +426,7 @@ Result<StepPart> readLocked(const std::filesystem::path& path, const std::string
   if (out.mesh.triangles.empty()) return Error::failed(name + ": nothing could be tessellated (no triangle)");
 
   out.tubes = groupCylinderFaces(cylinders, options.tubes, &out.notes);
-  out.joint = jointFromTubes(out.tubes, TubeSource::Step);
+  out.joint = findJoint(out.tubes, TubeSource::Step, options.tubes, &out.notes);
   return out;
 }
 

@@ -18,6 +18,8 @@ std::string str(double v) {
 
 std::string str(const Eigen::Vector3d& p) { return "(" + str(p.x()) + ", " + str(p.y()) + ", " + str(p.z()) + ")"; }
 
+std::string describe(const FoundTube& t) { return "r = " + str(t.radius) + " m, axis through " + str(t.axisPoint); }
+
 void note(std::vector<std::string>* notes, std::string text) {
   if (notes != nullptr) notes->push_back(std::move(text));
 }
@@ -74,6 +76,17 @@ struct BraceCandidate {
   double around = 0.0;      ///< [rad] its direction around the chord axis
   std::vector<Eigen::Vector3d> seam;
 };
+
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& c) {
+  const Eigen::Vector3d helper = std::abs(c.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  return (helper - helper.dot(c) * c).normalized();
+}
+
+bool insideBrace(const Eigen::Vector3d& q, const BraceAxis& axis, double tolerance) {
+  const Eigen::Vector3d v = q - axis.origin;
+  const double along = v.dot(axis.d);
+  return along > 0.0 && (v - along * axis.d).norm() < axis.outerRadius - tolerance;
+}
 
 }  // namespace
 
@@ -217,6 +230,133 @@ Result<BraceAxis> braceAxis(const FoundJoint& joint, std::size_t brace) {
   axis.length = (b.axisPoint - axis.origin).dot(d) + b.halfLength;
   axis.angle = std::acos(std::min(1.0, std::abs(lean)));
   return axis;
+}
+
+Result<FoundJoint> findJoint(const std::vector<FoundTube>& tubes, TubeSource source, const TubeFindOptions& options,
+                             std::vector<std::string>* notes) {
+  if (tubes.empty()) return Error::notFound("no tube: no cylindrical face found");
+  std::size_t ci = 0;
+  for (std::size_t i = 1; i < tubes.size(); ++i) {
+    const bool wider = tubes[i].radius > tubes[ci].radius + options.radiusTolerance;
+    const bool asWide = std::abs(tubes[i].radius - tubes[ci].radius) <= options.radiusTolerance;
+    if (wider || (asWide && tubes[i].halfLength > tubes[ci].halfLength)) ci = i;
+  }
+  FoundJoint joint;
+  joint.source = source;
+  joint.chord = tubes[ci];
+  joint.chord.axis.normalize();
+  const FoundTube& chord = joint.chord;
+  const Eigen::Vector3d c = chord.axis;
+  const Eigen::Vector3d u1 = perpendicular(c);
+  const Eigen::Vector3d u2 = c.cross(u1);
+  const double R = chord.radius;
+  const double tol = options.surfaceTolerance;
+
+  std::vector<BraceCandidate> braces;
+  for (std::size_t i = 0; i < tubes.size(); ++i) {
+    if (i == ci) continue;
+    const FoundTube& t = tubes[i];
+    const std::string name = "tube " + std::to_string(i) + " (" + describe(t) + ")";
+    if (t.radius >= R - options.radiusTolerance) {
+      note(notes, name + ": as wide as the chord, not a brace: left out");
+      continue;
+    }
+    Eigen::Vector3d d = t.axis.normalized();
+    const double sinAngle = std::min(1.0, c.cross(d).norm());
+    if (std::asin(sinAngle) < options.minBraceAngle) {
+      note(notes, name + ": parallel to the chord axis, not a brace: left out");
+      continue;
+    }
+    const NearestPoints np = nearestPoints(chord.axisPoint, c, t.axisPoint, d);
+    const Eigen::Vector3d onChord = chord.axisPoint + np.alongChord * c;
+    const Eigen::Vector3d onBrace = t.axisPoint + np.alongBrace * d;
+    const double offset = (onBrace - onChord).norm();
+    if (offset > R - t.radius + tol) {
+      note(notes, name + ": its axis passes " + str(offset) + " m from the chord axis, more than R - r: not a brace: left out");
+      continue;
+    }
+    // Extent along d measured from the point nearest the chord axis; d away from the chord.
+    double nearEnd = -np.alongBrace - t.halfLength;
+    double farEnd = -np.alongBrace + t.halfLength;
+    if (std::abs(nearEnd) > std::abs(farEnd)) {
+      d = -d;
+      std::swap(nearEnd, farEnd);
+      nearEnd = -nearEnd;
+      farEnd = -farEnd;
+    }
+    FoundTube bt = t;
+    bt.axis = d;
+    FoundJoint one;
+    one.chord = chord;
+    one.braces = {bt};
+    auto axis = braceAxis(one, 0);
+    if (!axis) {
+      note(notes, name + ": " + axis.error().message + ": left out");
+      continue;
+    }
+    BraceCandidate cand{bt, *axis, np.alongChord, std::atan2(d.dot(u2), d.dot(u1)), {}};
+    double aMax = -1e300;
+    double footMin = 1e300;
+    double footMax = -1e300;
+    bool missed = false;
+    constexpr int kSamples = 360;
+    for (int k = 0; k < kSamples && !missed; ++k) {
+      const auto q = analyticSeamPoint(chord, *axis, t.radius, 2.0 * std::numbers::pi * k / kSamples);
+      if (!q) {
+        missed = true;
+        break;
+      }
+      aMax = std::max(aMax, (*q - axis->origin).dot(d));
+      const double along = (*q - chord.axisPoint).dot(c);
+      footMin = std::min(footMin, along);
+      footMax = std::max(footMax, along);
+      cand.seam.push_back(*q);
+    }
+    if (missed) {
+      note(notes, name + ": its cylinder misses the chord's: not a brace: left out");
+      continue;
+    }
+    if (nearEnd < -tol) {
+      note(notes, name + ": passes through the chord axis (a through member, not a brace ending on the chord): left out");
+      continue;
+    }
+    if (nearEnd > aMax + tol) {
+      note(notes, name + ": its end is " + str(nearEnd - aMax) + " m off the chord's surface: not a brace: left out");
+      continue;
+    }
+    if (farEnd <= aMax + tol) {
+      note(notes, name + ": does not stand out of the chord: not a brace: left out");
+      continue;
+    }
+    if (footMin < -chord.halfLength - tol || footMax > chord.halfLength + tol) {
+      note(notes, name + ": its footprint on the chord runs past the chord's end: not a brace: left out");
+      continue;
+    }
+    braces.push_back(std::move(cand));
+  }
+  if (braces.empty())
+    return Error::notFound("no brace: no tube narrower than the chord (" + describe(chord) + ") ends on its surface");
+
+  // Along the chord axis, then around it (positions closer than the tolerance count as equal).
+  std::stable_sort(braces.begin(), braces.end(), [tol](const BraceCandidate& a, const BraceCandidate& b) {
+    const double ka = std::round(a.alongChord / std::max(tol, 1e-12));
+    const double kb = std::round(b.alongChord / std::max(tol, 1e-12));
+    if (ka != kb) return ka < kb;
+    return a.around < b.around;
+  });
+  for (std::size_t i = 0; i < braces.size(); ++i)
+    for (std::size_t j = i + 1; j < braces.size(); ++j) {
+      const auto inJ = std::any_of(braces[i].seam.begin(), braces[i].seam.end(),
+                                   [&](const Eigen::Vector3d& q) { return insideBrace(q, braces[j].axis, tol); });
+      const auto inI = std::any_of(braces[j].seam.begin(), braces[j].seam.end(),
+                                   [&](const Eigen::Vector3d& q) { return insideBrace(q, braces[i].axis, tol); });
+      if (inJ || inI)
+        return Error::invalid("brace " + std::to_string(i) + " (" + describe(braces[i].tube) + ") and brace " +
+                              std::to_string(j) + " (" + describe(braces[j].tube) +
+                              ") overlap on the chord: their footprints cross, so neither seam is whole");
+    }
+  for (auto& b : braces) joint.braces.push_back(b.tube);
+  return joint;
 }
 
 }  // namespace weldcell::geometry

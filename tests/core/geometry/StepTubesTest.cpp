@@ -1,8 +1,6 @@
 // From cylindrical faces to tubes and a joint, on hand-made faces (no file, no OpenCASCADE).
 #include "geometry/StepTubes.hpp"
 
-#include "geometry/JointFromTubes.hpp"
-
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -59,14 +57,15 @@ TEST(StepTubesTest, TubesOnOneLineApartAreTwoTubes) {
   EXPECT_NEAR(tubes[0].axisPoint.z(), -tubes[1].axisPoint.z(), 1e-12);
 }
 
-TEST(StepTubesTest, ABraceAxisAndItsAnalyticSeamPoint) {
+TEST(StepTubesTest, JointOfAChordAndBracesWithTubesThatAreNoBraces) {
   std::vector<FoundTube> tubes(5);
   tubes[0] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 0.25, 1.0, 0.0, 1};
   tubes[1] = {Eigen::Vector3d(0.3, 0, 0.6), Eigen::Vector3d::UnitZ(), 0.1, 0.4, 0.0, 1};    // brace on top
   tubes[2] = {Eigen::Vector3d(-0.3, 0, -0.6), Eigen::Vector3d::UnitZ(), 0.1, 0.4, 0.0, 1};  // brace below (axis sense flipped)
   tubes[3] = {Eigen::Vector3d(0, 0, 2.0), Eigen::Vector3d::UnitZ(), 0.1, 0.4, 0.0, 1};      // floating above the chord
   tubes[4] = {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d::UnitX(), 0.1, 0.4, 0.0, 1};        // parallel to it
-  auto joint = jointFromTubes(tubes, TubeSource::Mesh);
+  std::vector<std::string> notes;
+  auto joint = findJoint(tubes, TubeSource::Mesh, {}, &notes);
   ASSERT_TRUE(joint.ok()) << joint.error().message;
   EXPECT_EQ(joint->source, TubeSource::Mesh);
   ASSERT_EQ(joint->braces.size(), 2u);
@@ -74,6 +73,8 @@ TEST(StepTubesTest, ABraceAxisAndItsAnalyticSeamPoint) {
   EXPECT_NEAR(joint->braces[0].axisPoint.x(), -0.3, 1e-12);
   EXPECT_LT((joint->braces[0].axis + Eigen::Vector3d::UnitZ()).norm(), 1e-12);
   EXPECT_LT((joint->braces[1].axis - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  EXPECT_TRUE(anyNote(notes, "off the chord's surface"));
+  EXPECT_TRUE(anyNote(notes, "parallel"));
 
   auto axis = braceAxis(*joint, 1);
   ASSERT_TRUE(axis.ok());
@@ -89,6 +90,13 @@ TEST(StepTubesTest, ABraceAxisAndItsAnalyticSeamPoint) {
   EXPECT_FALSE(braceAxis(*joint, 2).ok());
 }
 
+TEST(StepTubesTest, NoTubeOrNoBraceIsAnError) {
+  EXPECT_FALSE(findJoint({}, TubeSource::Step).ok());
+  std::vector<FoundTube> alone{{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 0.25, 1.0, 0.0, 1}};
+  auto joint = findJoint(alone, TubeSource::Step);
+  ASSERT_FALSE(joint.ok());
+  EXPECT_NE(joint.error().message.find("no brace"), std::string::npos);
+}
 
 }  // namespace step_tubes_test
 }  // namespace weldcell::geometry
