@@ -9,21 +9,17 @@
 #include "common/Units.hpp"
 #include "geometry/JointGeometry.hpp"
 #include "geometry/Seam.hpp"
+#include "geometry/detail/MmText.hpp"
 
 namespace weldcell::geometry {
 namespace {
 
 using units::kPi;
 
-std::string mmOf(double m) {
-  std::ostringstream s;
-  s.precision(4);
-  s << units::mToMm(m);
-  return s.str();
-}
+using detail::mmText;
 
 std::string tubeName(std::size_t i, const FoundTube& t) {
-  return "tube " + std::to_string(i) + " (radius " + mmOf(t.radius) + " mm)";
+  return "tube " + std::to_string(i) + " (radius " + mmText(t.radius) + " mm)";
 }
 
 /// The chord's direction as jointGeometry takes it (largest component positive).
@@ -145,7 +141,7 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
       continue;
     }
     if (t.radius >= R)
-      return Error::invalid("joint: " + name + " is as wide as the chord (radius " + mmOf(R) +
+      return Error::invalid("joint: " + name + " is as wide as the chord (radius " + mmText(R) +
                             " mm): which one is the chord is ambiguous");
     // Closest approach of the two axes: the chord's at lambda, the tube's at mu from axisPoint.
     const Eigen::Vector3d w = t.axisPoint - chord.axisPoint;
@@ -157,13 +153,13 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
     if (mu > 0.0) d = -d;  // the chord behind the brace: its axis points away from the chord
     t.axis = d;
     if (offset > R + t.radius) {
-      reasons.push_back(name + " does not touch the chord: its axis passes " + mmOf(offset) + " mm from the chord axis");
+      reasons.push_back(name + " does not touch the chord: its axis passes " + mmText(offset) + " mm from the chord axis");
       continue;
     }
     if (offset + t.radius > R + settings.endTolerance)
-      return Error::invalid("joint: " + name + " is eccentric by " + mmOf(offset) +
+      return Error::invalid("joint: " + name + " is eccentric by " + mmText(offset) +
                             " mm and overhangs the chord: a brace must land whole on the chord (offset + radius <= " +
-                            mmOf(R) + " mm, the chord radius)");
+                            mmText(R) + " mm, the chord radius)");
     const BraceAxis a = axisOnChord(chord, t);
     double lo = 1e300, hi = -1e300;
     for (int k = 0; k < 72; ++k) {
@@ -174,11 +170,11 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
     const double nearEnd = a.length - 2.0 * t.halfLength;
     const double tol = settings.endTolerance + settings.endToleranceFraction * t.radius;
     if (nearEnd < lo - tol) {
-      reasons.push_back(name + " reaches " + mmOf(lo - nearEnd) + " mm into the chord (a through-tube, not a brace ending on it)");
+      reasons.push_back(name + " reaches " + mmText(lo - nearEnd) + " mm into the chord (a through-tube, not a brace ending on it)");
       continue;
     }
     if (nearEnd > hi + tol) {
-      reasons.push_back(name + " ends " + mmOf(nearEnd - hi) + " mm short of the chord surface");
+      reasons.push_back(name + " ends " + mmText(nearEnd - hi) + " mm short of the chord surface");
       continue;
     }
     if (std::abs(a.origin.x()) > chord.halfLength + tol) {
@@ -194,7 +190,7 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
   if (braces.empty()) {
     std::string why;
     for (const auto& r : reasons) why += (why.empty() ? "" : "; ") + r;
-    return Error::failed("joint: no tube ends on the chord (tube " + std::to_string(chordIndex) + ", radius " + mmOf(R) +
+    return Error::failed("joint: no tube ends on the chord (tube " + std::to_string(chordIndex) + ", radius " + mmText(R) +
                          " mm): " + why);
   }
   for (const auto& r : reasons) diagnostics::warning("geometry", "joint: left out: " + r);

@@ -11,6 +11,7 @@
 #include "common/Units.hpp"
 #include "geometry/SurfaceSampling.hpp"
 #include "geometry/detail/CylinderLeastSquares.hpp"
+#include "geometry/detail/MmText.hpp"
 #include "geometry/detail/SplitMix.hpp"
 
 namespace weldcell::geometry {
@@ -18,12 +19,7 @@ namespace {
 
 using detail::Cylinder;
 
-std::string mmText(double m) {
-  std::ostringstream s;
-  s.precision(4);
-  s << units::mToMm(m);
-  return s.str();
-}
+using detail::mmText;
 
 /// What a supporting sample must satisfy, from the settings.
 struct SupportTest {
