@@ -39,6 +39,7 @@ std::optional<RegistrationMethod> registrationMethodFromString(const std::string
 namespace {
 
 constexpr double kChordTurn = units::degToRad(2.0);  ///< [rad] see chordTurnStarts
+constexpr double kShiftStep = 0.02;                   ///< [m] see shiftStarts
 /// The final ICP's starts run this many iterations before the clearly worse are dropped, and
 /// go on only within this factor of the best truncated cost.
 constexpr int kFinalFirstIterations = 10;
@@ -291,10 +292,13 @@ Result<Starts> findStarts(const detail::PreparedModel& pm, const Prepared& scene
   out.how = "global search (" + std::to_string(found->hypotheses) + " hypotheses, " + std::to_string(starts.size()) +
             " refined) + ";
   if (s.method != RegistrationMethod::Icp) {
-    // Two more starts: the best turned about the part's long axis, out of a near basin (see
-    // chordTurnStarts).
-    const auto more = detail::chordTurnStarts(pm, s.uprightRotation, starts.front(), kChordTurn);
-    starts.insert(starts.end(), more.begin(), more.end());
+    // More starts out of a near basin: the best turned about the part's long axis (see
+    // chordTurnStarts) and shifted along each axis (see shiftStarts).
+    const geometry::Pose best = starts.front();
+    const auto turned = detail::chordTurnStarts(pm, s.uprightRotation, best, kChordTurn);
+    const auto shifted = detail::shiftStarts(best, kShiftStep);
+    starts.insert(starts.end(), turned.begin(), turned.end());
+    starts.insert(starts.end(), shifted.begin(), shifted.end());
     if (s.maxTilt < units::kPi) starts.push_back(detail::halfTurnStart(s.uprightRotation, starts.front()));
   }
   return out;

@@ -2,6 +2,7 @@
 // prepared at another coarse voxel is prepared again; ICP stops once it has settled.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -99,6 +100,27 @@ TEST(ChordTurnStarts, TurnThePoseAboutThePartsLongAxisThroughItsTop) {
     EXPECT_NEAR(Eigen::AngleAxisd(turn.linear()).angle(), units::degToRad(2.0), 1e-9);
     EXPECT_NEAR(std::abs(Eigen::AngleAxisd(turn.linear()).axis().x()), 1.0, 1e-3);
     EXPECT_LT((turn * top - top).norm(), 1e-3) << "the top stays";
+  }
+}
+
+TEST(ShiftStarts, ShiftThePartAlongEachSceneAxisBothWays) {
+  geometry::Pose T = geometry::Pose::Identity();  // T_model_scene
+  T.translation() = Eigen::Vector3d(0.3, -0.2, 0.1);
+  T.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const auto starts = detail::shiftStarts(T, 0.02);
+  ASSERT_EQ(starts.size(), 6u);
+  const Eigen::Vector3d origin = T.inverse().translation();  // the part's origin in the scene
+  std::vector<Eigen::Vector3d> moves;
+  for (const auto& S : starts) {
+    EXPECT_TRUE(S.linear().isApprox(T.linear(), 1e-12)) << "the rotation stays";
+    moves.push_back(S.inverse().translation() - origin);
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double a : {-0.02, 0.02}) {
+      const Eigen::Vector3d want = a * Eigen::Vector3d::Unit(axis);
+      EXPECT_TRUE(std::any_of(moves.begin(), moves.end(), [&](const Eigen::Vector3d& m) { return (m - want).norm() < 1e-12; }))
+          << "axis " << axis << " by " << a;
+    }
   }
 }
 

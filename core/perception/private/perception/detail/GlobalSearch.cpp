@@ -187,6 +187,18 @@ geometry::Pose halfTurnStart(const Eigen::Matrix3d& uprightRotation, const geome
   return T_scene_model.inverse();  // the origin stays
 }
 
+std::vector<geometry::Pose> shiftStarts(const geometry::Pose& T_model_scene, double step) {
+  std::vector<geometry::Pose> starts;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double a : {-step, step}) {
+      geometry::Pose shift = geometry::Pose::Identity();  // in the scene frame
+      shift.translation()[axis] = a;
+      starts.push_back(T_model_scene * shift.inverse());  // T_model_scene' = (shift * T_scene_model)^-1
+    }
+  }
+  return starts;
+}
+
 std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Eigen::Matrix3d& uprightRotation,
                                             const geometry::Pose& T_model_scene, double angle) {
   const PointCloud& m = model.coarse;

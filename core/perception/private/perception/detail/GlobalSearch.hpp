@@ -49,6 +49,13 @@ struct GlobalSearchResult {
 std::vector<geometry::Pose> chordTurnStarts(const PreparedModel& model, const Eigen::Matrix3d& uprightRotation,
                                             const geometry::Pose& T_model_scene, double angle);
 
+/// @brief Starts beside a refined pose `T_model_scene` for one more ICP each: the part shifted
+/// by ±`step` [m] along each axis of the scene frame (six starts). A tubular joint on its
+/// saddles also holds ICP in a near basin a shift away: the demo part 600 mm along -x was found
+/// 20 mm beside and 7 mm above the truth (1.7 deg tilted, 83 % inliers against the truth's 85 %)
+/// from every other start; from the start 20 mm below, ICP finds the true pose.
+std::vector<geometry::Pose> shiftStarts(const geometry::Pose& T_model_scene, double step);
+
 /// @brief A start for one more ICP: the part at `T_model_scene` turned by 180 deg about the
 /// vertical through its frame's origin (the chord's centre for a tubular joint), and set upright
 /// (`uprightRotation`) at that yaw. A K joint's two braces swap places under that turn and the
