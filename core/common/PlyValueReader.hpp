@@ -4,12 +4,12 @@
 /// body, the typed values of a binary one (either byte order). Bounded: it never reads past the
 /// body, and says where it is (for errors that give the byte offset).
 
-#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <optional>
 #include <string_view>
 
+#include "common/DecimalNumber.hpp"
 #include "common/PlyHeader.hpp"
 
 namespace weldcell {
@@ -56,10 +56,7 @@ class PlyValueReader {
     while (end < body_.size() && !isSpace(body_[end])) ++end;
     if (begin == end) return std::nullopt;
     double v = 0;
-    const char* first = body_.data() + begin;
-    if (*first == '+' && end - begin > 1) ++first;  // from_chars takes no '+'
-    const auto [p, ec] = std::from_chars(first, body_.data() + end, v);
-    if (ec != std::errc() || p != body_.data() + end) return std::nullopt;  // stays at the token
+    if (!parseDecimal(body_.substr(begin, end - begin), v)) return std::nullopt;  // stays at the token
     at_ = end;
     return v;
   }

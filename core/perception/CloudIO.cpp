@@ -8,13 +8,13 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <optional>
 
 #include "common/AtomicFile.hpp"
+#include "common/DecimalNumber.hpp"
 #include "common/InputFile.hpp"
 #include "common/PlyHeader.hpp"
 #include "perception/detail/PcdHeader.hpp"
@@ -109,8 +109,7 @@ Result<pcl::PCLPointCloud2> readAsciiPcd(const std::filesystem::path& path, cons
           return Error::parse(path.string() + ": truncated PCD: the ASCII data ends in point " + std::to_string(i + 1) +
                               " of " + std::to_string(h.points));
         double v = 0.0;
-        const auto parsed = std::from_chars(text.data() + begin, text.data() + at, v);
-        if (parsed.ec != std::errc() || parsed.ptr != text.data() + at)
+        if (!parseDecimal(std::string_view(text).substr(begin, at - begin), v))
           return Error::parse(path.string() + ": malformed PCD: point " + std::to_string(i + 1) + " has '" +
                               text.substr(begin, std::min<std::size_t>(at - begin, 20)) + "' for field '" + f.name +
                               "', not a number");

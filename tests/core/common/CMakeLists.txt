@@ -1,4 +1,4 @@
 weldcell_add_gtest(weldcell_common_tests
-  SOURCES ResultTest.cpp DiagnosticsTest.cpp AtomicFileTest.cpp NiceTicksTest.cpp DataPathsTest.cpp
+  SOURCES ResultTest.cpp DiagnosticsTest.cpp AtomicFileTest.cpp NiceTicksTest.cpp DataPathsTest.cpp DecimalNumberTest.cpp
   LABELS core
   LIBS weldcell_common)
