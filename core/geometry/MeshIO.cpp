@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstring>
 #include <sstream>
-#include <unordered_map>
 #include <vector>
 
 #include "common/AtomicFile.hpp"
@@ -53,41 +52,56 @@ std::string binaryPly(const TriangleMesh& mesh) {
   return s;
 }
 
-/// A vertex position's exact bits (-0 read as +0), for the weld's hash table.
+/// A vertex position's exact bits (-0 read as +0) and its index, for the weld's sort.
 struct PositionKey {
   std::uint64_t bits[3];
-  explicit PositionKey(const Eigen::Vector3d& v) {
+  std::uint32_t index;
+  PositionKey(const Eigen::Vector3d& v, std::size_t i) : index(static_cast<std::uint32_t>(i)) {
     for (int k = 0; k < 3; ++k) {
       const double c = v[k] + 0.0;  // -0.0 + 0.0 == +0.0: the same corner
       std::memcpy(&bits[k], &c, sizeof c);
     }
   }
-  bool operator==(const PositionKey& o) const { return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2]; }
-};
-struct PositionHash {
-  std::size_t operator()(const PositionKey& k) const {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (const std::uint64_t b : k.bits) h = (h ^ b) * 0xff51afd7ed558ccdull, h ^= h >> 32;
-    return static_cast<std::size_t>(h);
+  [[nodiscard]] bool samePosition(const PositionKey& o) const {
+    return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2];
+  }
+  bool operator<(const PositionKey& o) const {
+    if (bits[0] != o.bits[0]) return bits[0] < o.bits[0];
+    if (bits[1] != o.bits[1]) return bits[1] < o.bits[1];
+    if (bits[2] != o.bits[2]) return bits[2] < o.bits[2];
+    return index < o.index;
   }
 };
 
 /// Keeps the vertices the triangles use, in the file's order; with `merge`, one vertex per
 /// position (STL stores every triangle's corners apart), dropping the triangles that collapse to
-/// a repeated corner.
+/// a repeated corner. Positions are matched by sorting, O(n log n) whatever the coordinates (a
+/// hash table's buckets can be flooded by coordinates chosen to collide).
 void compact(TriangleMesh& mesh, bool merge) {
-  std::vector<int> remap(mesh.vertices.size(), -1);
+  const std::size_t n = mesh.vertices.size();
+  std::vector<int> remap(n, -1);
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) remap[static_cast<std::size_t>(t[k])] = 0;
-  std::unordered_map<PositionKey, int, PositionHash> index;
-  if (merge) index.reserve(mesh.vertices.size());
+  std::vector<std::uint32_t> first(merge ? n : 0);  // the first vertex in file order at i's position
+  if (merge) {
+    std::vector<PositionKey> keys;
+    keys.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+      if (remap[i] == 0) keys.emplace_back(mesh.vertices[i], i);
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      first[keys[k].index] = k > 0 && keys[k].samePosition(keys[k - 1]) ? first[keys[k - 1].index] : keys[k].index;
+  }
   std::vector<Eigen::Vector3d> kept;
-  kept.reserve(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+  kept.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
     if (remap[i] < 0) continue;  // no triangle uses it
-    const Eigen::Vector3d& v = mesh.vertices[i];
-    remap[i] = merge ? index.try_emplace(PositionKey(v), static_cast<int>(kept.size())).first->second : static_cast<int>(kept.size());
-    if (remap[i] == static_cast<int>(kept.size())) kept.push_back(v);
+    if (merge && first[i] != i) {
+      remap[i] = remap[first[i]];  // an earlier vertex at this position, already kept
+      continue;
+    }
+    remap[i] = static_cast<int>(kept.size());
+    kept.push_back(mesh.vertices[i]);
   }
   std::vector<Eigen::Vector3i> triangles;
   triangles.reserve(mesh.triangles.size());
@@ -106,7 +120,9 @@ const std::vector<std::string>& supportedMeshExtensions() {
   return e;
 }
 
-Result<TriangleMesh> loadMesh(const std::filesystem::path& path, const MeshLoadOptions& options) {
+Result<TriangleMesh> loadMesh(const std::filesystem::path& path, const MeshLoadOptions& requested) {
+  MeshLoadOptions options = requested;
+  options.maxTriangles = std::min(options.maxTriangles, kMaxMeshTriangles);
   const std::string name = path.string();
   const std::string ext = lowerExtension(path);
   const auto& ok = supportedMeshExtensions();

@@ -22,9 +22,12 @@ struct MeshLoadOptions {
   bool weldIdenticalVertices = true;
   /// Refuse files larger than this [bytes].
   std::size_t maxFileBytes = 256u << 20;
-  /// Refuse meshes with more triangles than this.
+  /// Refuse meshes with more triangles than this (at most kMaxMeshTriangles, whatever is set).
   std::size_t maxTriangles = 20'000'000;
 };
+
+/// @brief The most triangles any mesh may have: three corners each are indexed by `int`.
+inline constexpr std::size_t kMaxMeshTriangles = 700'000'000;
 
 /// @brief Extensions loadMesh accepts (lower case, with the dot).
 [[nodiscard]] const std::vector<std::string>& supportedMeshExtensions();

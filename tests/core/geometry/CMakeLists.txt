@@ -1,6 +1,6 @@
 weldcell_add_gtest(weldcell_geometry_tests
   SOURCES TubularJointTest.cpp TubularJointMeshTest.cpp SeamTest.cpp WeldSectionTest.cpp MeshIOTest.cpp
-    MeshHostileInputTest.cpp MeshReadersTest.cpp SeamGeometryTest.cpp StepTubesTest.cpp StepReferencesTest.cpp StepReaderTest.cpp
+    MeshHostileInputTest.cpp MeshReadersTest.cpp MeshReaderLimitsTest.cpp SeamGeometryTest.cpp StepTubesTest.cpp StepReferencesTest.cpp StepReaderTest.cpp
     JointGeometryTest.cpp JointSeamsTest.cpp JointFromTubesTest.cpp StepTestFiles.cpp
   LABELS core
   LIBS weldcell_geometry weldcell::occt)

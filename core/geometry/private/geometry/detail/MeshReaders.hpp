@@ -8,6 +8,7 @@
 /// scales, checks and welds it. Every error starts with the file's name and says where: the
 /// line (text formats) or the byte offset (binary ones), and the problem.
 
+#include <cstdint>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -44,15 +45,28 @@ Result<TriangleMesh> readWithAssimp(const std::string& file, const MeshLoadOptio
 /// assimp reads numbers, index lists as long as their counts and inputs say (each a defect assimp 5.2 loops, crashes or leaks on; found by fuzz_mesh).
 Status checkColladaContent(const std::filesystem::path& path, const std::string& text);
 
-/// @brief Concave faces with more corners are refused (ear clipping is O(n^3) at worst).
+/// @brief Concave faces with more corners are refused.
 inline constexpr std::size_t kMaxConcaveCorners = 1024;
+
+/// @brief The ear clipping's work left for one file: corners tried as ears and corners tested
+/// against an ear's triangle. Ear clipping is O(n^2) per concave face of n corners, and a file
+/// of many large hostile faces (fuzz_mesh: 195 concave 1024-gons in 1 MB) would otherwise take
+/// seconds; 10^8 is ~0.3 s, some thousand concave 100-corner faces.
+struct EarClipBudget {
+  std::uint64_t steps = 100'000'000;
+};
+
+enum class Triangulation { Done, TooManyCorners, OverBudget };
 
 /// @brief Triangles of a polygon given by vertex indices into `vertices`: a triangle as is, a
 /// convex polygon as a fan from its first corner (as assimp's triangulation does), a concave one
 /// by ear clipping in its Newell plane (a self-intersecting rest, or a degenerate polygon, as a
-/// fan: its zero-area triangles are dropped by loadMesh's weld). Appends to `out`; false (nothing
-/// appended) for a concave polygon of more than kMaxConcaveCorners corners.
-bool triangulatePolygon(const std::vector<Eigen::Vector3d>& vertices, const std::vector<int>& polygon,
-                        std::vector<Eigen::Vector3i>& out);
+/// fan: its zero-area triangles stay, as assimp's do). Appends to `out`; nothing appended for a
+/// concave polygon of more than kMaxConcaveCorners corners or one that `budget` cannot pay for.
+Triangulation triangulatePolygon(const std::vector<Eigen::Vector3d>& vertices, const std::vector<int>& polygon,
+                                 std::vector<Eigen::Vector3i>& out, EarClipBudget& budget);
+
+/// @brief The error for a polygon triangulatePolygon refused: "<where>: a concave face of ...".
+std::string triangulationError(Triangulation why, const std::string& where, std::size_t corners);
 
 }  // namespace weldcell::geometry::detail

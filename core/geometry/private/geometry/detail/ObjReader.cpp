@@ -1,11 +1,12 @@
 // WeldCell's Wavefront OBJ reader: positions and faces; everything else is read past.
 #include <array>
 #include <charconv>
-#include <limits>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "common/DecimalNumber.hpp"
 #include "common/Diagnostics.hpp"
 #include "geometry/detail/MeshReaders.hpp"
 
@@ -19,18 +20,6 @@ std::string_view nextWord(std::string_view line, std::size_t& at) {
   const std::size_t b = at;
   while (at < line.size() && !isBlank(line[at])) ++at;
   return line.substr(b, at - b);
-}
-
-/// A number of a v/vt/vn line; 1e999 reads as infinity (refused as not finite by loadMesh).
-bool readNumber(std::string_view w, double& v) {
-  if (w.size() > 1 && w[0] == '+') w.remove_prefix(1);
-  const auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-  if (p != w.data() + w.size()) return false;
-  if (ec == std::errc::result_out_of_range) {
-    v = w[0] == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-    return true;
-  }
-  return ec == std::errc();
 }
 
 }  // namespace
@@ -57,9 +46,12 @@ Result<TriangleMesh> readObj(const std::string& file, std::string_view text, con
     ++lineNo;
     if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
     while (!line.empty() && isBlank(line.back())) line.remove_suffix(1);
-    if (!line.empty() && line.back() == '\\') {  // continues on the next line
-      joined.append(line.substr(0, line.size() - 1)).push_back(' ');
-      continue;
+    if (!line.empty() && line.back() == '\\') {
+      line.remove_suffix(1);
+      if (begin < text.size()) {  // continues on the next line
+        joined.append(line).push_back(' ');
+        continue;
+      }  // the file's last line: its statement ends here
     }
     if (!joined.empty()) {
       joined.append(line);
@@ -77,12 +69,16 @@ Result<TriangleMesh> readObj(const std::string& file, std::string_view text, con
       std::size_t n = 0;
       for (std::string_view value = nextWord(line, at); !value.empty(); value = nextWord(line, at), ++n) {
         if (n == 7) return bad("'" + std::string(w) + "' with more than 7 values");
-        if (!readNumber(value, values[n])) return bad("'" + std::string(value.substr(0, 20)) + "' is not a number");
+        if (!parseDecimal(value, values[n])) return bad("'" + std::string(value.substr(0, 20)) + "' is not a number");
       }
       // v x y z [w] or v x y z r g b; vt u [v [w]]; vn x y z
       const bool ok = kind == 0 ? (n == 3 || n == 4 || n == 6 || n == 7) : kind == 1 ? (n >= 1 && n <= 3) : n == 3;
       if (!ok) return bad("'" + std::string(w) + "' with " + std::to_string(n) + " values");
-      if (kind == 0) mesh.vertices.emplace_back(values[0], values[1], values[2]);
+      if (kind == 0) {
+        if (!std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]))
+          return bad("a vertex that is not finite (NaN or Inf)");
+        mesh.vertices.emplace_back(values[0], values[1], values[2]);
+      }
       ++soFar[static_cast<std::size_t>(kind)];
     } else if (w == "f") {
       std::uint32_t n = 0;
@@ -148,15 +144,15 @@ Result<TriangleMesh> readObj(const std::string& file, std::string_view text, con
                             std::to_string(index) + "', the file has " + std::to_string(soFar[part + 1]));
   mesh.triangles.reserve(static_cast<std::size_t>(triangles));
   std::vector<int> polygon;
+  EarClipBudget budget;
   at = 0;
   for (std::size_t f = 0; f < sizes.size(); ++f) {
     const std::uint32_t n = sizes[f];
     polygon.clear();
     for (std::uint32_t k = 0; k < n; ++k) polygon.push_back(static_cast<int>(corners[at + k] - 1));
     if (n == 3) mesh.triangles.emplace_back(polygon[0], polygon[1], polygon[2]);
-    else if (!triangulatePolygon(mesh.vertices, polygon, mesh.triangles))
-      return Error::invalid(file + ": OBJ line " + std::to_string(faceLines[f]) + ": a concave face of " + std::to_string(n) +
-                            " corners (at most " + std::to_string(kMaxConcaveCorners) + ")");
+    else if (const auto t = triangulatePolygon(mesh.vertices, polygon, mesh.triangles, budget); t != Triangulation::Done)
+      return Error::invalid(triangulationError(t, file + ": OBJ line " + std::to_string(faceLines[f]), n));
     at += n;
   }
   if (!ignored.empty()) {

@@ -1,5 +1,6 @@
 // WeldCell's PLY mesh reader: the strict header (common/PlyHeader), then the body value by
 // value (common/PlyValueReader), ASCII or binary in either byte order.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -52,13 +53,20 @@ Result<TriangleMesh> readPlyMesh(const std::string& file, std::string_view bytes
   PlyValueReader in(ply.format, bytes.substr(ply.headerBytes));
   const auto vertexCount = static_cast<double>(vertex->count);
   TriangleMesh mesh;
-  mesh.vertices.reserve(static_cast<std::size_t>(vertex->count));
-  mesh.triangles.reserve(static_cast<std::size_t>(face->count));
+  // no more than the body can hold (every value takes a byte at least: ASCII ones two), whatever
+  // the header announces
+  const std::uint64_t body = bytes.size() - ply.headerBytes;
+  const auto atMost = [&](std::uint64_t count, std::uint64_t valuesEach) {
+    return static_cast<std::size_t>(std::min<std::uint64_t>(count, body / valuesEach));
+  };
+  const std::size_t faces = atMost(face->count, 4);
+  mesh.vertices.reserve(atMost(vertex->count, 3));
+  mesh.triangles.reserve(faces);
   std::vector<int> polygon;
   std::vector<std::uint32_t> sizes;  // corners of each face, in order
   std::vector<int> corners;          // every face's vertex indices, one after the other
-  sizes.reserve(static_cast<std::size_t>(face->count));
-  corners.reserve(3 * static_cast<std::size_t>(face->count));
+  sizes.reserve(faces);
+  corners.reserve(3 * faces);
   std::uint64_t triangles = 0;
   const bool ascii = ply.format == PlyHeader::Format::Ascii;
   auto ended = [&](const PlyElement& e, std::uint64_t item) {
@@ -122,10 +130,16 @@ Result<TriangleMesh> readPlyMesh(const std::string& file, std::string_view bytes
           corners.insert(corners.end(), polygon.begin(), polygon.end());
         }
       }
-      if (isVertex) mesh.vertices.push_back(v);
+      if (isVertex) {
+        if (!v.allFinite())
+          return Error::parse(file + ": PLY vertex " + std::to_string(item) + " is not finite (NaN or Inf) (before offset " +
+                              std::to_string(bodyOffset + in.offset()) + ")");
+        mesh.vertices.push_back(v);
+      }
     }
   }
   // triangulated once every vertex is read (the vertex element may follow the faces)
+  EarClipBudget budget;
   std::size_t at = 0;
   for (std::size_t f = 0; f < sizes.size(); ++f) {
     const std::uint32_t n = sizes[f];
@@ -133,9 +147,8 @@ Result<TriangleMesh> readPlyMesh(const std::string& file, std::string_view bytes
       mesh.triangles.emplace_back(corners[at], corners[at + 1], corners[at + 2]);
     } else {
       polygon.assign(corners.begin() + static_cast<std::ptrdiff_t>(at), corners.begin() + static_cast<std::ptrdiff_t>(at + n));
-      if (!triangulatePolygon(mesh.vertices, polygon, mesh.triangles))
-        return Error::invalid(file + ": PLY face " + std::to_string(f) + ": a concave face of " + std::to_string(n) + " corners (at most " +
-                              std::to_string(kMaxConcaveCorners) + ")");
+      if (const auto t = triangulatePolygon(mesh.vertices, polygon, mesh.triangles, budget); t != Triangulation::Done)
+        return Error::invalid(triangulationError(t, file + ": PLY face " + std::to_string(f), n));
     }
     at += n;
   }

@@ -1,5 +1,7 @@
 // Polygons of PLY and OBJ faces as triangles: a fan when convex, ear clipping when not.
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include "geometry/detail/MeshReaders.hpp"
@@ -23,13 +25,21 @@ void fan(const std::vector<int>& polygon, std::vector<Eigen::Vector3i>& out) {
 
 }  // namespace
 
-bool triangulatePolygon(const std::vector<Eigen::Vector3d>& vertices, const std::vector<int>& polygon,
-                        std::vector<Eigen::Vector3i>& out) {
+std::string triangulationError(Triangulation why, const std::string& where, std::size_t corners) {
+  if (why == Triangulation::TooManyCorners)
+    return where + ": a concave face of " + std::to_string(corners) + " corners (at most " + std::to_string(kMaxConcaveCorners) + ")";
+  return where + ": a concave face of " + std::to_string(corners) +
+         " corners, over the work the file's concave faces may take to triangulate (" +
+         std::to_string(EarClipBudget{}.steps) + " steps of ear clipping)";
+}
+
+Triangulation triangulatePolygon(const std::vector<Eigen::Vector3d>& vertices, const std::vector<int>& polygon,
+                                 std::vector<Eigen::Vector3i>& out, EarClipBudget& budget) {
   const std::size_t n = polygon.size();
-  if (n < 3) return false;
+  if (n < 3) return Triangulation::Done;
   if (n == 3) {
     out.emplace_back(polygon[0], polygon[1], polygon[2]);
-    return true;
+    return Triangulation::Done;
   }
   // the polygon's plane by Newell's method, then its corners in 2-D, counter-clockwise
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
@@ -38,9 +48,9 @@ bool triangulatePolygon(const std::vector<Eigen::Vector3d>& vertices, const std:
     const Eigen::Vector3d& b = vertices[static_cast<std::size_t>(polygon[(i + 1) % n])];
     normal += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()), (a.x() - b.x()) * (a.y() + b.y()));
   }
-  if (!(normal.norm() > 0) || !normal.allFinite()) {  // degenerate: zero-area triangles, dropped by the weld
+  if (!(normal.norm() > 0) || !normal.allFinite()) {  // degenerate: zero-area triangles
     fan(polygon, out);
-    return true;
+    return Triangulation::Done;
   }
   normal.normalize();
   const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
@@ -53,38 +63,54 @@ bool triangulatePolygon(const std::vector<Eigen::Vector3d>& vertices, const std:
   for (std::size_t i = 0; i < n && convex; ++i) convex = cross2(p[i], p[(i + 1) % n], p[(i + 2) % n]) >= 0;
   if (convex) {
     fan(polygon, out);
-    return true;
+    return Triangulation::Done;
   }
-  if (n > kMaxConcaveCorners) return false;
-  // ear clipping, O(n^2) per ear at most: a corner is an ear when it turns left and no other
-  // remaining corner lies in its triangle
+  if (n > kMaxConcaveCorners) return Triangulation::TooManyCorners;
+  // Ear clipping: a corner is an ear when it turns left and no reflex corner (the only ones that
+  // can lie inside: the others keep it convex) lies in its triangle. After a clip the corner
+  // before it is tried again; a full round without an ear leaves a self-intersecting rest.
   std::vector<std::size_t> ring(n);
   for (std::size_t i = 0; i < n; ++i) ring[i] = i;
-  std::size_t guard = 0;
-  while (ring.size() > 3 && guard < 2 * n * n) {
-    bool clipped = false;
-    for (std::size_t k = 0; k < ring.size() && !clipped; ++k, ++guard) {
-      const std::size_t a = ring[(k + ring.size() - 1) % ring.size()], b = ring[k], c = ring[(k + 1) % ring.size()];
-      if (cross2(p[a], p[b], p[c]) <= 0) continue;
-      bool ear = true;
-      for (const std::size_t o : ring)
-        if (o != a && o != b && o != c && inside(p[o], p[a], p[b], p[c])) {
-          ear = false;
-          break;
-        }
-      if (!ear) continue;
-      out.emplace_back(polygon[a], polygon[b], polygon[c]);
-      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(k));
-      clipped = true;
+  const auto turn = [&](std::size_t at) {
+    const std::size_t m = ring.size();
+    return cross2(p[ring[(at + m - 1) % m]], p[ring[at]], p[ring[(at + 1) % m]]);
+  };
+  std::vector<std::size_t> reflex;  // corners turning right or straight on, as the ring stands
+  for (std::size_t at = 0; at < n; ++at)
+    if (turn(at) <= 0) reflex.push_back(ring[at]);
+  std::vector<Eigen::Vector3i> triangles;
+  std::size_t k = 0, tried = 0;  // tried: corners tried since the last clip
+  while (ring.size() > 3 && tried < ring.size()) {
+    const std::size_t m = ring.size();
+    k %= m;
+    const std::size_t a = ring[(k + m - 1) % m], b = ring[k], c = ring[(k + 1) % m];
+    if (budget.steps < reflex.size() + 1) return Triangulation::OverBudget;
+    budget.steps -= reflex.size() + 1;
+    bool ear = cross2(p[a], p[b], p[c]) > 0;
+    for (std::size_t i = 0; i < reflex.size() && ear; ++i) {
+      const std::size_t o = reflex[i];
+      ear = o == a || o == b || o == c || !inside(p[o], p[a], p[b], p[c]);
     }
-    if (!clipped) break;  // self-intersecting: the rest as a fan
+    if (!ear) {
+      ++k, ++tried;
+      continue;
+    }
+    triangles.emplace_back(polygon[a], polygon[b], polygon[c]);
+    ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(k));
+    tried = 0;
+    // its neighbours may have turned convex (a convex corner stays convex)
+    const std::size_t before = (k + ring.size() - 1) % ring.size(), after = k % ring.size();
+    for (const std::size_t at : {before, after})
+      if (turn(at) > 0) reflex.erase(std::remove(reflex.begin(), reflex.end(), ring[at]), reflex.end());
+    k = before;
   }
   if (ring.size() >= 3) {
     std::vector<int> rest;
     for (const std::size_t i : ring) rest.push_back(polygon[i]);
-    fan(rest, out);
+    fan(rest, triangles);
   }
-  return true;
+  out.insert(out.end(), triangles.begin(), triangles.end());
+  return Triangulation::Done;
 }
 
 }  // namespace weldcell::geometry::detail

@@ -1,9 +1,9 @@
 // WeldCell's STL reader: binary (84-byte header, 50 bytes per triangle) and ASCII ("solid").
-#include <charconv>
+#include <cmath>
 #include <cstring>
-#include <limits>
 #include <string>
 
+#include "common/DecimalNumber.hpp"
 #include "geometry/detail/MeshReaders.hpp"
 
 namespace weldcell::geometry::detail {
@@ -27,18 +27,7 @@ class StlLine {
   std::size_t at_ = 0;
 };
 
-bool parseNumber(std::string_view w, double& v) {
-  if (w.size() > 1 && w[0] == '+') w.remove_prefix(1);
-  // from_chars reads inf and nan too: refused as not finite by loadMesh, with the vertex named
-  const auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-  if (ec == std::errc::result_out_of_range && p == w.data() + w.size()) {
-    v = w[0] == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();  // 1e999
-    return true;
-  }
-  return ec == std::errc() && p == w.data() + w.size();
-}
-
-TriangleMesh readBinaryStl(std::string_view bytes, std::uint32_t n) {
+Result<TriangleMesh> readBinaryStl(const std::string& file, std::string_view bytes, std::uint32_t n) {
   TriangleMesh mesh;
   mesh.vertices.reserve(3u * n);
   mesh.triangles.reserve(n);
@@ -46,6 +35,10 @@ TriangleMesh readBinaryStl(std::string_view bytes, std::uint32_t n) {
   for (std::uint32_t i = 0; i < n; ++i, at += 50) {
     float f[9];
     std::memcpy(f, at + 12, sizeof f);  // the stored normal is ignored: it is recomputed from the corners
+    for (int k = 0; k < 9; ++k)
+      if (!std::isfinite(f[k]))
+        return Error::parse(file + ": binary STL triangle " + std::to_string(i) + " has a corner that is not finite (NaN or Inf) at offset " +
+                            std::to_string(84 + 50ull * i + 12 + 4ull * static_cast<unsigned>(k)));
     const int base = static_cast<int>(mesh.vertices.size());
     for (int k = 0; k < 3; ++k)
       mesh.vertices.emplace_back(static_cast<double>(f[3 * k]), static_cast<double>(f[3 * k + 1]), static_cast<double>(f[3 * k + 2]));
@@ -90,9 +83,10 @@ Result<TriangleMesh> readAsciiStl(const std::string& file, std::string_view text
       for (double& c : v) {
         const std::string_view number = words.word();
         if (number.empty()) return bad("'vertex' with fewer than 3 coordinates");
-        if (!parseNumber(number, c)) return bad("'" + std::string(number.substr(0, 20)) + "' is not a number");
+        if (!parseDecimal(number, c)) return bad("'" + std::string(number.substr(0, 20)) + "' is not a number");
       }
       if (!words.word().empty()) return bad("'vertex' with more than 3 coordinates");
+      if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) return bad("a vertex that is not finite (NaN or Inf)");
       mesh.vertices.emplace_back(v[0], v[1], v[2]);
     } else if (w == "endloop") {
       if (state != State::InLoop) return bad("'endloop' outside a loop");
@@ -123,10 +117,13 @@ Result<TriangleMesh> readStl(const std::string& file, std::string_view bytes, co
   const auto first = bytes.find_first_not_of(" \t\r\n");
   const bool ascii = !binaryExact && first != std::string_view::npos && bytes.substr(first, 5) == "solid";
   if (ascii) {
-    if (const auto nul = bytes.find('\0'); nul != std::string_view::npos)
+    const auto nul = bytes.find('\0');
+    if (nul == std::string_view::npos) return readAsciiStl(file, bytes, options);
+    // binary data: a binary STL whose header begins with "solid" and more bytes after its
+    // triangles (read as any binary STL with trailing bytes), or a corrupt file
+    if (!(n > 0 && 84 + 50ull * n <= bytes.size()))
       return Error::parse(file + ": ASCII STL (starts with 'solid') holds binary data at offset " + std::to_string(nul) +
                           ": truncated or corrupt binary STL?");
-    return readAsciiStl(file, bytes, options);
   }
   if (bytes.size() < 84)
     return Error::parse(file + ": truncated STL: " + std::to_string(bytes.size()) +
@@ -137,7 +134,7 @@ Result<TriangleMesh> readStl(const std::string& file, std::string_view bytes, co
   if (84 + 50ull * n > bytes.size())
     return Error::parse(file + ": truncated binary STL: the header announces " + std::to_string(n) + " triangles (" +
                         std::to_string(84 + 50ull * n) + " bytes), the file has " + std::to_string(bytes.size()));
-  return readBinaryStl(bytes, n);
+  return readBinaryStl(file, bytes, n);
 }
 
 }  // namespace weldcell::geometry::detail
