@@ -63,6 +63,25 @@ TEST(SweepDemoCellTurnedRound, ThePartIsFoundTheRightWayRound) {
   expectEveryRowFound({"--axis", "yaw", "--max", "-90", "--steps", "4", "--seed", "5"}, 4);
 }
 
+TEST(SweepDemoCellVerdict, APoseFoundTiltedIsNotConverged) {
+  // Seed 7, 400 mm up (the part cut by the crop): the pose found fits 77 % of the points turned
+  // by 29 deg about the chord. The sweep once called it converged (its settings lacked the
+  // cell's 10-deg verdict tilt, which register and demo apply); every converged row is right.
+  TempDir dir;
+  const auto r = runCli({"sweep", (sourceDir() / "projects/tky-demo/tky-demo.wcell").string(), "--axis", "z", "--max", "0.6",
+                         "--steps", "4", "--seed", "7", "--csv", (dir / "sweep.csv").string(), "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 4u);
+  for (const auto& row : j["rows"]) {
+    const bool right = row["translation_error"].get<double>() <= 0.002 && row["rotation_error_deg"].get<double>() <= 0.5;
+    EXPECT_TRUE(right || !row["converged"].get<bool>()) << "a wrong pose passed as found: " << row.dump();
+    if (!right) {
+      EXPECT_NE(row["message"].get<std::string>().find("tilt: the pose is tilted by"), std::string::npos) << row.dump();
+    }
+  }
+}
+
 /// The labels of the SVG's tick texts of `cls` ("xtick" or "ytick"), in file order.
 std::vector<std::string> tickLabels(const std::string& svg, const std::string& cls) {
   std::vector<std::string> labels;

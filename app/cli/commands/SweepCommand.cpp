@@ -56,6 +56,7 @@ int run(const Options& o, const Context& ctx) {
   s.registration.method = *method;
   s.registration.uprightRotation = scene.T_world_part.linear();
   s.registration.maxTilt = project::kCellMaxTilt;
+  s.registration.maxVerdictTilt = perception::kRestingVerdictTilt;  // the verdict of register and demo on a cell
   const double reach = *axis == perception::SweepAxis::Yaw ? 0.0 : std::abs(o.max);
   s.registration.crop = defaultCrop(*pc, 0.3 + reach);
   s.registration.supportPlane = project::benchSupportPlane(pc->cell);
