@@ -240,6 +240,22 @@ INSTANTIATE_TEST_SUITE_P(
                 "<polylist count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><vcount>3 4</vcount>"
                 "<p>0 1 2 0 2 3</p></polylist></mesh></geometry></library_geometries></COLLADA>",
                 "needs 7 indices (7 points x 1 inputs), its <p> holds 6"},
+        // found by fuzz_mesh (the first hour-long run): triangles without a <p> made assimp 5.2 abort
+        Hostile{"triangles-without-p.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<triangles count=\"4\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/></triangles>"
+                "</mesh></geometry></library_geometries></COLLADA>",
+                "<triangles> at offset 89 announces 4 primitives, it holds 0 <p> index lists (one expected)"},
+        Hostile{"polygons-fewer-than-count.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<polygons count=\"3\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><p>0 1 2</p>"
+                "<ph><p>0 1 2 3</p><h>1 2</h></ph></polygons></mesh></geometry></library_geometries></COLLADA>",
+                "<polygons> at offset 89 announces 3 polygons, it holds 1 <p> lists (one per polygon)"},
+        Hostile{"polylist-short-vcount.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<polylist count=\"3\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><vcount>3 4</vcount>"
+                "<p>0 1 2 0 2 3 1</p></polylist></mesh></geometry></library_geometries></COLLADA>",
+                "<polylist> at offset 89 announces 3 polygons, its <vcount> holds 2"},
         // found by fuzz_mesh: a word in a float_array made assimp 5.2 leak
         Hostile{"word-in-float-array.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"

@@ -208,7 +208,22 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
       items[*id] = mine == items.end() ? it->second : std::min(mine->second, it->second);
     }
   }
-  for (const std::string tag : {"triangles", "lines", "polylist"}) {
+  // the <p> index lists of [from, to), those inside a <ph> (polygons with holes; assimp skips
+  // them) left out
+  auto indexLists = [&](std::size_t from, std::size_t to) {
+    std::vector<std::pair<std::size_t, std::size_t>> lists;
+    for (auto at = from; at < to;) {
+      const auto p = content("p", at, to);
+      if (!p) break;
+      const auto ph = text.rfind("<ph", p->first);
+      const bool inHole = ph != std::string::npos && ph >= from && opensElement(text, ph, "ph") &&
+                          text.find("</ph>", ph) != std::string::npos && text.find("</ph>", ph) > p->first;
+      if (!inHole) lists.push_back(*p);
+      at = p->second + 1;
+    }
+    return lists;
+  };
+  for (const std::string tag : {"triangles", "lines", "polylist", "polygons"}) {
     for (auto at = text.find("<" + tag); at != std::string::npos; at = text.find("<" + tag, at + 1)) {
       if (!opensElement(text, at, tag)) continue;
       const auto end = text.find("</" + tag + ">", at);
@@ -230,30 +245,47 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
         if (const auto it = items.find(src->substr(1)); it != items.end())
           inputs.push_back({*offset, it->second, tagAttribute(text, in, "semantic").value_or("?")});
       }
-      const auto p = content("p", at, end);
-      if (!p) continue;  // no index list: assimp reads no faces
+      const auto lists = indexLists(at, end);
+      const std::string where = path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at);
+      // assimp 5.2 (built with its debug checks) aborts unless the primitives its <p> lists make
+      // are the count (lines excepted): one list for triangles and polylist, one per polygon
+      // (fuzz_mesh: <triangles count="4"> without a <p>)
+      const std::uint64_t listCount = lists.size();
+      if (tag == "polygons" && listCount != *count)
+        return Error::parse(where + " announces " + std::to_string(*count) + " polygons, it holds " + std::to_string(listCount) +
+                            " <p> lists (one per polygon)");
+      if ((tag == "triangles" || tag == "polylist") && (listCount > 1 || (*count > 0 && listCount == 0)))
+        return Error::parse(where + " announces " + std::to_string(*count) + " primitives, it holds " + std::to_string(listCount) +
+                            " <p> index lists (one expected)");
       std::uint64_t points = tag == "triangles" ? 3 * *count : 2 * *count;
       if (tag == "polylist") {
         const auto v = content("vcount", at, end);
-        points = v ? tokens(v->first, v->second).second : 0;
+        const auto vcount = v ? tokens(v->first, v->second) : std::pair<std::uint64_t, std::uint64_t>{0, 0};
+        if (vcount.first != *count)
+          return Error::parse(where + " announces " + std::to_string(*count) + " polygons, its <vcount> holds " +
+                              std::to_string(vcount.first));
+        points = vcount.second;
       }
-      const auto indices = tokens(p->first, p->second).first;
-      if (points > 0 && indices != points * offsets)
-        return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) + " needs " +
-                            std::to_string(points * offsets) + " indices (" + std::to_string(points) + " points x " +
-                            std::to_string(offsets) + " inputs), its <p> holds " + std::to_string(indices));
-      // every index within the items of its input's source (assimp 5.2 throws "Invalid data
-      // index" and leaks the mesh: fuzz_mesh)
-      std::istringstream list(text.substr(p->first, p->second - p->first));
-      std::uint64_t k = 0;
-      for (std::string v; list >> v; ++k) {
-        std::uint64_t index = 0;
-        std::from_chars(v.data(), v.data() + v.size(), index);
-        for (const Input& input : inputs)
-          if (input.offset == k % offsets && index >= input.items)
-            return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at) + ": index " +
-                                v.substr(0, 20) + " of input " + input.semantic + " is beyond its " + std::to_string(input.items) +
-                                " items");
+      for (const auto& p : lists) {
+        const auto indices = tokens(p.first, p.second).first;
+        if (tag == "polygons" && indices % offsets != 0)
+          return Error::parse(where + ": a <p> holds " + std::to_string(indices) + " indices, not a whole number of points of " +
+                              std::to_string(offsets) + " inputs");
+        if (tag != "polygons" && (tag != "lines" || points > 0) && indices != points * offsets)
+          return Error::parse(where + " needs " + std::to_string(points * offsets) + " indices (" + std::to_string(points) +
+                              " points x " + std::to_string(offsets) + " inputs), its <p> holds " + std::to_string(indices));
+        // every index within the items of its input's source (assimp 5.2 throws "Invalid data
+        // index" and leaks the mesh: fuzz_mesh)
+        std::istringstream list(text.substr(p.first, p.second - p.first));
+        std::uint64_t k = 0;
+        for (std::string v; list >> v; ++k) {
+          std::uint64_t index = 0;
+          std::from_chars(v.data(), v.data() + v.size(), index);
+          for (const Input& input : inputs)
+            if (input.offset == k % offsets && index >= input.items)
+              return Error::parse(where + ": index " + v.substr(0, 20) + " of input " + input.semantic + " is beyond its " +
+                                  std::to_string(input.items) + " items");
+        }
       }
       at = end;
     }
