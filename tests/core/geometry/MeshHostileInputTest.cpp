@@ -209,6 +209,13 @@ INSTANTIATE_TEST_SUITE_P(
                 "<matrix sid=\"t\">1 0 0 0.08  10 0 0 0 0 1 -1.32 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
                 "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
                 "malformed COLLADA: <matrix> at offset 103 holds 15 values, 16 needed"},
+        // found by fuzz_mesh (the first hour-long run, on a third-party mesh): "..903862" in a
+        // <matrix> made assimp 5.2 throw and leak
+        Hostile{"dots-in-matrix.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
+                "<matrix sid=\"t\">1 0 0 0.08 0 1 0 0 0 0 1 ..903862 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
+                "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
+                "malformed COLLADA: <matrix> holds '..903862', which is not a number, at offset 144"},
         Hostile{"empty-float.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_effects><effect id=\"e\"><profile_COMMON>"
                 "<technique sid=\"c\"><phong><shininess><float sid=\"s\"/></shininess></phong></technique></profile_COMMON>"

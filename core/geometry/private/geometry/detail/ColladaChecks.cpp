@@ -2,6 +2,7 @@
 // found (by fuzz_mesh) to loop, crash or leak.
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <set>
@@ -11,6 +12,7 @@
 
 #include <iomanip>
 
+#include "common/DecimalNumber.hpp"
 #include "geometry/detail/MeshReaders.hpp"
 
 namespace weldcell::geometry::detail {
@@ -349,6 +351,20 @@ Status checkColladaNumberLists(const std::filesystem::path& path, const std::str
       if (bad < end)
         return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> holds a character that is not " + k.what +
                             " at offset " + std::to_string(bad));
+      if (k.allowed == kReal && !empty) {
+        // each value a number, not only its characters (fuzz_mesh: "..903862" in a <matrix>
+        // made assimp 5.2 throw and leak)
+        std::size_t w = body + 1;
+        while (w < end) {
+          while (w < end && std::strchr(" \t\r\n", text[w]) != nullptr) ++w;
+          const std::size_t wEnd = std::min(end, text.find_first_of(" \t\r\n", w));
+          double value = 0;
+          if (w < wEnd && !parseDecimal(std::string_view(text).substr(w, wEnd - w), value))
+            return Error::parse(path.string() + ": malformed COLLADA: <" + tag + "> holds '" + text.substr(w, std::min<std::size_t>(wEnd - w, 20)) +
+                                "', which is not a number, at offset " + std::to_string(w));
+          w = wEnd;
+        }
+      }
       std::size_t needed = k.values;
       if (tag == "color" && insideLight(text, at)) needed = 3;
       if (needed > 0) {
