@@ -82,6 +82,10 @@ TEST(SeamsCommandTest, AStepPartGivesItsExactTubes) {
     EXPECT_NEAR(j["tubes"][static_cast<std::size_t>(b)]["radius_m"].get<double>(), 0.1365, 1e-6);
     EXPECT_EQ(j["tubes"][static_cast<std::size_t>(b)]["residual_m"].get<double>(), 0.0);
   }
+  // the text says where the tubes came from: the B-rep's faces, not a fit
+  const auto text = runCli({"seams", (sourceDir() / "tests/data/step/k-joint-ap203.step").string()});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("3 tubes, a chord and 2 braces (the B-rep's cylindrical faces)"), std::string::npos) << text.out;
 }
 
 TEST(SeamsCommandTest, ErrorsAreNamedWithTheirExitCodes) {

@@ -115,8 +115,9 @@ int run(const Options& o, const Context& ctx) {
     return kExitOk;
   }
   ctx.out << o.part << ": " << s.tubes.size() << " tube" << (s.tubes.size() == 1 ? "" : "s") << ", a chord and "
-          << s.joint.braces.size() << " brace" << (s.joint.braces.size() == 1 ? "" : "s") << " (cylinders fitted to "
-          << o.samples << " surface samples)\n";
+          << s.joint.braces.size() << " brace" << (s.joint.braces.size() == 1 ? "" : "s")
+          << (s.joint.source == TubeSource::Step ? " (the B-rep's cylindrical faces)\n"
+                                                 : " (cylinders fitted to " + std::to_string(o.samples) + " surface samples)\n");
   ctx.out << "  chord: " << tubeText(s.joint.chord) << '\n';
   for (std::size_t b = 0; b < s.joint.braces.size(); ++b) {
     const BraceAxis& a = s.geometry.braces[b];
