@@ -3,6 +3,7 @@
 /// @brief One decimal number of a text file (STL, OBJ, PLY and PCD bodies), read in place and
 /// locale-independent.
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <limits>
@@ -12,8 +13,8 @@
 namespace weldcell {
 
 /// @brief The decimal exponent of the leading digit of the mantissa-and-exponent text `w`
-/// (e.g. 2 for "123.4", -3 for "0.0012", -398 for "1.5e-400"), saturated to ±10^9; none is
-/// needed beyond the sign. Only called on text from_chars has read whole.
+/// (e.g. 2 for "123.4", -3 for "0.0012", -400 for "1.5e-400"), its written exponent saturated
+/// to ±10^9 (only the sign of the result is used). Only called on text from_chars has read whole.
 [[nodiscard]] inline long long decimalMagnitude(std::string_view w) {
   std::size_t i = (!w.empty() && (w[0] == '-' || w[0] == '+')) ? 1 : 0;
   long long lead = 0;  // position of the first non-zero digit, relative to the decimal point

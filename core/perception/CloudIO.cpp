@@ -109,7 +109,7 @@ Result<pcl::PCLPointCloud2> readAsciiPcd(const std::filesystem::path& path, cons
           return Error::parse(path.string() + ": truncated PCD: the ASCII data ends in point " + std::to_string(i + 1) +
                               " of " + std::to_string(h.points));
         double v = 0.0;
-        if (!parseDecimal(std::string_view(text).substr(begin, at - begin), v))
+        if (!parseDecimal(std::string_view(text).substr(begin, at - begin), v) || (f.type != 'F' && !std::isfinite(v)))
           return Error::parse(path.string() + ": malformed PCD: point " + std::to_string(i + 1) + " has '" +
                               text.substr(begin, std::min<std::size_t>(at - begin, 20)) + "' for field '" + f.name +
                               "', not a number");

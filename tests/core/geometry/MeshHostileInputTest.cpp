@@ -256,8 +256,20 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"polygons-fewer-than-count.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<polygons count=\"3\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><p>0 1 2</p>"
+                "<p>0 2 3</p></polygons></mesh></geometry></library_geometries></COLLADA>",
+                "<polygons> at offset 89 announces 3 polygons, it holds 2 <p> lists (one per polygon)"},
+        // assimp 5.2 reads the <p> of a <ph> as a polygon, then throws on the <h> (a leak)
+        Hostile{"polygons-with-a-hole.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<polygons count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><p>0 1 2</p>"
                 "<ph><p>0 1 2 3</p><h>1 2</h></ph></polygons></mesh></geometry></library_geometries></COLLADA>",
-                "<polygons> at offset 89 announces 3 polygons, it holds 1 <p> lists (one per polygon)"},
+                "<polygons> at offset 89: polygons with holes (<ph>) are not supported"},
+        // found by review: a vcount of 20 digits wraps round in assimp's strtoul10 (read past the list)
+        Hostile{"polylist-huge-vcount.dae",
+                "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
+                "<polylist count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/>"
+                "<vcount>3 99999999999999999999</vcount><p>0 1 2</p></polylist></mesh></geometry></library_geometries></COLLADA>",
+                "<polylist> at offset 89: its <vcount> holds a value that is not a usable whole number"},
         Hostile{"polylist-short-vcount.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<polylist count=\"3\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><vcount>3 4</vcount>"

@@ -159,18 +159,21 @@ Status checkColladaAccessors(const std::filesystem::path& path, const std::strin
   return Status::success();
 }
 
-/// The index list of a COLLADA <triangles>, <lines> or <polylist> holds exactly the indices its
-/// count (or <vcount>) and its inputs announce: (vertices per primitive) x (largest input offset
-/// + 1). assimp 5.2 throws on any other number of indices and leaks the mesh it had read
-/// (found by fuzz_mesh).
+/// The index list of a COLLADA <triangles>, <lines>, <polylist> or <polygons> holds exactly the
+/// indices its count (or <vcount>) and its inputs announce: (vertices per primitive) x (largest
+/// input offset + 1). assimp 5.2 throws on any other number of indices and leaks the mesh it had
+/// read (found by fuzz_mesh).
 Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std::string& text) {
-  auto tokens = [&text](std::size_t from, std::size_t to) {
+  // the number of whole numbers in [from, to) and their sum; none when one is not a whole number
+  // or is beyond the file's size (assimp's strtoul10 wraps such a count or index around)
+  auto tokens = [&text](std::size_t from, std::size_t to) -> std::optional<std::pair<std::uint64_t, std::uint64_t>> {
     std::uint64_t n = 0, sum = 0;
     std::istringstream in(text.substr(from, to - from));
     for (std::string v; in >> v; ++n) {
       std::uint64_t x = 0;
-      std::from_chars(v.data(), v.data() + v.size(), x);
-      sum += x;
+      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+      if (ec != std::errc() || end != v.data() + v.size() || x > text.size()) return std::nullopt;
+      sum += x;  // at most (words) x (file size): no overflow for a file under 4 GB
     }
     return std::pair{n, sum};
   };
@@ -210,17 +213,13 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
       items[*id] = mine == items.end() ? it->second : std::min(mine->second, it->second);
     }
   }
-  // the <p> index lists of [from, to), those inside a <ph> (polygons with holes; assimp skips
-  // them) left out
+  // the <p> index lists of [from, to)
   auto indexLists = [&](std::size_t from, std::size_t to) {
     std::vector<std::pair<std::size_t, std::size_t>> lists;
     for (auto at = from; at < to;) {
       const auto p = content("p", at, to);
       if (!p) break;
-      const auto ph = text.rfind("<ph", p->first);
-      const bool inHole = ph != std::string::npos && ph >= from && opensElement(text, ph, "ph") &&
-                          text.find("</ph>", ph) != std::string::npos && text.find("</ph>", ph) > p->first;
-      if (!inHole) lists.push_back(*p);
+      lists.push_back(*p);
       at = p->second + 1;
     }
     return lists;
@@ -249,6 +248,14 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
       }
       const auto lists = indexLists(at, end);
       const std::string where = path.string() + ": malformed COLLADA: <" + tag + "> at offset " + std::to_string(at);
+      if (*count > text.size())
+        return Error::parse(where + " announces " + std::to_string(*count) + " primitives, more than the file's bytes");
+      if (tag == "polygons") {
+        // assimp 5.2 reads a <ph>'s <p> as a polygon, then throws on its <h> and leaks the mesh
+        for (auto ph = text.find("<ph", at); ph != std::string::npos && ph < end; ph = text.find("<ph", ph + 1))
+          if (opensElement(text, ph, "ph"))
+            return Error::unsupported(where + ": polygons with holes (<ph>) are not supported");
+      }
       // assimp 5.2 (built with its debug checks) aborts unless the primitives its <p> lists make
       // are the count (lines excepted): one list for triangles and polylist, one per polygon
       // (fuzz_mesh: <triangles count="4"> without a <p>)
@@ -263,13 +270,16 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
       if (tag == "polylist") {
         const auto v = content("vcount", at, end);
         const auto vcount = v ? tokens(v->first, v->second) : std::pair<std::uint64_t, std::uint64_t>{0, 0};
-        if (vcount.first != *count)
+        if (!vcount) return Error::parse(where + ": its <vcount> holds a value that is not a usable whole number");
+        if (vcount->first != *count)
           return Error::parse(where + " announces " + std::to_string(*count) + " polygons, its <vcount> holds " +
-                              std::to_string(vcount.first));
-        points = vcount.second;
+                              std::to_string(vcount->first));
+        points = vcount->second;
       }
       for (const auto& p : lists) {
-        const auto indices = tokens(p.first, p.second).first;
+        const auto list = tokens(p.first, p.second);
+        if (!list) return Error::parse(where + ": its <p> holds an index that is not a usable whole number");
+        const std::uint64_t indices = list->first;
         if (tag == "polygons" && indices % offsets != 0)
           return Error::parse(where + ": a <p> holds " + std::to_string(indices) + " indices, not a whole number of points of " +
                               std::to_string(offsets) + " inputs");
@@ -278,9 +288,9 @@ Status checkColladaPrimitiveCounts(const std::filesystem::path& path, const std:
                               " points x " + std::to_string(offsets) + " inputs), its <p> holds " + std::to_string(indices));
         // every index within the items of its input's source (assimp 5.2 throws "Invalid data
         // index" and leaks the mesh: fuzz_mesh)
-        std::istringstream list(text.substr(p.first, p.second - p.first));
+        std::istringstream values(text.substr(p.first, p.second - p.first));
         std::uint64_t k = 0;
-        for (std::string v; list >> v; ++k) {
+        for (std::string v; values >> v; ++k) {
           std::uint64_t index = 0;
           std::from_chars(v.data(), v.data() + v.size(), index);
           for (const Input& input : inputs)

@@ -49,7 +49,8 @@ Status checkColladaContent(const std::filesystem::path& path, const std::string&
 inline constexpr std::size_t kMaxConcaveCorners = 1024;
 
 /// @brief The ear clipping's work left for one file: corners tried as ears and corners tested
-/// against an ear's triangle. Ear clipping is O(n^2) per concave face of n corners, and a file
+/// against an ear's triangle. Ear clipping is O(n^2 r) per concave face of n corners, r of them
+/// reflex, and a file
 /// of many large hostile faces (fuzz_mesh: 195 concave 1024-gons in 1 MB) would otherwise take
 /// seconds; 10^8 is ~0.3 s, some thousand concave 100-corner faces.
 struct EarClipBudget {

@@ -84,9 +84,10 @@ Triangulation triangulatePolygon(const std::vector<Eigen::Vector3d>& vertices, c
     const std::size_t m = ring.size();
     k %= m;
     const std::size_t a = ring[(k + m - 1) % m], b = ring[k], c = ring[(k + 1) % m];
-    if (budget.steps < reflex.size() + 1) return Triangulation::OverBudget;
-    budget.steps -= reflex.size() + 1;
     bool ear = cross2(p[a], p[b], p[c]) > 0;
+    const std::uint64_t cost = ear ? reflex.size() + 1 : 1;  // the containment tests of a convex corner
+    if (budget.steps < cost) return Triangulation::OverBudget;
+    budget.steps -= cost;
     for (std::size_t i = 0; i < reflex.size() && ear; ++i) {
       const std::size_t o = reflex[i];
       ear = o == a || o == b || o == c || !inside(p[o], p[a], p[b], p[c]);
