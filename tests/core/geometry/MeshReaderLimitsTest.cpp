@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "TestData.hpp"
@@ -14,8 +13,6 @@
 
 namespace weldcell::geometry {
 namespace mesh_reader_limits_test {
-
-void writeBytes(const std::filesystem::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
 /// A star of `n` corners (n even) in the z = 0 plane, radii alternating 1 and 0.5: concave at
 /// every other corner.
@@ -64,7 +61,7 @@ TEST(MeshReaderLimits, ConcaveFacesBeyondTheFilesBudgetAreRefused) {
   std::string face = "f";
   for (int i = 1; i <= 1024; ++i) face += " " + std::to_string(i);
   for (int k = 0; k < 400; ++k) s << face << '\n';
-  writeBytes(path, s.str());
+  test::writeText(path, s.str());
   const auto m = loadMesh(path);
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message.find(path.string() + ": OBJ line "), std::string::npos) << m.error().message;
@@ -73,7 +70,7 @@ TEST(MeshReaderLimits, ConcaveFacesBeyondTheFilesBudgetAreRefused) {
   std::ostringstream few;
   for (const auto& p : star(1024)) few << "v " << p.x() << ' ' << p.y() << " 0\n";
   for (int k = 0; k < 3; ++k) few << face << '\n';
-  writeBytes(path, few.str());
+  test::writeText(path, few.str());
   const auto ok = loadMesh(path);
   ASSERT_TRUE(ok.ok()) << ok.error().message;
   EXPECT_EQ(ok->triangleCount(), 3u * 1022u);
@@ -88,13 +85,13 @@ TEST(MeshReaderLimits, ValuesBelowDoublesRangeReadAsZeroAboveItAreRefused) {
                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n1e-400 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"}};
   for (const auto& [name, text] : files) {
     const auto path = dir / name;
-    writeBytes(path, text);
+    test::writeText(path, text);
     const auto m = loadMesh(path);
     ASSERT_TRUE(m.ok()) << name << ": " << m.error().message;
     EXPECT_EQ(m->vertices[0], Eigen::Vector3d::Zero()) << name;
     std::string huge = text;
     huge.replace(huge.find("1e-400"), 6, "1e+400");
-    writeBytes(path, huge);
+    test::writeText(path, huge);
     const auto refused = loadMesh(path);
     ASSERT_FALSE(refused.ok()) << name;
     EXPECT_NE(refused.error().message.find("not finite"), std::string::npos) << name << ": " << refused.error().message;
@@ -105,7 +102,7 @@ TEST(MeshReaderLimits, APlyHeaderAnnouncingMillionsOfVerticesOverATinyBodyIsTrun
   // read value by value: what is reserved is bounded by the body, not by the header's counts
   test::TempDir dir;
   const auto path = dir / "announces.ply";
-  writeBytes(path, "ply\nformat ascii 1.0\nelement vertex 6000000\nproperty float x\nproperty float y\nproperty float z\n"
+  test::writeText(path, "ply\nformat ascii 1.0\nelement vertex 6000000\nproperty float x\nproperty float y\nproperty float z\n"
                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n");
   const auto m = loadMesh(path);
   ASSERT_FALSE(m.ok());
@@ -130,13 +127,13 @@ TEST(MeshReaderLimits, ABinaryStlHeadedSolidWithBytesAfterItsTrianglesLoads) {
   test::TempDir dir;
   const auto path = dir / "solid-header.stl";
   const std::vector<std::array<float, 9>> tris{{0, 0, 0, 1, 0, 0, 0, 1, 0}, {1, 0, 0, 1, 1, 0, 0, 1, 0}};
-  writeBytes(path, binaryStl("solid exported by a CAD system", tris) + "trailing bytes");
+  test::writeText(path, binaryStl("solid exported by a CAD system", tris) + "trailing bytes");
   const auto m = loadMesh(path);
   ASSERT_TRUE(m.ok()) << m.error().message;
   EXPECT_EQ(m->triangleCount(), 2u);
   EXPECT_EQ(m->vertices.size(), 4u) << "the shared corners welded";
   // ASCII with a NUL byte: still an error naming the offset
-  writeBytes(path, std::string("solid t\nfacet normal 0 0 1\n\0outer loop\n", 38));
+  test::writeText(path, std::string("solid t\nfacet normal 0 0 1\n\0outer loop\n", 38));
   const auto bad = loadMesh(path);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("holds binary data at offset 27"), std::string::npos) << bad.error().message;
@@ -145,7 +142,7 @@ TEST(MeshReaderLimits, ABinaryStlHeadedSolidWithBytesAfterItsTrianglesLoads) {
 TEST(MeshReaderLimits, AnObjEndingInAContinuedLineKeepsItsLastStatement) {
   test::TempDir dir;
   const auto path = dir / "continued.obj";
-  writeBytes(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 \\\n3 \\");
+  test::writeText(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 \\\n3 \\");
   const auto m = loadMesh(path);
   ASSERT_TRUE(m.ok()) << m.error().message;
   EXPECT_EQ(m->triangleCount(), 2u);
@@ -154,7 +151,7 @@ TEST(MeshReaderLimits, AnObjEndingInAContinuedLineKeepsItsLastStatement) {
 TEST(MeshReaderLimits, APlusBeforeAMinusIsNotANumber) {
   test::TempDir dir;
   const auto path = dir / "signs.obj";
-  writeBytes(path, "v +-1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  test::writeText(path, "v +-1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   const auto m = loadMesh(path);
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message.find("line 1: '+-1' is not a number"), std::string::npos) << m.error().message;
