@@ -31,6 +31,9 @@ if(WELDCELL_BUILD_GUI)
   add_subdirectory(translations)
 endif()
 add_subdirectory(packaging)  # cmake --install: the binaries and their data; the build tree's share/weldcell
+if(WELDCELL_BUILD_TESTS OR WELDCELL_BUILD_BENCHMARKS)
+  add_subdirectory(tests/support)  # assimp as the mesh readers' reference
+endif()
 if(WELDCELL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -19,5 +19,6 @@ foreach(src IN LISTS _bench_sources)
     weldcell_add_benchmark(bench_${_n} SOURCES ${src} LIBS weldcell_core)
   endif()
 endforeach()
-# bench_meshload compares geometry's own readers with assimp (geometry/detail/MeshReaders.hpp).
+# bench_meshload compares geometry's own readers (geometry/detail/MeshReaders.hpp) with assimp.
 target_include_directories(bench_meshload PRIVATE ${PROJECT_SOURCE_DIR}/core/geometry/private)
+target_link_libraries(bench_meshload PRIVATE weldcell_assimp_reference)

@@ -1,6 +1,6 @@
 // Loading a large mesh (1.75M triangles) through WeldCell's own readers and, in the same run,
 // through assimp 5.2 as loadMesh did before (assimp's JoinIdenticalVertices, then one vertex per
-// position): binary STL, binary PLY and OBJ text of the same tubular joint.
+// position): binary STL, binary PLY, OBJ and COLLADA text of the same tubular joint.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -12,7 +12,7 @@
 
 #include "geometry/MeshIO.hpp"
 #include "geometry/TubularJoint.hpp"
-#include "geometry/detail/MeshReaders.hpp"
+#include "AssimpMesh.hpp"
 
 namespace {
 
@@ -40,6 +40,21 @@ const std::filesystem::path& largeMesh(const std::string& ext) {
     out.precision(9);
     for (const auto& v : mesh.vertices) out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
     for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  } else if (ext == ".dae") {  // as a CAD exporter writes it: one <triangles> over one position source
+    std::ofstream out(p);
+    out.precision(9);
+    out << "<?xml version=\"1.0\"?>\n<COLLADA version=\"1.4.1\"><asset><unit meter=\"1\"/></asset><library_geometries>"
+           "<geometry id=\"g\"><mesh><source id=\"s\"><float_array id=\"a\" count=\"" << 3 * mesh.vertices.size() << "\">";
+    for (const auto& v : mesh.vertices) out << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+    out << "</float_array><technique_common><accessor source=\"#a\" count=\"" << mesh.vertices.size()
+        << "\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" "
+           "type=\"float\"/></accessor></technique_common></source><vertices id=\"v\"><input semantic=\"POSITION\" "
+           "source=\"#s\"/></vertices><triangles count=\"" << mesh.triangles.size()
+        << "\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>";
+    for (const auto& t : mesh.triangles) out << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+    out << "</p></triangles></mesh></geometry></library_geometries><library_visual_scenes><visual_scene id=\"vs\">"
+           "<node><instance_geometry url=\"#g\"/></node></visual_scene></library_visual_scenes>"
+           "<scene><instance_visual_scene url=\"#vs\"/></scene></COLLADA>\n";
   } else {
     (void)saveMesh(p, mesh);
   }
@@ -62,7 +77,7 @@ void weldAsBefore(TriangleMesh& mesh) {
   mesh.vertices = std::move(kept);
 }
 
-const char* kExt[] = {".stl", ".ply", ".obj"};
+const char* kExt[] = {".stl", ".ply", ".obj", ".dae"};
 
 void BM_LoadOwn(benchmark::State& state) {
   const auto& path = largeMesh(kExt[state.range(0)]);
@@ -75,14 +90,14 @@ void BM_LoadOwn(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(triangles);
   state.SetLabel(kExt[state.range(0)]);
 }
-BENCHMARK(BM_LoadOwn)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_LoadOwn)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_LoadAssimp(benchmark::State& state) {
   const std::string ext = kExt[state.range(0)];
   const auto& path = largeMesh(ext);
   std::size_t triangles = 0;
   for (auto _ : state) {
-    auto m = detail::readWithAssimp(path.string(), {}, {ext.substr(1)});
+    auto m = weldcell::test::readWithAssimp(path.string(), {ext.substr(1)});
     if (!m) {
       state.SkipWithError(m.error().message.c_str());
       break;
@@ -93,6 +108,6 @@ void BM_LoadAssimp(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(triangles);
   state.SetLabel(ext);
 }
-BENCHMARK(BM_LoadAssimp)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_LoadAssimp)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

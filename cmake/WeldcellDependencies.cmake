@@ -14,7 +14,10 @@ find_package(Threads REQUIRED)
 # Debian's VTK and PCL CMake configs need MPI's C component, found before them.
 find_package(MPI REQUIRED COMPONENTS C)
 
-find_package(assimp 5.2 REQUIRED)
+find_package(tinyxml2 9 REQUIRED)  # the COLLADA reader's XML parser
+if(WELDCELL_BUILD_TESTS OR WELDCELL_BUILD_BENCHMARKS)
+  find_package(assimp 5.2 REQUIRED)  # the tests' and benchmarks' reference mesh reader only
+endif()
 find_package(urdfdom REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(ompl 1.5 REQUIRED)

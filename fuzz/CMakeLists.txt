@@ -16,6 +16,5 @@ weldcell_add_fuzzer(fuzz_trajectory FuzzTrajectory.cpp weldcell_project weldcell
 # fuzz_mesh and fuzz_step call geometry only (the other loaders of Harness.hpp are inline and
 # unused there), so `scripts/fuzz fuzz_mesh fuzz_step` builds the geometry library alone.
 weldcell_add_fuzzer(fuzz_mesh FuzzMesh.cpp weldcell_geometry)
-weldcell_add_fuzzer(fuzz_mesh_own FuzzMeshOwn.cpp weldcell_geometry)
 weldcell_add_fuzzer(fuzz_step FuzzStep.cpp weldcell_geometry)
-add_custom_target(fuzzers DEPENDS fuzz_mesh fuzz_mesh_own fuzz_cloud fuzz_urdf fuzz_project fuzz_trajectory fuzz_step)
+add_custom_target(fuzzers DEPENDS fuzz_mesh fuzz_cloud fuzz_urdf fuzz_project fuzz_trajectory fuzz_step)

@@ -32,13 +32,6 @@ inline bool meshInput(const std::uint8_t* data, std::size_t size) {
   return !mesh.ok() || (mesh->isValid() && !mesh->triangles.empty());
 }
 
-/// WeldCell's own mesh readers alone: meshInput's STL, OBJ and PLY (the same first byte, so the
-/// two targets share corpora and regression files); COLLADA (first byte 3 mod 4) is skipped.
-inline bool ownMeshInput(const std::uint8_t* data, std::size_t size) {
-  if (size >= 1 && data[0] % 4 == 3) return true;
-  return meshInput(data, size);
-}
-
 /// A STEP file (IGES is off in readStep: OCCT 7.6's IGES parser is not safe). What loads is a
 /// valid mesh with finite tubes; a joint found gets its exact seams computed (they may fail).
 inline bool stepInput(const std::uint8_t* data, std::size_t size) {

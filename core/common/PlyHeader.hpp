@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// @brief A strict reader of PLY headers (meshes and clouds): checked before assimp or PCL see
+/// @brief A strict reader of PLY headers (meshes and clouds): checked before the mesh reader or PCL see
 /// the file, so that absurd counts and truncated binary bodies get a clear error.
 
 #include <cstdint>

@@ -146,10 +146,7 @@ Result<TriangleMesh> loadMesh(const std::filesystem::path& path, const MeshLoadO
       return Error::parse(name + ": not a text OBJ file (a NUL byte at offset " + std::to_string(nul) + ")");
     read = detail::readObj(name, *bytes, options);
   } else {
-    // COLLADA (the ROS-Industrial robots' meshes) through assimp, after the checks of the
-    // defects assimp 5.2 was found to loop, crash or leak on
-    if (auto st = detail::checkColladaContent(path, *bytes); !st) return st.error();
-    read = detail::readWithAssimp(name, options, {"dae"});
+    read = detail::readCollada(name, *bytes, options);  // the ROS-Industrial robots' meshes
   }
   if (!read) return read.error();
   TriangleMesh mesh = std::move(*read);

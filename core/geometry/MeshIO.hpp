@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// @brief Reading meshes (STL, PLY and OBJ by WeldCell's own readers, COLLADA through assimp) and
-/// writing STL/PLY.
+/// @brief Reading meshes (STL, PLY, OBJ and COLLADA by WeldCell's own readers, STEP through
+/// OpenCASCADE) and writing STL/PLY.
 
 #include <filesystem>
 
@@ -13,11 +13,8 @@ namespace weldcell::geometry {
 struct MeshLoadOptions {
   /// Scale applied to the vertices after loading (URDF `<mesh scale>`).
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-  /// Collada files may declare Y_UP although their vertices are Z-up; ROS tools ignore the
-  /// Collada root transform, and so do we by default.
-  bool ignoreColladaUpAxis = true;
-  /// Merge vertices at exactly the same position (STL stores every triangle's corners apart;
-  /// assimp keeps corners with different normals apart), so closed meshes load watertight.
+  /// Merge vertices at exactly the same position (STL stores every triangle's corners apart,
+  /// COLLADA may repeat positions), so closed meshes load watertight.
   /// Triangles that collapse to a repeated index are dropped.
   bool weldIdenticalVertices = true;
   /// Refuse files larger than this [bytes].
@@ -34,9 +31,9 @@ inline constexpr std::size_t kMaxMeshTriangles = 700'000'000;
 
 /// @brief Loads every triangle of a mesh file in its own units (metres for our files).
 ///
-/// STL (binary and ASCII), PLY (ASCII, binary in either byte order) and OBJ are read by
-/// WeldCell's own bounded readers (core/geometry/private/geometry/detail/), COLLADA by assimp
-/// behind the checks of the defects it was found to have, STEP (.step, .stp) through
+/// STL (binary and ASCII), PLY (ASCII, binary in either byte order), OBJ and COLLADA are read by
+/// WeldCell's own bounded readers (core/geometry/private/geometry/detail/; COLLADA's XML by
+/// tinyxml2, in metres by its <unit>, its up axis ignored as ROS tools do), STEP (.step, .stp) through
 /// OpenCASCADE (readStep: tessellated at its default chord tolerance, in metres). Vertices no triangle uses are dropped;
 /// with weldIdenticalVertices one vertex per position, in the file's order.
 /// Errors name the file and where (line or byte offset): missing, empty, over a limit,

@@ -45,7 +45,7 @@ inline constexpr double kDefaultAccelerationTime = 0.25;
 /// chain. Mimic joints in the chain are rejected. Primitives box / cylinder / sphere and
 /// meshes (with scale) are read; visual and collision geometry stay apart. Errors name the
 /// URDF file and the problem: malformed XML, link not found, no chain from base to tip,
-/// ambiguous tip, missing mesh file, a mesh assimp cannot read.
+/// ambiguous tip, missing mesh file, a mesh that cannot be read (loadMesh's error).
 Result<RobotModel> loadUrdf(const std::filesystem::path& path, const UrdfLoadOptions& options = {});
 
 /// @brief Same as loadUrdf for URDF text. Relative mesh URIs resolve against `baseDir`

@@ -16,13 +16,12 @@ namespace {
 struct Target {
   const char* name;
   std::function<bool(const std::uint8_t*, std::size_t)> run;
-  const char* folder = nullptr;  ///< of tests/data/fuzz/; the name when none
 };
 
 class FuzzRegression : public ::testing::TestWithParam<Target> {};
 
 TEST_P(FuzzRegression, EveryCorpusFileIsHandled) {
-  const auto dir = test::sourceDir() / "tests/data/fuzz" / (GetParam().folder ? GetParam().folder : GetParam().name);
+  const auto dir = test::sourceDir() / "tests/data/fuzz" / GetParam().name;
   ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
@@ -42,9 +41,7 @@ INSTANTIATE_TEST_SUITE_P(Loaders, FuzzRegression,
                          ::testing::Values(Target{"fuzz_mesh", meshInput}, Target{"fuzz_cloud", cloudInput},
                                            Target{"fuzz_urdf", urdfInput}, Target{"fuzz_project", projectInput},
                                            Target{"fuzz_trajectory", trajectoryInput},
-                                           Target{"fuzz_step", stepInput},
-                                           // fuzz_mesh_own's inputs are fuzz_mesh's: one folder
-                                           Target{"fuzz_mesh_own", ownMeshInput, "fuzz_mesh"}),
+                                           Target{"fuzz_step", stepInput}),
                          [](const auto& param) { return std::string(param.param.name); });
 
 }  // namespace

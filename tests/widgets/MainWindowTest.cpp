@@ -181,7 +181,7 @@ class MainWindowTest : public QObject {
 
   void aboutNamesLibraryVersions() {
     const QString text = weldcell::widgets::aboutText();
-    for (const char* lib : {"Qt", "VTK", "PCL", "OMPL", "FCL", "assimp", "Eigen"}) QVERIFY2(text.contains(lib), lib);
+    for (const char* lib : {"Qt", "VTK", "PCL", "OMPL", "FCL", "OpenCASCADE", "Eigen", "tinyxml2"}) QVERIFY2(text.contains(lib), lib);
     QVERIFY(text.contains(QString(qVersion())));
   }
 

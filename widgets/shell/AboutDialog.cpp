@@ -21,11 +21,12 @@ QString aboutText() {
                      "<tr><td>PCL</td><td>%5</td></tr>"
                      "<tr><td>OMPL</td><td>%6</td></tr>"
                      "<tr><td>FCL</td><td>%7</td></tr>"
-                     "<tr><td>assimp</td><td>%8</td></tr>"
+                     "<tr><td>OpenCASCADE</td><td>%8</td></tr>"
                      "<tr><td>Eigen</td><td>%9</td></tr>"
+                     "<tr><td>tinyxml2</td><td>%10</td></tr>"
                      "</table><p>Licensed under the BSD 3-Clause licence.</p>")
       .arg(kVersion, kGitDescribe, qVersion(), vtkVersion::GetVTKVersion(), kPclVersion, kOmplVersion, kFclVersion,
-           kAssimpVersion, kEigenVersion);
+           kOpenCascadeVersion, kEigenVersion, kTinyXml2Version);
 }
 
 void showAboutDialog(QWidget* parent) { QMessageBox::about(parent, QObject::tr("About WeldCell"), aboutText()); }

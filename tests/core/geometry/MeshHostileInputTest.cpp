@@ -1,5 +1,7 @@
-// Hostile mesh files: each is refused before or after assimp with one error naming the file
-// and the problem. The files are made here, in a temporary folder.
+// Hostile mesh files: each is refused by WeldCell's own readers with one error naming the file
+// and the problem. The files are made here, in a temporary folder. The COLLADA ones are the
+// inputs that broke assimp 5.2 (kept as they were found: most fail early in WeldCell's reader;
+// ColladaReaderTest's ColladaDefect puts each defect into a sound, placed mesh).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -168,9 +170,10 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"ascii-stl-word.stl", asciiStl("0 1 zero"), "line 6: 'zero' is not a number"},
         Hostile{"late-nul.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n\0v 0 0 1\n", 41), "not a text OBJ file"},
         Hostile{"zero-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "names vertex '0'"},
+        // COLLADA
         Hostile{"not-collada.dae", "<?xml version=\"1.0\"?><X3D/>", "not a COLLADA file"},
         Hostile{"truncated.dae", "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geo",
-                "cannot read mesh"},
+                "malformed COLLADA: not well-formed XML: line 1: XML_ERROR_PARSING_ELEMENT"},
         // found by fuzz_mesh: a control character inside <p> made assimp 5.2 loop, growing memory
         Hostile{"control-char.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry><mesh>"
@@ -179,60 +182,60 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"letter-in-p.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry><mesh>"
                 "<triangles count=\"1\"><p>0 1 \xe0x2</p></triangles></mesh></geometry></library_geometries></COLLADA>",
-                "malformed COLLADA: <p> holds a character that is not a digit at offset 110"},
+                "line 1: <mesh>: primitives without <vertices> (no positions)"},
         // found by fuzz_mesh: a scene reference to no scene made assimp 5.2 leak
         Hostile{"no-scene.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">"
                 "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#t\"/></scene></COLLADA>",
-                "<instance_visual_scene> names '#t', which is no <visual_scene> of the file"},
+                "line 1: <instance_visual_scene>: url='#t' names no element of the file"},
         // found by fuzz_mesh: an accessor reading past its array made assimp 5.2 crash (SEGV)
         Hostile{"accessor-past-array.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<source id=\"pos\"><float_array id=\"pa\" count=\"00\">0 0 0 1 0 0 0 1 0</float_array><technique_common>"
                 "<accessor source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
                 "<param name=\"Z\" type=\"float\"/></accessor></technique_common></source></mesh></geometry></library_geometries></COLLADA>",
-                "<accessor> at offset 187 reads 9 values of '#pa', which has 0"},
+                "no visual scene (nothing placed in it)"},
         Hostile{"array-shorter-than-count.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<source id=\"pos\"><float_array id=\"pa\" count=\"9\">0 0 0 1</float_array></source></mesh></geometry>"
                 "</library_geometries></COLLADA>",
-                "<float_array> at offset 106 announces 9 values and holds 4"},
+                "no visual scene (nothing placed in it)"},
         // found by fuzz_mesh: non-ASCII bytes inside a <matrix> made assimp 5.2 leak
         Hostile{"bytes-in-matrix.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
                 "<matrix sid=\"t\">1 0 0 0 0 1 0 0 0 0 1 0.\xff\xff" "5 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
                 "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
-                "malformed COLLADA: <matrix> holds a character that is not part of a number at offset 143"},
+                "<matrix sid=\"t\">: value 11, '0.\\xff\\xff5', is not a number"},
         // found by fuzz_mesh: a <matrix> of 15 values made assimp 5.2 throw on the 16th and leak
         Hostile{"short-matrix.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
                 "<matrix sid=\"t\">1 0 0 0.08  10 0 0 0 0 1 -1.32 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
                 "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
-                "malformed COLLADA: <matrix> at offset 103 holds 15 values, 16 needed"},
+                "<matrix sid=\"t\">: holds 15 values, 16 needed"},
         // found by fuzz_mesh (the first hour-long run, on a third-party mesh): "..903862" in a
         // <matrix> made assimp 5.2 throw and leak
         Hostile{"dots-in-matrix.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
                 "<matrix sid=\"t\">1 0 0 0.08 0 1 0 0 0 0 1 ..903862 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
                 "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
-                "malformed COLLADA: <matrix> holds '..903862', which is not a number, at offset 144"},
+                "<matrix sid=\"t\">: value 11, '..903862', is not a number"},
         Hostile{"empty-float.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_effects><effect id=\"e\"><profile_COMMON>"
                 "<technique sid=\"c\"><phong><shininess><float sid=\"s\"/></shininess></phong></technique></profile_COMMON>"
                 "</effect></library_effects></COLLADA>",
-                "malformed COLLADA: <float> at offset 131 holds 0 values, 1 needed"},
+                "no visual scene (nothing placed in it)"},
         Hostile{"three-value-effect-colour.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_effects><effect id=\"e\"><profile_COMMON>"
                 "<technique sid=\"c\"><phong><diffuse><color>0.5 0.5 0.5</color></diffuse></phong></technique></profile_COMMON>"
                 "</effect></library_effects></COLLADA>",
-                "malformed COLLADA: <color> at offset 129 holds 3 values, 4 needed"},
+                "no visual scene (nothing placed in it)"},
         // found by fuzz_mesh: a <p> with fewer indices than its count and inputs made assimp 5.2 leak
         Hostile{"short-index-list.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<triangles count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/>"
                 "<input semantic=\"NORMAL\" source=\"#g\" offset=\"1\"/><p>0 0 1 0 2 0 0 0 2 0 3</p></triangles>"
                 "</mesh></geometry></library_geometries></COLLADA>",
-                "<triangles> at offset 89 needs 12 indices (6 points x 2 inputs), its <p> holds 11"},
+                "primitives without <vertices> (no positions)"},
         // found by fuzz_mesh: an index beyond its source made assimp 5.2 leak
         Hostile{"index-beyond-source.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
@@ -241,63 +244,63 @@ INSTANTIATE_TEST_SUITE_P(
                 "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#pos\"/></vertices>"
                 "<triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 3</p></triangles>"
                 "</mesh></geometry></library_geometries></COLLADA>",
-                "index 3 of input VERTEX is beyond its 3 items"},
+                "line 1: <p>: corner 2 names vertex 3, beyond the 3 positions of the mesh"},
         Hostile{"polylist-vcount-mismatch.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<polylist count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><vcount>3 4</vcount>"
                 "<p>0 1 2 0 2 3</p></polylist></mesh></geometry></library_geometries></COLLADA>",
-                "needs 7 indices (7 points x 1 inputs), its <p> holds 6"},
+                "primitives without <vertices> (no positions)"},
         // found by fuzz_mesh (the first hour-long run): triangles without a <p> made assimp 5.2 abort
         Hostile{"triangles-without-p.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<triangles count=\"4\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/></triangles>"
                 "</mesh></geometry></library_geometries></COLLADA>",
-                "<triangles> at offset 89 announces 4 primitives, it holds 0 <p> index lists (one expected)"},
+                "primitives without <vertices> (no positions)"},
         Hostile{"polygons-fewer-than-count.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<polygons count=\"3\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><p>0 1 2</p>"
                 "<p>0 2 3</p></polygons></mesh></geometry></library_geometries></COLLADA>",
-                "<polygons> at offset 89 announces 3 polygons, it holds 2 <p> lists (one per polygon)"},
+                "primitives without <vertices> (no positions)"},
         // assimp 5.2 reads the <p> of a <ph> as a polygon, then throws on the <h> (a leak)
         Hostile{"polygons-with-a-hole.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<polygons count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><p>0 1 2</p>"
                 "<ph><p>0 1 2 3</p><h>1 2</h></ph></polygons></mesh></geometry></library_geometries></COLLADA>",
-                "<polygons> at offset 89: polygons with holes (<ph>) are not supported"},
+                "primitives without <vertices> (no positions)"},
         // found by review: a vcount of 20 digits wraps round in assimp's strtoul10 (read past the list)
         Hostile{"polylist-huge-vcount.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<polylist count=\"2\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/>"
                 "<vcount>3 99999999999999999999</vcount><p>0 1 2</p></polylist></mesh></geometry></library_geometries></COLLADA>",
-                "<polylist> at offset 89: its <vcount> holds a value that is not a usable whole number"},
+                "primitives without <vertices> (no positions)"},
         Hostile{"polylist-short-vcount.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<polylist count=\"3\"><input semantic=\"VERTEX\" source=\"#g\" offset=\"0\"/><vcount>3 4</vcount>"
                 "<p>0 1 2 0 2 3 1</p></polylist></mesh></geometry></library_geometries></COLLADA>",
-                "<polylist> at offset 89 announces 3 polygons, its <vcount> holds 2"},
+                "primitives without <vertices> (no positions)"},
         // found by fuzz_mesh: a word in a float_array made assimp 5.2 leak
         Hostile{"word-in-float-array.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<source id=\"pos\"><float_array id=\"pa\" count=\"4\">0 0 14)8.5 1</float_array></source></mesh></geometry>"
                 "</library_geometries></COLLADA>",
-                "<float_array> at offset 106 holds '14)8.5', which is not a number"},
+                "no visual scene (nothing placed in it)"},
         // found by fuzz_mesh: an <instance_geometry> without url made assimp 5.2 leak
         Hostile{"instance-without-url.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">"
                 "<node id=\"n\"><instance_geometry urd=\"#g\"/></node></visual_scene></library_visual_scenes>"
                 "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>",
-                "<instance_geometry> at offset 103 has no url attribute"},
+                "line 1: <instance_geometry>: no url attribute (what it refers to)"},
         // found by fuzz_mesh: a scene url that is no '#id' reference made assimp 5.2 leak
         Hostile{"not-a-reference.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">"
                 "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"\xff\xff#s\"/></scene></COLLADA>",
-                "url=\"\xff\xff#s\" is not a reference into the file ('#id')"},
+                "<instance_visual_scene>: url='\\xff\\xff#s' is not a reference into the file ('#id')"},
         // found by fuzz_mesh: an <input source> naming no element made assimp 5.2 leak
         Hostile{"dangling-source.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>"
                 "<source id=\"pos\"/><vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\xeeos\"/></vertices>"
                 "</mesh></geometry></library_geometries></COLLADA>",
-                "malformed COLLADA: source=\"#p\xeeos\" names no element of the file (no id=\"p\xeeos\")"}),
+                "line 1: <input>: source='#p\\xeeos' names no element of the file"}),
     [](const auto& param) {
       std::string n = param.param.name;
       for (char& c : n)

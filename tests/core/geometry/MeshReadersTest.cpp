@@ -1,6 +1,6 @@
-// WeldCell's own STL, PLY and OBJ readers: every format and index form, and every real mesh of
-// resources/ and ../shared/data read to the same triangles as assimp 5.2 read them (the
-// independent reference, registered here for the simple formats it no longer reads in loadMesh).
+// WeldCell's own STL, PLY, OBJ and COLLADA readers: every format and index form, and every real
+// mesh of resources/ and ../shared/data read to the same triangles as assimp 5.2 reads them (the
+// independent reference, tests/support/AssimpMesh: loadMesh no longer uses it).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +12,7 @@
 #include "common/Diagnostics.hpp"
 #include "geometry/MeshIO.hpp"
 #include "geometry/TubularJoint.hpp"
+#include "AssimpMesh.hpp"
 #include "geometry/detail/MeshReaders.hpp"
 
 namespace weldcell::geometry {
@@ -38,7 +39,7 @@ std::vector<std::array<Eigen::Vector3d, 3>> corners(const TriangleMesh& m) {
 std::vector<std::array<Eigen::Vector3d, 3>> assimpCorners(const std::filesystem::path& path) {
   std::string ext = path.extension().string().substr(1);
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  auto mesh = detail::readWithAssimp(path.string(), {}, {ext});
+  auto mesh = test::readWithAssimp(path.string(), {ext});
   EXPECT_TRUE(mesh.ok()) << (mesh.ok() ? "" : mesh.error().message);
   std::vector<std::array<Eigen::Vector3d, 3>> out;
   if (!mesh.ok()) return out;
@@ -149,6 +150,52 @@ std::string obj(const TriangleMesh& m) {
   return s.str();
 }
 
+/// A COLLADA of `m` as a CAD exporter might write it: millimetres (<unit meter="0.001">), the
+/// positions in the frame of a node turned 30 degrees about z and moved (so only the node's
+/// transforms put them back), instanced from <library_nodes>; the first half of the triangles a
+/// <triangles> element, the rest a <polylist>, both with a normal input beside the vertex one.
+std::string collada(const TriangleMesh& m) {
+  const Eigen::Affine3d node = Eigen::Translation3d(100.0, -20.0, 5.0) * Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ());
+  std::ostringstream s;
+  s.precision(12);
+  s << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+       "version=\"1.4.1\">\n  <asset><unit name=\"millimetre\" meter=\"0.001\"/><up_axis>Y_UP</up_axis></asset>\n"
+       "  <library_geometries><geometry id=\"joint-mesh\"><mesh>\n    <source id=\"pos\"><float_array id=\"pos-array\" count=\""
+    << 3 * m.vertices.size() << "\">";
+  for (const auto& v : m.vertices) {
+    const Eigen::Vector3d p = node.inverse() * (1000.0 * v);
+    s << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  }
+  s << "</float_array><technique_common><accessor source=\"#pos-array\" count=\"" << m.vertices.size()
+    << "\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" "
+       "type=\"float\"/></accessor></technique_common></source>\n"
+       "    <source id=\"nrm\"><float_array id=\"nrm-array\" count=\"3\">0 0 1</float_array><technique_common>"
+       "<accessor source=\"#nrm-array\" count=\"1\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" "
+       "type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common></source>\n"
+       "    <vertices id=\"verts\"><input semantic=\"POSITION\" source=\"#pos\"/></vertices>\n";
+  const std::size_t half = m.triangles.size() / 2;
+  auto corners = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i)
+      for (int k = 0; k < 3; ++k) s << m.triangles[i][k] << " 0 ";
+  };
+  const std::string inputs = "<input semantic=\"VERTEX\" source=\"#verts\" offset=\"0\"/><input semantic=\"NORMAL\" "
+                             "source=\"#nrm\" offset=\"1\"/>";
+  s << "    <triangles material=\"chord\" count=\"" << half << "\">" << inputs << "<p>";
+  corners(0, half);
+  s << "</p></triangles>\n    <polylist material=\"brace\" count=\"" << m.triangles.size() - half << "\">" << inputs << "<vcount>";
+  for (std::size_t i = half; i < m.triangles.size(); ++i) s << "3 ";
+  s << "</vcount><p>";
+  corners(half, m.triangles.size());
+  const Eigen::Vector3d t = node.translation();
+  s << "</p></polylist>\n  </mesh></geometry></library_geometries>\n"
+       "  <library_nodes><node id=\"part\"><translate>"
+    << t.x() << ' ' << t.y() << ' ' << t.z() << "</translate><rotate>0 0 1 30</rotate><instance_geometry url=\"#joint-mesh\"/>"
+    << "</node></library_nodes>\n"
+       "  <library_visual_scenes><visual_scene id=\"scene\"><node id=\"root\"><instance_node url=\"#part\"/></node>"
+       "</visual_scene></library_visual_scenes>\n  <scene><instance_visual_scene url=\"#scene\"/></scene>\n</COLLADA>\n";
+  return s.str();
+}
+
 class EveryFormat : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryFormat, LoadsTheJointAsWrittenAndAsAssimpReadsIt) {
@@ -180,21 +227,26 @@ TEST_P(EveryFormat, LoadsTheJointAsWrittenAndAsAssimpReadsIt) {
   if (kind == "obj") {
     writeBytes(path = dir / "joint.obj", obj(original));
   }
+  if (kind == "collada") {
+    writeBytes(path = dir / "joint.dae", collada(original));
+  }
   auto loaded = loadMesh(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   EXPECT_TRUE(loaded->isWatertight()) << kind << ": corners at the same position are one vertex again";
   EXPECT_EQ(loaded->vertexCount(), original.vertexCount());
   // as written (float precision but for the double PLY), triangle by triangle
-  expectSameTriangles(corners(*loaded), corners(original), kind == "double-ply" ? 1e-15 : 2e-7, kind + " vs the original");
+  // (COLLADA's 12 digits, in millimetres, through the node's transforms: 1e-11 m)
+  const double asWritten = kind == "double-ply" ? 1e-15 : kind == "collada" ? 1e-11 : 2e-7;
+  expectSameTriangles(corners(*loaded), corners(original), asWritten, kind + " vs the original");
   EXPECT_NEAR(loaded->signedVolume(), original.signedVolume(), 1e-6 * original.signedVolume());
   // and as assimp 5.2 reads the same file (it keeps floats)
   if (kind != "faces-first-ply")  // assimp 5.2 cannot read faces before vertices
-    expectSameTriangles(corners(*loaded), assimpCorners(path), 2e-7, kind + " vs assimp");
+    expectSameTriangles(corners(*loaded), assimpCorners(path), kind == "collada" ? 1e-6 : 2e-7, kind + " vs assimp");
 }
 
 INSTANTIATE_TEST_SUITE_P(MeshReaders, EveryFormat,
                          ::testing::Values("binary-stl", "ascii-stl", "double-ply", "ascii-ply", "little-endian-ply",
-                                           "big-endian-ply", "faces-first-ply", "obj"),
+                                           "big-endian-ply", "faces-first-ply", "obj", "collada"),
                          [](const auto& p) {
                            std::string n = p.param;
                            std::replace(n.begin(), n.end(), '-', '_');
@@ -209,7 +261,7 @@ std::vector<std::filesystem::path> meshesUnder(const std::filesystem::path& root
     if (!e.is_regular_file() || e.path().string().find("fuzz") != std::string::npos) continue;
     std::string ext = e.path().extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".stl" || ext == ".obj") out.push_back(e.path());
+    if (ext == ".stl" || ext == ".obj" || ext == ".dae") out.push_back(e.path());
     if (ext == ".ply" && test::readText(e.path()).find("element face") != std::string::npos) out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());
@@ -229,11 +281,16 @@ TEST(MeshReadersTest, EveryBundledMeshLoadsToAssimpsTriangles) {
 TEST(MeshReadersTest, EveryThirdPartyMeshLoadsToAssimpsTriangles) {
   const auto meshes = meshesUnder(test::sharedDataDir());
   if (meshes.empty()) GTEST_SKIP() << "../shared/data is absent";
+  std::size_t dae = 0;
   for (const auto& p : meshes) {
     auto ours = loadMesh(p);
     ASSERT_TRUE(ours.ok()) << ours.error().message;
-    expectSameTriangles(corners(*ours), assimpCorners(p), 1e-9, p.string());
+    // assimp reads COLLADA's numbers as floats, WeldCell as doubles: 1e-6 m on a 1-m link
+    const bool collada = p.extension() == ".dae";
+    dae += collada ? 1 : 0;
+    expectSameTriangles(corners(*ours), assimpCorners(p), collada ? 1e-6 : 1e-9, p.string());
   }
+  EXPECT_GE(dae, 23u) << "the ROS-Industrial robots' COLLADA meshes";
 }
 
 TEST(MeshReadersTest, PolygonsAreTriangulatedConcaveOnesByEarClipping) {

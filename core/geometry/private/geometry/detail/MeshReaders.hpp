@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// @brief Private to core/geometry: WeldCell's own readers of the simple mesh formats (STL,
-/// PLY, OBJ), and assimp for COLLADA behind its checks.
+/// @brief Private to core/geometry: WeldCell's own mesh readers (STL, PLY, OBJ and
+/// COLLADA).
 ///
 /// Each reader takes the whole file, is bounded by the load options (triangles, polygon size)
 /// and returns the mesh as the file holds it (every vertex, polygons triangulated); loadMesh
@@ -10,7 +10,6 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <set>
 #include <string>
 #include <string_view>
 
@@ -34,16 +33,12 @@ Result<TriangleMesh> readPlyMesh(const std::string& file, std::string_view bytes
 /// smoothing groups, materials, lines and points ignored (one note to the diagnostics sink).
 Result<TriangleMesh> readObj(const std::string& file, std::string_view bytes, const MeshLoadOptions& options);
 
-/// @brief A file through assimp 5.2 with only the importers of `extensions` registered
-/// ("dae" in loadMesh; the tests and the benchmark also compare the simple formats with it).
-/// Node transforms applied. The caller checks the file before (COLLADA: checkColladaContent).
-Result<TriangleMesh> readWithAssimp(const std::string& file, const MeshLoadOptions& options,
-                                    const std::set<std::string>& extensions);
-
-/// @brief COLLADA text: a <COLLADA> element, no control character (XML 1.0 allows none but
-/// tab, LF, CR), references resolve, data arrays and accessors agree, numbers where
-/// assimp reads numbers, index lists as long as their counts and inputs say (each a defect assimp 5.2 loops, crashes or leaks on; found by fuzz_mesh).
-Status checkColladaContent(const std::filesystem::path& path, const std::string& text);
+/// @brief COLLADA 1.4/1.5 (ColladaReader.cpp, ColladaGeometry.cpp): the visual scene's nodes
+/// (matrix, translate, rotate, scale, lookat; instance_node, instance_geometry, a skin's bind
+/// shape, a morph's base) placing each <geometry>'s <mesh> (<triangles>, <polylist>,
+/// <polygons>, <trifans>, <tristrips>; polygons triangulated) in metres by the file's <unit>;
+/// its up axis ignored, as ROS tools do. Every geometry of the file is read, placed or not.
+Result<TriangleMesh> readCollada(const std::string& file, std::string_view bytes, const MeshLoadOptions& options);
 
 /// @brief Concave faces with more corners are refused.
 inline constexpr std::size_t kMaxConcaveCorners = 1024;

@@ -1,5 +1,6 @@
-// assimp 5.2 behind WeldCell's checks: COLLADA in loadMesh; the tests and the benchmark also
-// read the simple formats with it, to compare WeldCell's own readers against.
+// assimp 5.2 as an independent reference for the tests and the benchmark: WeldCell's own mesh
+// readers (STL, PLY, OBJ, COLLADA) are compared with what assimp reads from the same file.
+// Only ever given files known to be good: assimp 5.2 crashes, loops or leaks on damaged ones.
 #include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -8,9 +9,9 @@
 #include <algorithm>
 #include <vector>
 
-#include "geometry/detail/MeshReaders.hpp"
+#include "AssimpMesh.hpp"
 
-namespace weldcell::geometry::detail {
+namespace weldcell::test {
 namespace {
 
 Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
@@ -21,7 +22,7 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
 
 /// Walks the node tree; indices are checked against the scene (assimp validates too, this is
 /// the second line of defence). Returns false when the scene is inconsistent.
-bool collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& parent, TriangleMesh& out, int depth) {
+bool collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& parent, geometry::TriangleMesh& out, int depth) {
   if (node == nullptr || depth > 256) return false;
   const Eigen::Matrix4d T = parent * toEigen(node->mTransformation);
   for (unsigned i = 0; i < node->mNumMeshes; ++i) {
@@ -75,10 +76,11 @@ void restrictImporters(Assimp::Importer& importer, const std::set<std::string>& 
 
 }  // namespace
 
-Result<TriangleMesh> readWithAssimp(const std::string& file, const MeshLoadOptions& options, const std::set<std::string>& extensions) {
+Result<geometry::TriangleMesh> readWithAssimp(const std::string& file, const std::set<std::string>& extensions,
+                                              std::size_t maxTriangles) {
   Assimp::Importer importer;
   restrictImporters(importer, extensions);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, options.ignoreColladaUpAxis);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);  // as ROS tools and loadMesh do
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = nullptr;
   try {
@@ -91,12 +93,12 @@ Result<TriangleMesh> readWithAssimp(const std::string& file, const MeshLoadOptio
   }
   if (scene == nullptr || scene->mRootNode == nullptr)
     return Error::parse(file + ": cannot read mesh: " + std::string(importer.GetErrorString()));
-  if (const auto faces = countFaces(scene, scene->mRootNode, options.maxTriangles, 0); faces > options.maxTriangles)
-    return Error::invalid(file + ": mesh has more than " + std::to_string(options.maxTriangles) + " triangles, over the limit");
-  TriangleMesh mesh;
+  if (const auto faces = countFaces(scene, scene->mRootNode, maxTriangles, 0); faces > maxTriangles)
+    return Error::invalid(file + ": mesh has more than " + std::to_string(maxTriangles) + " triangles, over the limit");
+  geometry::TriangleMesh mesh;
   if (!collect(scene, scene->mRootNode, Eigen::Matrix4d::Identity(), mesh, 0))
     return Error::parse(file + ": inconsistent mesh (bad index or node tree too deep)");
   return mesh;
 }
 
-}  // namespace weldcell::geometry::detail
+}  // namespace weldcell::test
