@@ -1,4 +1,7 @@
 // libFuzzer target: the STEP reader with tube finding and the exact seam (see Harness.hpp).
+// It reads in-process (StepReadOptions::isolate = false, set in Harness.hpp's stepInput): an
+// isolated read would run OCCT's parser in a forked child, outside libFuzzer's coverage, and turn
+// its crashes and hangs into errors instead of findings.
 #include <sanitizer/lsan_interface.h>
 
 #include "Harness.hpp"

@@ -40,6 +40,9 @@ inline bool stepInput(const std::uint8_t* data, std::size_t size) {
   options.maxFileBytes = 1u << 20;
   options.maxTriangles = 200'000;
   options.chordTolerance = 1e-3;
+  // In this process: libFuzzer measures the coverage of, and catches the crashes and hangs in, its
+  // own process only; in readStep's child process (the default) OCCT's parser would go unseen.
+  options.isolate = false;
   const auto part = geometry::readStep(file.write(data, size), options);
   if (!part.ok()) return true;
   if (part->mesh.empty() || !part->mesh.isValid()) return false;

@@ -5,6 +5,7 @@
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
+#include <BinTools.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
@@ -49,15 +50,20 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <unordered_map>
 
 #include "common/Diagnostics.hpp"
 #include "common/InputFile.hpp"
+#include "common/IsolatedCall.hpp"
 #include "geometry/detail/OcctSession.hpp"
+#include "geometry/detail/StepChildAnswer.hpp"
 #include "geometry/detail/StepReferences.hpp"
 
 namespace weldcell::geometry {
@@ -68,7 +74,18 @@ namespace {
 std::mutex failureMutex;
 std::string firstFailure;
 /// Messages forwarded per read at most (a hostile file can make OCCT report thousands).
-std::atomic<int> messageBudget{200};
+constexpr int kMessagesPerRead = 200;
+std::atomic<int> messageBudget{kMessagesPerRead};
+
+/// In a read's child process only (one thread there): where OCCT's messages and its first failure
+/// are kept, for the parent. The child takes no lock another thread of the parent may have held at
+/// the fork (failureMutex, the diagnostics sink's) and calls no handler of the parent's (the GUI's
+/// log dock).
+struct ChildMessages {
+  std::string firstFailure;
+  std::vector<Diagnostic> forwarded;
+};
+ChildMessages* childMessages = nullptr;
 
 /// OCCT's messages to the diagnostics sink: failures as warnings, alarms and warnings as debug.
 class DiagnosticsPrinter : public Message_Printer {
@@ -76,12 +93,18 @@ class DiagnosticsPrinter : public Message_Printer {
   void send(const TCollection_AsciiString& text, const Message_Gravity gravity) const override {
     if (gravity < Message_Warning) return;
     std::string s(text.ToCString());
+    const Severity severity = gravity == Message_Fail ? Severity::Warning : Severity::Debug;
+    if (childMessages != nullptr) {
+      if (gravity == Message_Fail && childMessages->firstFailure.empty()) childMessages->firstFailure = s;
+      if (messageBudget.fetch_sub(1) > 0) childMessages->forwarded.push_back({severity, "occt", std::move(s)});
+      return;
+    }
     if (gravity == Message_Fail) {
       std::lock_guard lock(failureMutex);
       if (firstFailure.empty()) firstFailure = s;
     }
     if (messageBudget.fetch_sub(1) <= 0) return;
-    diagnostics::report(gravity == Message_Fail ? Severity::Warning : Severity::Debug, "occt", std::move(s));
+    diagnostics::report(severity, "occt", std::move(s));
   }
 };
 
@@ -102,8 +125,12 @@ std::mutex& occtDataExchangeMutex() {
 }
 
 std::string takeOcctFailure() {
-  std::lock_guard lock(failureMutex);
   std::string s;
+  if (childMessages != nullptr) {
+    s.swap(childMessages->firstFailure);
+    return s;
+  }
+  std::lock_guard lock(failureMutex);
   s.swap(firstFailure);
   return s;
 }
@@ -305,8 +332,15 @@ struct Part {
   bool solid;
 };
 
-Result<StepPart> readLocked(const std::filesystem::path& path, const std::string& name, Format format,
-                            const StepReadOptions& options) {
+/// What OCCT's translation gives: the shape, in the session length unit.
+struct Translation {
+  TopoDS_Shape shape;
+  double metresPerUnit = 1.0;
+};
+
+/// OCCT's parse, the entity checks and the transfer: what may hang or crash on a damaged file
+/// (in the child process when the read is isolated; in-process under occtDataExchangeMutex).
+Result<Translation> translate(const std::filesystem::path& path, const std::string& name, Format format) {
   std::unique_ptr<XSControl_Reader> reader;
   if (format == Format::Step)
     reader = std::make_unique<STEPControl_Reader>();
@@ -315,7 +349,7 @@ Result<StepPart> readLocked(const std::filesystem::path& path, const std::string
   // The controller exists now; shapes come out in metres whatever the file's unit.
   Interface_Static::SetCVal("xstep.cascade.unit", "M");
   (void)detail::takeOcctFailure();
-  detail::messageBudget = 200;
+  detail::messageBudget = detail::kMessagesPerRead;
   const IFSelect_ReturnStatus status = reader->ReadFile(path.string().c_str());
   if (status != IFSelect_RetDone) {
     const std::string why = detail::takeOcctFailure();
@@ -327,11 +361,20 @@ Result<StepPart> readLocked(const std::filesystem::path& path, const std::string
     if (auto brep = checkBrepEntities(reader->Model(), name); !brep) return brep.error();
   const int roots = reader->TransferRoots();
   if (roots <= 0 || reader->NbShapes() <= 0) return Error::parse(name + ": no shape in it (nothing to transfer)");
-  TopoDS_Shape shape = reader->OneShape();
-  if (shape.IsNull()) return Error::parse(name + ": no shape in it (nothing transferred)");
+  Translation out;
+  out.shape = reader->OneShape();
+  if (out.shape.IsNull()) return Error::parse(name + ": no shape in it (nothing transferred)");
   // The transfer converted to the session unit (set to metres above); should anything have
-  // changed it since, scale to metres here.
-  const double metresPerUnit = UnitsMethods::GetCasCadeLengthUnit(UnitsMethods_LengthUnit_Millimeter) / 1000.0;
+  // changed it since, tessellate() scales to metres.
+  out.metresPerUnit = UnitsMethods::GetCasCadeLengthUnit(UnitsMethods_LengthUnit_Millimeter) / 1000.0;
+  return out;
+}
+
+/// The translated shape in metres, its parts, tessellation, cylinders, tubes and joint (always
+/// in this process, under occtDataExchangeMutex).
+Result<StepPart> tessellate(Translation translation, const std::string& name, const StepReadOptions& options) {
+  TopoDS_Shape shape = std::move(translation.shape);
+  const double metresPerUnit = translation.metresPerUnit;
   if (!(metresPerUnit > 0.0) || !std::isfinite(metresPerUnit))
     return Error::failed(name + ": OpenCASCADE's session length unit is not a length");
   if (std::abs(metresPerUnit - 1.0) > 1e-12) {
@@ -430,6 +473,109 @@ Result<StepPart> readLocked(const std::filesystem::path& path, const std::string
   return out;
 }
 
+constexpr double kMaxTimeLimitSeconds = 3600.0;
+
+std::string secondsText(double s) {
+  std::array<char, 32> text{};
+  const auto end = std::to_chars(text.data(), text.data() + text.size(), s, std::chars_format::general).ptr;
+  return std::string(text.data(), end);
+}
+
+/// `read()` with OCCT's exceptions (and any other) as the read's error.
+template <typename Read>
+auto guarded(const std::string& name, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const Standard_Failure& e) {
+    const char* what = e.GetMessageString();
+    return Error::parse(name + ": OpenCASCADE failed on it (" + e.DynamicType()->Name() +
+                        (what != nullptr && *what != '\0' ? std::string(": ") + what : std::string()) + ")");
+  } catch (const std::exception& e) {
+    return Error::parse(name + ": reading it failed: " + e.what());
+  } catch (...) {
+    return Error::parse(name + ": reading it failed (an unknown exception)");
+  }
+}
+
+/// The child's job: translate, then the shape (BinTools) or the error, with OCCT's messages.
+std::string translateInChild(const std::filesystem::path& path, const std::string& name, Format format) {
+  detail::ChildMessages messages;
+  detail::childMessages = &messages;
+  detail::StepChildAnswer answer;
+  answer.shape = guarded(name, [&]() -> Result<detail::ShapeBytes> {
+    auto translation = translate(path, name, format);
+    if (!translation) return translation.error();
+    std::ostringstream brep(std::ios::binary);
+    BinTools::Write(translation->shape, brep, Standard_False, Standard_False, BinTools_FormatVersion_CURRENT);
+    if (!brep) return Error::failed(name + ": the translated shape could not be serialised for the reader's parent");
+    return detail::ShapeBytes{translation->metresPerUnit, std::move(brep).str()};
+  });
+  answer.messages = std::move(messages.forwarded);
+  return detail::encode(answer);
+}
+
+/// The isolated read: OCCT's translation in a child process with a time limit (common/IsolatedCall),
+/// the tessellation here. A hang or a crash of OCCT's parser ends the child, not this process, and
+/// what a read leaves behind stays in its child: every read starts from this process's state
+/// (fuzz_step: after 77 damaged files in one process the 78th spun forever; OCCT's parser reads
+/// memory there that it never initialised, so what earlier reads left in the heap matters).
+Result<StepPart> readIsolated(const std::filesystem::path& path, const std::string& name, Format format,
+                              const StepReadOptions& options) {
+  IsolatedCallLimits limits;
+  limits.seconds = options.timeLimitSeconds;
+  // The binary B-rep is smaller than the STEP text that made it; a margin for IGES and small files.
+  limits.maxAnswerBytes = std::max<std::size_t>(64u << 20, options.maxFileBytes > (SIZE_MAX >> 2)
+                                                               ? SIZE_MAX
+                                                               : 4 * options.maxFileBytes);
+  std::optional<IsolatedCall> call;
+  {
+    // The fork copies OCCT's state while no other read is inside OCCT in this process (an
+    // in-process read or another isolated read's tessellation, both under this mutex). The child
+    // runs without it: two isolated reads may translate at once, each in its own process.
+    std::lock_guard lock(detail::occtDataExchangeMutex());
+    call.emplace([&]() -> Result<std::string> { return translateInChild(path, name, format); }, limits);
+  }
+  const IsolatedOutcome outcome = call->wait();
+  const std::string stopped = "; the read was stopped";
+  switch (outcome.ending) {
+    case IsolatedEnding::Answered: break;
+    case IsolatedEnding::TimedOut:
+      return Error::failed(name + ": OpenCASCADE did not finish reading it within " + secondsText(limits.seconds) +
+                           " s (a damaged file?)" + stopped);
+    case IsolatedEnding::Crashed: {
+      const char* signal = ::strsignal(outcome.signal);
+      return Error::parse(name + ": OpenCASCADE crashed reading it (" +
+                          (signal != nullptr ? std::string(signal) : "signal " + std::to_string(outcome.signal)) + ")" +
+                          stopped);
+    }
+    case IsolatedEnding::AnswerTooLarge:
+      return Error::unsupported(name + ": the shape OpenCASCADE read is larger than " +
+                                std::to_string(limits.maxAnswerBytes) + " bytes" + stopped);
+    case IsolatedEnding::NoAnswer:
+      return Error::failed(name + ": OpenCASCADE's read of it " + outcome.answer.error().message);
+    case IsolatedEnding::NotStarted:
+      return Error{outcome.answer.error().code,
+                   name + ": the read's process could not be started (" + outcome.answer.error().message + ")"};
+  }
+  if (!outcome.answer.ok()) return outcome.answer.error().withContext(name);
+  auto answer = detail::decode(outcome.answer.value());
+  if (!answer) return Error::failed(name + ": the answer of the read's process is damaged");
+  for (Diagnostic& d : answer->messages) diagnostics::report(d.severity, d.source, std::move(d.message));
+  if (!answer->shape) return answer->shape.error();
+
+  std::lock_guard lock(detail::occtDataExchangeMutex());
+  detail::messageBudget = std::max(0, detail::kMessagesPerRead - static_cast<int>(answer->messages.size()));
+  return guarded(name, [&]() -> Result<StepPart> {
+    Translation translation;
+    translation.metresPerUnit = answer->shape->metresPerUnit;
+    std::istringstream brep(std::move(answer->shape->brep), std::ios::binary);
+    BinTools::Read(translation.shape, brep);
+    if (translation.shape.IsNull())
+      return Error::failed(name + ": the shape of the read's process could not be read back");
+    return tessellate(std::move(translation), name, options);
+  });
+}
+
 }  // namespace
 
 const std::vector<std::string>& supportedStepExtensions() {
@@ -448,6 +594,9 @@ Result<StepPart> readStep(const std::filesystem::path& path, const StepReadOptio
     return Error::invalid(name + ": chordTolerance " + std::to_string(options.chordTolerance) + " m outside [1e-6, 1]");
   if (!(options.angularTolerance >= 0.01 && options.angularTolerance <= 1.0))
     return Error::invalid(name + ": angularTolerance " + std::to_string(options.angularTolerance) + " rad outside [0.01, 1]");
+  if (!(options.timeLimitSeconds > 0.0 && options.timeLimitSeconds <= kMaxTimeLimitSeconds))
+    return Error::invalid(name + ": timeLimitSeconds " + secondsText(options.timeLimitSeconds) + " s outside (0, " +
+                          secondsText(kMaxTimeLimitSeconds) + "]");
   const std::string ext = lowerExtension(path);
   const Format format = (ext == ".igs" || ext == ".iges") ? Format::Iges : Format::Step;
   const char* kind = format == Format::Step ? "STEP" : "IGES";
@@ -459,19 +608,16 @@ Result<StepPart> readStep(const std::filesystem::path& path, const StepReadOptio
   if (auto ok = format == Format::Step ? checkStepFile(path, name) : checkIgesFile(path, name, *size); !ok)
     return ok.error();
 
-  detail::silenceOcct();
-  std::lock_guard lock(detail::occtDataExchangeMutex());
-  try {
-    return readLocked(path, name, format, options);
-  } catch (const Standard_Failure& e) {
-    const char* what = e.GetMessageString();
-    return Error::parse(name + ": OpenCASCADE failed on it (" + e.DynamicType()->Name() +
-                        (what != nullptr && *what != '\0' ? std::string(": ") + what : std::string()) + ")");
-  } catch (const std::exception& e) {
-    return Error::parse(name + ": reading it failed: " + e.what());
-  } catch (...) {
-    return Error::parse(name + ": reading it failed (an unknown exception)");
+  detail::silenceOcct();  // before a fork: the child inherits the printer
+  if (!options.isolate) {
+    std::lock_guard lock(detail::occtDataExchangeMutex());
+    return guarded(name, [&]() -> Result<StepPart> {
+      auto translation = translate(path, name, format);
+      if (!translation) return translation.error();
+      return tessellate(std::move(translation).value(), name, options);
+    });
   }
+  return readIsolated(path, name, format, options);
 }
 
 }  // namespace weldcell::geometry

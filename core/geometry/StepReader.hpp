@@ -4,8 +4,9 @@
 /// mesh in metres and the tubes of its cylindrical faces (StepTubes.hpp), with the joint they make.
 ///
 /// OpenCASCADE is used inside the .cpp files only. Reads are serialised (OCCT's data exchange
-/// keeps its settings, such as the session length unit, in process-wide statics), and OCCT's own
-/// messages go to the diagnostics sink (source "occt"), never to stdout.
+/// keeps its settings, such as the session length unit, in process-wide statics; an isolated
+/// read's translation runs in its own process, outside that lock), and OCCT's own messages go to
+/// the diagnostics sink (source "occt"), never to stdout.
 
 #include <cstddef>
 #include <filesystem>
@@ -32,8 +33,20 @@ struct StepReadOptions {
   std::size_t maxTriangles = 20'000'000;
   /// Read IGES files (.igs, .iges) too. Off by default: OpenCASCADE 7.6's IGES parser crashes
   /// (segmentation fault in IGESGeom_BSplineCurve::Init) on damaged files and leaks on every
-  /// B-rep it reads (found by fuzzing); its STEP reader is guarded, its IGES one cannot be.
+  /// B-rep it reads (found by fuzzing); its STEP reader is guarded, its IGES one cannot be (an
+  /// isolated read turns the crash into an error and the leaks end with the child).
   bool readIges = false;
+  /// Translate in a child process (common/IsolatedCall.hpp): OpenCASCADE's parse and transfer run
+  /// in a fork of this process, killed at timeLimitSeconds; the shape comes back serialised and is
+  /// tessellated here. A hang or a crash of OCCT's parser on a damaged file becomes an error, and
+  /// what a read leaves in OCCT's heap stays in its child (after 77 damaged files, the 78th spun
+  /// forever in one process: fuzz_step). Costs a fork, about 15 ms a read. Off: all in this
+  /// process, as a fuzz target needs it (libFuzzer sees only this process's coverage and crashes;
+  /// the child's would be lost).
+  bool isolate = true;
+  /// The isolated translation's time limit [s], from the fork to the child's answer; refused
+  /// unless in (0, 3600].
+  double timeLimitSeconds = 120.0;
   /// How cylindrical faces are grouped into tubes and tubes into a joint.
   TubeFindOptions tubes{};
 };
@@ -71,7 +84,10 @@ struct StepPart {
 /// END-ISO-10303-21), damaged (an entity OCCT's parser failed on, e.g. a reference to an entity
 /// of the wrong type), OpenCASCADE could not read it or transfer anything, no shape or face,
 /// absurd size (beyond kAbsurdMagnitude, or too fine a tolerance for its size), nothing
-/// tessellated, too many triangles, invalid options.
+/// tessellated, too many triangles, invalid options. Isolated (options.isolate), also: "X.step:
+/// OpenCASCADE did not finish reading it within 120 s (a damaged file?); the read was stopped"
+/// (Code::Failed), "X.step: OpenCASCADE crashed reading it (Segmentation fault); the read was
+/// stopped" (Code::ParseError), the read's process ended without an answer or could not start.
 Result<StepPart> readStep(const std::filesystem::path& path, const StepReadOptions& options = {});
 
 }  // namespace weldcell::geometry
