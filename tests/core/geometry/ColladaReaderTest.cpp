@@ -109,7 +109,8 @@ TEST(ColladaReaderTest, EveryPrimitiveKindMakesItsTriangles) {
   const Case cases[] = {
       {"<triangles count=\"2\">IN<p>0 1 2 0 2 3</p></triangles>", 2, 1.0},
       {"<polylist count=\"2\">IN<vcount>4 3</vcount><p>0 1 2 3 1 4 5</p></polylist>", 3, 1.5},
-      {"<polygons count=\"1\">IN<p>0 4 5 2 6 7</p></polygons>", 4, 3.0},
+      // from (2,0) a fan would leave the L (area 4, one triangle facing down): ear clipping
+      {"<polygons count=\"1\">IN<p>4 5 2 6 7 0</p></polygons>", 4, 3.0},
       {"<trifans count=\"1\">IN<p>0 1 2 3</p></trifans>", 2, 1.0},
       {"<tristrips count=\"1\">IN<p>0 1 3 2</p></tristrips>", 2, 1.0},
       {"<lines count=\"2\">IN<p>0 1 1 2</p></lines><triangles count=\"1\">IN<p>0 1 2</p></triangles>", 1, 0.5},
@@ -174,7 +175,22 @@ TEST(ColladaReaderTest, ANodeTreeThatMultipliesWithoutBoundIsRefused) {
   MeshLoadOptions o;
   o.maxTriangles = 1u << 30;
   const std::string e = errorOf(document(kTriangle, "<node><instance_node url=\"#n0\"/></node>", library), o);
-  EXPECT_NE(e.find("the scene instances more than"), std::string::npos) << e;
+  EXPECT_NE(e.find("the scene instances more than 1000000 nodes"), std::string::npos) << e;
+}
+
+TEST(ColladaReaderTest, ATinyFileCannotInstanceGigabytes) {
+  // 100 triangles instanced 2^14 times: 1.6 million, more than 16 copies and a million more
+  std::string p;
+  for (int i = 0; i < 100; ++i) p += "0 1 2 ";
+  const std::string g = geometry("h", "0 0 0 1 0 0 0 1 0", triangles("h", 100, p));
+  std::string library = "<library_nodes>";
+  for (int i = 0; i < 14; ++i)
+    library += "<node id=\"n" + std::to_string(i) + "\"><instance_node url=\"#n" + std::to_string(i + 1) +
+               "\"/><instance_node url=\"#n" + std::to_string(i + 1) + "\"/></node>";
+  library += "<node id=\"n14\"><instance_geometry url=\"#h\"/></node></library_nodes>";
+  const std::string e = errorOf(document(g, "<node><instance_node url=\"#n0\"/></node>", library));
+  EXPECT_NE(e.find("the scene instances more than 1001600 triangles (16 times the geometries' 100 and 1000000 more)"),
+            std::string::npos) << e;
 }
 
 TEST(ColladaReaderTest, ANodeOfManyElementsInstancedManyTimesIsRefused) {
@@ -242,6 +258,12 @@ TEST(ColladaReaderTest, TooManyTagsOrAttributesAreRefusedBeforeTheDocumentIsPars
   EXPECT_TRUE(load(document(kTriangle, scene, tag(256))).ok());
   // markup inside comments and CDATA is not counted
   EXPECT_TRUE(load(document(kTriangle, scene, "<!-- " + tag(300) + " --><extra><![CDATA[" + tag(300) + "]]></extra>")).ok());
+  // a quote in a declaration or a processing instruction opens no value (tinyxml2 reads them
+  // to their end): it cannot hide the attributes after it
+  for (const std::string before : {"<!x'>", "<?pi don't?>"}) {
+    e = errorOf(document(kTriangle, scene, before + tag(257)));
+    EXPECT_NE(e.find("<extra> has more than 256 attributes"), std::string::npos) << before << ": " << e;
+  }
 }
 
 TEST(ColladaReaderTest, TheUnitMustBeALength) {

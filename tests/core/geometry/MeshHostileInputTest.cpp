@@ -173,12 +173,12 @@ INSTANTIATE_TEST_SUITE_P(
         // COLLADA
         Hostile{"not-collada.dae", "<?xml version=\"1.0\"?><X3D/>", "not a COLLADA file"},
         Hostile{"truncated.dae", "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geo",
-                "malformed COLLADA: not well-formed XML: line 1: XML_ERROR_PARSING_ELEMENT"},
+                "malformed COLLADA: not well-formed XML: line 1: Error=XML_ERROR_PARSING_ELEMENT"},
         // found by fuzz_mesh: a control character inside <p> made assimp 5.2 loop, growing memory
         Hostile{"control-char.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry><mesh>"
                 "<triangles count=\"1\"><p>0 1\x1e" "2</p></triangles></mesh></geometry></library_geometries></COLLADA>",
-                "not well-formed XML (a control character): byte 0x1e at offset 109"},
+                "not well-formed XML (a control character): line 1: byte 0x1e at offset 109"},
         Hostile{"letter-in-p.dae",
                 "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_geometries><geometry><mesh>"
                 "<triangles count=\"1\"><p>0 1 \xe0x2</p></triangles></mesh></geometry></library_geometries></COLLADA>",

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <memory>
 #include <cstring>
 #include <limits>
 #include <optional>
@@ -62,35 +63,63 @@ const char* attr(const XMLElement* e, const char* name) { return e->Attribute(na
 
 bool named(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(), tag) == 0; }
 
+/// A position <source> read through its accessor, nothing copied: a position is fetched when a
+/// triangle uses it (many sources may read one large array).
+struct PositionView {
+  std::shared_ptr<const std::vector<double>> values;
+  const XMLElement* source = nullptr;
+  std::uint64_t count = 0, offset = 0, stride = 3;
+  std::array<std::uint64_t, 3> sub{0, 1, 2};
+
+  [[nodiscard]] Eigen::Vector3d at(std::uint64_t i) const {
+    const std::uint64_t base = offset + i * stride;
+    return {(*values)[static_cast<std::size_t>(base + sub[0])], (*values)[static_cast<std::size_t>(base + sub[1])],
+            (*values)[static_cast<std::size_t>(base + sub[2])]};
+  }
+};
+
+/// The values of a <float_array>, read once per file.
+Result<std::shared_ptr<const std::vector<double>>> arrayValues(ColladaFile& file, const XMLElement* array) {
+  if (const auto it = file.arrays.find(array); it != file.arrays.end()) return it->second;
+  auto values = readNumbers(file, array);
+  if (!values) return values.error();
+  auto announced = wholeAttribute(file, array, "count", values->size(), std::numeric_limits<std::uint32_t>::max());
+  if (!announced) return announced.error();
+  if (*announced > values->size())
+    return file.malformed(array, "announces " + std::to_string(*announced) + " values and holds " + std::to_string(values->size()));
+  values->resize(static_cast<std::size_t>(*announced));
+  auto shared = std::make_shared<const std::vector<double>>(std::move(*values));
+  file.arrays.emplace(array, shared);
+  return shared;
+}
+
 /// The positions a <source> holds through its accessor (3 values each).
-Result<std::vector<Eigen::Vector3d>> positionsOf(const ColladaFile& file, const XMLElement* source) {
+Result<PositionView> positionsOf(ColladaFile& file, const XMLElement* source) {
   const XMLElement* common = source->FirstChildElement("technique_common");
   const XMLElement* accessor = common != nullptr ? common->FirstChildElement("accessor") : nullptr;
   if (accessor == nullptr) return file.malformed(source, "a position source without <technique_common><accessor>");
   auto array = file.resolve(accessor, "source", "float_array");
   if (!array) return array.error();
-  auto values = readNumbers(file, *array);
+  PositionView view;
+  view.source = source;
+  auto values = arrayValues(file, *array);
   if (!values) return values.error();
-  auto announced = wholeAttribute(file, *array, "count", values->size(), std::numeric_limits<std::uint32_t>::max());
-  if (!announced) return announced.error();
-  if (*announced > values->size())
-    return file.malformed(*array, "announces " + std::to_string(*announced) + " values and holds " + std::to_string(values->size()));
-  values->resize(*announced);
+  view.values = *values;
   // the accessor's params say which of the stride's values are X, Y and Z
   std::vector<std::string> params;
   for (const XMLElement* p = accessor->FirstChildElement("param"); p != nullptr; p = p->NextSiblingElement("param"))
     params.emplace_back(attr(p, "name") != nullptr ? attr(p, "name") : "");
-  std::array<std::uint64_t, 3> sub{0, 1, 2};
   bool byName = true;
-  for (int k = 0; k < 3; ++k) {
+  for (std::size_t k = 0; k < 3; ++k) {
     const char* want = k == 0 ? "X" : k == 1 ? "Y" : "Z";
     const auto it = std::find(params.begin(), params.end(), want);
     if (it == params.end()) byName = false;
-    else sub[static_cast<std::size_t>(k)] = static_cast<std::uint64_t>(it - params.begin());
+    else view.sub[k] = static_cast<std::uint64_t>(it - params.begin());
   }
   if (!byName) {
-    if (!params.empty() && params.size() < 3) return file.malformed(accessor, "positions need 3 parameters, the accessor has " + std::to_string(params.size()));
-    sub = {0, 1, 2};
+    if (!params.empty() && params.size() < 3)
+      return file.malformed(accessor, "positions need 3 parameters, the accessor has " + std::to_string(params.size()));
+    view.sub = {0, 1, 2};
   }
   auto count = wholeAttribute(file, accessor, "count", 0, std::numeric_limits<std::uint32_t>::max());
   if (!count) return count.error();
@@ -98,22 +127,18 @@ Result<std::vector<Eigen::Vector3d>> positionsOf(const ColladaFile& file, const 
   if (!stride) return stride.error();
   auto offset = wholeAttribute(file, accessor, "offset", 0, std::numeric_limits<std::uint32_t>::max());
   if (!offset) return offset.error();
-  const std::uint64_t width = std::max<std::uint64_t>(*std::max_element(sub.begin(), sub.end()) + 1, params.size());
+  const std::uint64_t width = std::max<std::uint64_t>(*std::max_element(view.sub.begin(), view.sub.end()) + 1, params.size());
   if (*stride < width)
     return file.malformed(accessor, "a stride of " + std::to_string(*stride) + " for " + std::to_string(width) + " values per position");
-  if (*count == 0) return std::vector<Eigen::Vector3d>{};
-  const std::uint64_t last = *offset + (*count - 1) * *stride + width;  // < 2^32 + 2^48 + 2^16: no overflow
-  if (last > values->size())
-    return file.malformed(accessor, "reads " + std::to_string(last) + " values of '#" + std::string(attr(*array, "id")) +
-                                        "', which holds " + std::to_string(values->size()));
-  std::vector<Eigen::Vector3d> positions(static_cast<std::size_t>(*count));
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    const std::size_t base = static_cast<std::size_t>(*offset + i * *stride);
-    for (int k = 0; k < 3; ++k) positions[i][k] = (*values)[base + static_cast<std::size_t>(sub[static_cast<std::size_t>(k)])];
-    if (!positions[i].allFinite())
-      return file.malformed(source, "position " + std::to_string(i) + " is not finite (NaN or infinity)");
-  }
-  return positions;
+  view.count = *count;
+  view.offset = *offset;
+  view.stride = *stride;
+  if (view.count == 0) return view;
+  const std::uint64_t last = view.offset + (view.count - 1) * view.stride + width;  // < 2^32 + 2^48 + 2^16: no overflow
+  if (last > view.values->size())
+    return file.malformed(accessor, "reads " + std::to_string(last) + " values of '#" + printable(attr(*array, "id"), 40) +
+                                        "', which holds " + std::to_string(view.values->size()));
+  return view;
 }
 
 /// A primitive element's inputs: how many indices one corner takes and which is the vertex's.
@@ -146,7 +171,7 @@ Result<Corners> cornersOf(const ColladaFile& file, const XMLElement* primitive, 
 /// Reads a mesh's primitives into triangles over `positions`.
 class PrimitiveReader {
  public:
-  PrimitiveReader(ColladaFile& file, const std::vector<Eigen::Vector3d>& positions, std::vector<Eigen::Vector3i>& out)
+  PrimitiveReader(ColladaFile& file, const PositionView& positions, std::vector<Eigen::Vector3i>& out)
       : file_(file), positions_(positions), out_(out) {}
 
   Status read(const XMLElement* primitive, const XMLElement* vertices) {
@@ -181,9 +206,9 @@ class PrimitiveReader {
   /// The vertex of corner `k` of a <p>, checked against the positions.
   Result<int> vertexAt(const std::vector<std::uint32_t>& idx, std::uint64_t k, const XMLElement* p) const {
     const std::uint32_t v = idx[static_cast<std::size_t>(k * corners_.stride + corners_.vertexOffset)];
-    if (v >= positions_.size())
+    if (v >= positions_.count)
       return file_.malformed(p, "corner " + std::to_string(k) + " names vertex " + std::to_string(v) + ", beyond the " +
-                                    std::to_string(positions_.size()) + " positions of the mesh");
+                                    std::to_string(positions_.count) + " positions of the mesh");
     return static_cast<int>(v);
   }
 
@@ -287,32 +312,37 @@ class PrimitiveReader {
     return Status::success();
   }
 
+  /// Triangulates the polygon on its own corners' positions, then names the mesh's vertices.
   Status triangulate(const std::vector<int>& polygon, const XMLElement* p) {
-    const auto why = triangulatePolygon(positions_, polygon, out_, file_.earClipping);
+    corners3d_.clear();
+    local_.clear();
+    for (const int v : polygon) {
+      local_.push_back(static_cast<int>(corners3d_.size()));
+      corners3d_.push_back(positions_.at(static_cast<std::uint64_t>(v)));
+    }
+    triangles_.clear();
+    const auto why = triangulatePolygon(corners3d_, local_, triangles_, file_.earClipping);
     if (why != Triangulation::Done)
-      return Error::parse(file_.name + ": malformed COLLADA: " + triangulationError(why, describe(p), polygon.size()));
+      return Error::invalid(file_.name + ": COLLADA: " + triangulationError(why, describe(p), polygon.size()));
+    for (const auto& t : triangles_)
+      out_.emplace_back(polygon[static_cast<std::size_t>(t[0])], polygon[static_cast<std::size_t>(t[1])],
+                        polygon[static_cast<std::size_t>(t[2])]);
     return Status::success();
   }
 
   ColladaFile& file_;
-  const std::vector<Eigen::Vector3d>& positions_;
+  const PositionView& positions_;
   std::vector<Eigen::Vector3i>& out_;
   Corners corners_{};
+  std::vector<Eigen::Vector3d> corners3d_;  // a polygon's corners, for its triangulation
+  std::vector<int> local_;
+  std::vector<Eigen::Vector3i> triangles_;
 };
-
-/// The positions of `source`, read once per file.
-Result<std::shared_ptr<const std::vector<Eigen::Vector3d>>> cachedPositions(ColladaFile& file, const XMLElement* source) {
-  if (const auto it = file.positions.find(source); it != file.positions.end()) return it->second;
-  auto read = positionsOf(file, source);
-  if (!read) return read.error();
-  auto shared = std::make_shared<const std::vector<Eigen::Vector3d>>(std::move(*read));
-  file.positions.emplace(source, shared);
-  return shared;
-}
 
 /// The positions the triangles use, in the source's order, the triangles renumbered onto them.
 /// O(t log t) in the triangles, whatever the size of the source (many geometries may share one).
-std::vector<Eigen::Vector3d> usedPositions(const std::vector<Eigen::Vector3d>& all, std::vector<Eigen::Vector3i>& triangles) {
+Result<std::vector<Eigen::Vector3d>> usedPositions(const ColladaFile& file, const PositionView& all,
+                                                   std::vector<Eigen::Vector3i>& triangles) {
   std::vector<int> used;
   used.reserve(3 * triangles.size());
   for (const auto& t : triangles) used.insert(used.end(), t.data(), t.data() + 3);
@@ -320,7 +350,11 @@ std::vector<Eigen::Vector3d> usedPositions(const std::vector<Eigen::Vector3d>& a
   used.erase(std::unique(used.begin(), used.end()), used.end());
   std::vector<Eigen::Vector3d> kept;
   kept.reserve(used.size());
-  for (const int i : used) kept.push_back(all[static_cast<std::size_t>(i)]);
+  for (const int i : used) {
+    kept.push_back(all.at(static_cast<std::uint64_t>(i)));
+    if (!kept.back().allFinite())
+      return file.malformed(all.source, "position " + std::to_string(i) + " is not finite (NaN or infinity)");
+  }
   for (auto& t : triangles)
     for (int k = 0; k < 3; ++k) t[k] = static_cast<int>(std::lower_bound(used.begin(), used.end(), t[k]) - used.begin());
   return kept;
@@ -349,12 +383,17 @@ Result<const XMLElement*> ColladaFile::resolve(const XMLElement* at, const char*
   if (ref == nullptr) return malformed(at, std::string("no ") + attribute + " attribute (what it refers to)");
   if (ref[0] != '#')
     return malformed(at, std::string(attribute) + "=" + quoted(ref) + " is not a reference into the file ('#id')");
-  const auto it = ids.find(std::string_view(ref + 1));
-  if (it == ids.end()) return malformed(at, std::string(attribute) + "=" + quoted(ref) + " names no element of the file");
-  if (!named(it->second, expectedTag))
-    return malformed(at, std::string(attribute) + "=" + quoted(ref) + " names a <" + it->second->Name() + ">, not a <" +
+  const XMLElement* target = byId(ref + 1);
+  if (target == nullptr) return malformed(at, std::string(attribute) + "=" + quoted(ref) + " names no element of the file");
+  if (!named(target, expectedTag))
+    return malformed(at, std::string(attribute) + "=" + quoted(ref) + " names a <" + printable(target->Name(), 40) + ">, not a <" +
                              expectedTag + ">");
-  return it->second;
+  return target;
+}
+
+const XMLElement* ColladaFile::byId(std::string_view id) const {
+  const auto it = std::lower_bound(ids.begin(), ids.end(), id, [](const auto& e, std::string_view k) { return e.first < k; });
+  return it != ids.end() && it->first == id ? it->second : nullptr;
 }
 
 Result<std::vector<double>> readNumbers(const ColladaFile& file, const XMLElement* e) {
@@ -423,16 +462,18 @@ Result<ColladaMesh> readColladaGeometry(ColladaFile& file, const XMLElement* geo
   if (position == nullptr) return file.malformed(vertices, "no POSITION input");
   auto source = file.resolve(position, "source", "source");
   if (!source) return source.error();
-  auto positions = cachedPositions(file, *source);
+  auto positions = positionsOf(file, *source);
   if (!positions) return positions.error();
-  PrimitiveReader reader(file, **positions, mesh.triangles);
+  PrimitiveReader reader(file, *positions, mesh.triangles);
   for (const XMLElement* e = m->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string_view tag = e->Name();
     if (tag == "triangles" || tag == "polylist" || tag == "polygons" || tag == "trifans" || tag == "tristrips")
       if (auto st = reader.read(e, vertices); !st) return st.error();
     // <lines>, <linestrips>, <source>, <vertices>, <extra>: no triangles
   }
-  mesh.positions = usedPositions(**positions, mesh.triangles);
+  auto used = usedPositions(file, *positions, mesh.triangles);
+  if (!used) return used.error();
+  mesh.positions = std::move(*used);
   return mesh;
 }
 

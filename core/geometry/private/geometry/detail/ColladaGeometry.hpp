@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "common/Result.hpp"
@@ -26,14 +27,18 @@ namespace weldcell::geometry::detail {
 struct ColladaFile {
   std::string name;
   const MeshLoadOptions* options = nullptr;
-  /// Every element with an id attribute, by id (the first one of an id repeated).
-  std::unordered_map<std::string_view, const tinyxml2::XMLElement*> ids;
+  /// Every element with an id attribute, sorted by id (the first one of an id repeated): a
+  /// sorted list, not a hash table, whose buckets chosen ids could flood.
+  std::vector<std::pair<std::string_view, const tinyxml2::XMLElement*>> ids;
   EarClipBudget earClipping{};
   /// Triangles the file's geometries hold, summed (before instancing).
   std::uint64_t geometryTriangles = 0;
-  /// The positions of each <source> read so far: geometries may share one (read once, not
-  /// once per geometry).
-  std::unordered_map<const tinyxml2::XMLElement*, std::shared_ptr<const std::vector<Eigen::Vector3d>>> positions;
+  /// The values of each <float_array> read so far: sources and geometries may share one (read
+  /// once, not once per reader; positions are fetched from it as triangles use them).
+  std::unordered_map<const tinyxml2::XMLElement*, std::shared_ptr<const std::vector<double>>> arrays;
+
+  /// The element with this id, or null.
+  [[nodiscard]] const tinyxml2::XMLElement* byId(std::string_view id) const;
 
   /// "NAME: malformed COLLADA: line L: <tag id="x">: problem".
   [[nodiscard]] Error malformed(const tinyxml2::XMLElement* at, const std::string& problem) const;

@@ -23,52 +23,83 @@ constexpr std::size_t kMaxElements = 2'000'000;
 /// More attributes in one tag are refused before parsing: tinyxml2 checks each new attribute
 /// against the tag's earlier ones (quadratic in a tag's attributes).
 constexpr std::size_t kMaxAttributes = 256;
+/// ... and more attributes in all (each some ten times its text in tinyxml2's DOM).
+constexpr std::size_t kMaxTotalAttributes = 4'000'000;
 /// Instances visited while walking the scene (nodes instanced from nodes instanced ... can
 /// multiply without bound), how deep, and the child elements looked at on the way.
 constexpr std::size_t kMaxNodeVisits = 1'000'000;
 constexpr int kMaxNodeDepth = 64;
 constexpr std::size_t kMaxWalkSteps = 20'000'000;
+/// Triangles placed: at most kInstancedCopies times the geometries' plus kInstancedTrianglesFree.
+constexpr std::uint64_t kInstancedCopies = 16;
+constexpr std::uint64_t kInstancedTrianglesFree = 1'000'000;
 
 /// Before tinyxml2 sees the text: no control character XML 1.0 forbids (tinyxml2 does not
-/// check), at most kMaxElements tags and kMaxAttributes attributes in a tag. Comments, CDATA
-/// sections and quoted attribute values are skipped as XML reads them.
+/// check), at most kMaxElements tags, kMaxAttributes attributes in a tag and kMaxTotalAttributes
+/// in all. Comments, CDATA sections, declarations, processing instructions and quoted attribute
+/// values are skipped as tinyxml2 reads them.
+/// The line of byte `offset` (1-based), for an error.
+std::size_t lineOf(std::string_view b, std::size_t offset) {
+  return 1 + static_cast<std::size_t>(std::count(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(std::min(offset, b.size())), '\n'));
+}
+
 Status scanMarkup(const std::string& name, std::string_view b) {
   for (std::size_t i = 0; i < b.size(); ++i) {
     const auto c = static_cast<unsigned char>(b[i]);
     if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
       static const char* hex = "0123456789abcdef";
-      return Error::parse(name + ": malformed COLLADA: not well-formed XML (a control character): byte 0x" + hex[c >> 4] +
-                          hex[c & 15] + " at offset " + std::to_string(i));
+      return Error::parse(name + ": malformed COLLADA: not well-formed XML (a control character): line " +
+                          std::to_string(lineOf(b, i)) + ": byte 0x" + hex[c >> 4] + hex[c & 15] + " at offset " +
+                          std::to_string(i));
     }
   }
-  std::size_t tags = 0;
+  std::size_t tags = 0, attributes = 0;
   for (std::size_t i = b.find('<'); i < b.size(); i = b.find('<', i)) {
-    const bool comment = b.compare(i, 4, "<!--") == 0, cdata = b.compare(i, 9, "<![CDATA[") == 0;
-    if (comment || cdata) {
-      const auto end = b.find(comment ? "-->" : "]]>", i + (comment ? 4 : 9));
-      if (end == std::string_view::npos) break;  // unterminated: tinyxml2 reports it
-      i = end + 3;
-      continue;
-    }
     if (++tags > kMaxElements)
       return Error::invalid(name + ": COLLADA with more than " + std::to_string(kMaxElements) + " XML tags, over the limit");
-    // the tag's attributes are its '=' outside quoted values
-    std::size_t attributes = 0;
-    char quote = 0;
-    ++i;
-    for (; i < b.size(); ++i) {
+    // what tinyxml2 reads to its end without attributes: comments, CDATA, declarations (<!...>),
+    // processing instructions, closing tags
+    const std::pair<const char*, const char*> skipped[] = {
+        {"<!--", "-->"}, {"<![CDATA[", "]]>"}, {"<?", "?>"}, {"<!", ">"}, {"</", ">"}};
+    bool skip = false;
+    for (const auto& [open, close] : skipped)
+      if (b.compare(i, std::strlen(open), open) == 0) {
+        const auto end = b.find(close, i + std::strlen(open));
+        i = end == std::string_view::npos ? b.size() : end + std::strlen(close);  // unterminated: tinyxml2 reports it
+        skip = true;
+        break;
+      }
+    if (skip) continue;
+    // an element's tag: its attributes are the '=' outside quoted values; a value is quoted
+    // only where an attribute's '=' (and white space) came before, as tinyxml2 reads it
+    const std::size_t start = i;
+    std::size_t inTag = 0;
+    bool afterEquals = false;
+    for (++i; i < b.size(); ++i) {
       const char d = b[i];
-      if (quote != 0) {
-        if (d == quote) quote = 0;
-      } else if (d == '"' || d == '\'') {
-        quote = d;
+      if (afterEquals && (d == '"' || d == '\'')) {
+        const auto close = b.find(d, i + 1);
+        if (close == std::string_view::npos) return Status::success();  // unterminated: tinyxml2 reports it
+        i = close;
+        afterEquals = false;
       } else if (d == '>' || d == '<') {
         break;
-      } else if (d == '=' && ++attributes > kMaxAttributes) {
-        return Error::invalid(name + ": malformed COLLADA: a tag before offset " + std::to_string(i) + " has more than " +
-                              std::to_string(kMaxAttributes) + " attributes");
+      } else if (d == '=') {
+        afterEquals = true;
+        ++attributes;
+        if (++inTag > kMaxAttributes) {
+          const auto nameEnd = b.find_first_of(" \t\r\n/>", start + 1);
+          return Error::invalid(name + ": malformed COLLADA: line " + std::to_string(lineOf(b, start)) + ": <" +
+                                printable(b.substr(start + 1, nameEnd - start - 1), 40) + "> has more than " +
+                                std::to_string(kMaxAttributes) + " attributes");
+        }
+      } else if (d != ' ' && d != '\t' && d != '\n' && d != '\r') {
+        afterEquals = false;
       }
     }
+    if (attributes > kMaxTotalAttributes)
+      return Error::invalid(name + ": COLLADA with more than " + std::to_string(kMaxTotalAttributes) +
+                            " XML attributes, over the limit");
   }
   return Status::success();
 }
@@ -81,9 +112,13 @@ void collectIds(const XMLElement* e, ColladaFile& file) {
   while (!todo.empty()) {
     const XMLElement* x = todo.back();
     todo.pop_back();
-    if (const char* id = x->Attribute("id")) file.ids.emplace(std::string_view(id), x);
+    if (const char* id = x->Attribute("id")) file.ids.emplace_back(std::string_view(id), x);
     for (const XMLElement* c = x->LastChildElement(); c != nullptr; c = c->PreviousSiblingElement()) todo.push_back(c);
   }
+  // sorted by id, the first in document order kept of an id repeated
+  std::stable_sort(file.ids.begin(), file.ids.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  file.ids.erase(std::unique(file.ids.begin(), file.ids.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+                 file.ids.end());
 }
 
 /// The element's numbers, exactly `n` of them, each finite.
@@ -223,6 +258,14 @@ class SceneWalk {
     if (out_.triangles.size() + g.triangles.size() > file_.options->maxTriangles)
       return file_.malformed(instance, "the scene instances more than " + std::to_string(file_.options->maxTriangles) +
                                            " triangles, over the limit");
+    // a tiny file must not instance gigabytes: at most 16 copies of what the geometries hold,
+    // a million triangles more for small parts instanced often (bolts on an assembly)
+    const std::uint64_t copies = kInstancedTrianglesFree + kInstancedCopies * file_.geometryTriangles;
+    if (out_.triangles.size() + g.triangles.size() > copies)
+      return file_.malformed(instance, "the scene instances more than " + std::to_string(copies) + " triangles (" +
+                                           std::to_string(kInstancedCopies) + " times the geometries' " +
+                                           std::to_string(file_.geometryTriangles) + " and " +
+                                           std::to_string(kInstancedTrianglesFree) + " more)");
     const int offset = static_cast<int>(out_.vertices.size());
     for (const auto& p : g.positions) out_.vertices.emplace_back((T * p.homogeneous()).head<3>());
     for (const auto& t : g.triangles) out_.triangles.emplace_back(t.array() + offset);
@@ -266,10 +309,12 @@ using namespace ColladaReader;
 
 Result<TriangleMesh> readCollada(const std::string& name, std::string_view bytes, const MeshLoadOptions& options) {
   if (auto st = scanMarkup(name, bytes); !st) return st.error();
-  tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
+  // no entity processing: numbers, ids and references need none, and tinyxml2 9 looks for the
+  // end of a character reference to the end of its text (quadratic in a text of many "&#")
+  tinyxml2::XMLDocument doc(false, tinyxml2::PRESERVE_WHITESPACE);
   if (doc.Parse(bytes.data(), bytes.size()) != tinyxml2::XML_SUCCESS)
     return Error::parse(name + ": malformed COLLADA: not well-formed XML: line " + std::to_string(doc.ErrorLineNum()) + ": " +
-                        doc.ErrorName());
+                        printable(doc.ErrorStr() != nullptr ? doc.ErrorStr() : doc.ErrorName(), 160));
   const XMLElement* root = doc.RootElement();
   if (root == nullptr || !named(root, "COLLADA"))
     return Error::parse(name + ": not a COLLADA file (its root element is <" +
