@@ -38,6 +38,15 @@ TEST(StepReferencesTest, BrokenStructureIsASyntaxError) {
   EXPECT_EQ(checkStepReferences("ISO-10303-21;\nHEADER;\nENDSEC;\nEND-ISO-10303-21;\n"), "no DATA section");
   EXPECT_EQ(checkStepReferences("ISO-10303-21;\nDATA;\nENDSEC;\nEND-ISO-10303-21;\n"), "no HEADER; after ISO-10303-21;");
   EXPECT_EQ(checkStepReferences("ISO-10303-21;\nHEADER;\nF('a);\nENDSEC;\n"), "header entity F: a string that does not end");
+  // found by fuzz_step (2026-12-24, OCCT 7.6 crashed in Interface_InterfaceModel::AddEntity):
+  // parameters need a ',' between them; a complex instance's records do not
+  EXPECT_EQ(checkStepReferences("ISO-10303-21;HEADER;N(()''',(),,('(''));ENDSEC;DATA;#1=N();ENDSEC;END-ISO-10303-21;"),
+            "header entity N: two parameters without a ',' between them");
+  EXPECT_EQ(checkStepReferences(file("#1=A('a' 'b');\n")), "entity #1: two parameters without a ',' between them");
+  EXPECT_EQ(checkStepReferences(file("#1=A((1,2)(3));\n")), "entity #1: two parameters without a ',' between them");
+  EXPECT_EQ(checkStepReferences(file("#1=A();\n#2=B(#1 .T.);\n")), "entity #2: two parameters without a ',' between them");
+  EXPECT_EQ(checkStepReferences(file("#1=( A(2) B() C('x',#2, (1.,-2.E-3)) );\n#2=D(.T.,$,*, 'it''s' /* c */ ,(3));\n")), "")
+      << "a complex instance and every kind of parameter, commas between them";
 }
 
 }  // namespace step_references_test

@@ -57,8 +57,16 @@ std::string_view keyword(std::string_view text, std::size_t& i) {
 std::string statementBody(std::string_view text, std::size_t& i, std::vector<std::uint64_t>* refs,
                           const std::string& what) {
   int depth = 0;
+  // a parameter (a string, a list, a reference) just ended: the next one needs a ',' before it
+  // (OCCT 7.6 crashed on a header record "N(()'',...)" with none: fuzz_step). A keyword may
+  // follow: the records of a complex instance, "(A(1) B(2))", are not comma-separated.
+  bool ended = false;
+  auto startsValue = [](char c) {
+    return c == '\'' || c == '(' || c == '#' || c == '$' || c == '*' || c == '.' || c == '-' || c == '+' || isDigit(c);
+  };
   while (i < text.size()) {
     const char b = text[i];
+    if (ended && depth > 0 && startsValue(b)) return what + ": two parameters without a ',' between them";
     if (b == '\'') {
       ++i;
       while (i < text.size()) {
@@ -73,6 +81,7 @@ std::string statementBody(std::string_view text, std::size_t& i, std::vector<std
       }
       if (i >= text.size()) return what + ": a string that does not end";
       ++i;
+      ended = true;
     } else if (b == '/' && i + 1 < text.size() && text[i + 1] == '*') {
       if (!skipBlank(text, i)) return what + ": a comment that does not end";
     } else if (b == '#') {
@@ -81,12 +90,15 @@ std::string statementBody(std::string_view text, std::size_t& i, std::vector<std
       if (!readNumber(text, i, ref)) return what + ": a '#' without an entity number";
       if (refs == nullptr) return what + ": a reference outside the DATA section";
       refs->push_back(ref);
+      ended = true;
     } else if (b == '(') {
       ++depth;
       ++i;
+      ended = false;
     } else if (b == ')') {
       if (--depth < 0) return what + ": a ')' without its '('";
       ++i;
+      ended = true;
     } else if (b == ';') {
       if (depth != 0) return what + ": a ';' inside parentheses";
       ++i;
@@ -94,6 +106,7 @@ std::string statementBody(std::string_view text, std::size_t& i, std::vector<std
     } else if ((static_cast<unsigned char>(b) < 32 && !isSpace(b)) || static_cast<unsigned char>(b) > 126) {
       return what + ": a byte that is not text outside a string (" + std::to_string(static_cast<unsigned char>(b)) + ")";
     } else {
+      if (!isSpace(b)) ended = false;  // ',', a keyword, a number's or an enumeration's text
       ++i;
     }
   }
