@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 
 #include "common/Diagnostics.hpp"
 #include "common/InputFile.hpp"
@@ -341,10 +342,27 @@ void applyDescription(RobotModel& m, const fs::path& urdfPath) {
   }
 }
 
+/// The offset of the first byte that does not belong to a well-formed UTF-8 sequence, or npos.
+/// tinyxml 2.6 skips a multibyte sequence by its lead byte's length, past the end of the text
+/// when the file ends inside one (a heap read overflow, found by fuzz_urdf).
+std::size_t firstInvalidUtf8(std::string_view t) {
+  for (std::size_t i = 0; i < t.size();) {
+    const auto c = static_cast<unsigned char>(t[i]);
+    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || (n == 2 && c < 0xC2) || (n == 4 && c > 0xF4) || i + n > t.size()) return i;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(t[i + k]) >> 6) != 0x2) return i;
+    i += n;
+  }
+  return std::string_view::npos;
+}
+
 Result<RobotModel> loadText(const std::string& text, const UrdfLoadOptions& options, const fs::path& dir,
                             const std::string& source) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) return Error::parse(source + ": empty URDF (no XML)");
   if (text.find('\0') != std::string::npos) return Error::parse(source + ": not a URDF (binary data)");
+  if (const auto bad = firstInvalidUtf8(text); bad != std::string_view::npos)
+    return Error::parse(source + ": not a URDF in UTF-8: byte " + std::to_string(bad) + " starts no UTF-8 character (save it as UTF-8)");
   if (const auto d = nestingDepth(text); d > 200)
     return Error::parse(source + ": malformed URDF: elements nested " + std::to_string(d) + " deep (limit 200)");
   if (auto graph = detail::checkUrdfJointGraph(text, source); !graph) return graph.error();

@@ -50,6 +50,10 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"empty.urdf", "", "empty file (0 bytes), not a URDF"},
         Hostile{"blank.urdf", "  \n\t\n", "empty URDF"},
         Hostile{"binary.urdf", std::string("<robot\0\x01\x02", 9), "binary data"},
+        // found by fuzz_urdf (2026-12-24): a file ending inside a UTF-8 sequence made tinyxml 2.6
+        // read past its buffer (heap-buffer-overflow in TiXmlBase::ReadName)
+        Hostile{"ends-in-utf8.urdf", "<robot name=\"r\"><link name=\"a\xdf\"\xdf", "byte 29 starts no UTF-8 character"},
+        Hostile{"latin1.urdf", "<robot name=\"r\xe9\"/>", "not a URDF in UTF-8: byte 14 starts no UTF-8 character"},
         Hostile{"truncated.urdf", robot("").substr(0, 80), "malformed URDF"},
         Hostile{"deep.urdf", deep(5000), "nested 5001 deep"},
         Hostile{"overflow.urdf", robot(R"(<origin xyz="1e400 0 0"/>)"), "malformed URDF"},
