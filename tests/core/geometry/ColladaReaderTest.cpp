@@ -284,6 +284,14 @@ struct Defect {
 const std::string kVertex = "<input semantic=\"VERTEX\" source=\"#g-v\" offset=\"0\"/>";
 const std::string kXyz = "<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/>";
 
+const std::string kOneTriangle = "<triangles count=\"1\">" + kVertex + "<p>0 1 2</p></triangles>";
+
+/// An accessor of `count` X/Y/Z positions, `stride` values apart, over "#g-arr".
+std::string accessor(int count, int stride) {
+  return "<accessor source=\"#g-arr\" count=\"" + std::to_string(count) + "\" stride=\"" + std::to_string(stride) + "\">" +
+         kXyz + "</accessor>";
+}
+
 std::string positions(const std::string& array, const std::string& accessor) {
   return "<source id=\"g-pos\">" + array + "<technique_common>" + accessor + "</technique_common></source>";
 }
@@ -294,7 +302,7 @@ TEST_P(ColladaDefect, IsOneErrorNamingTheLineAndTheElement) {
   const Defect& d = GetParam();
   const std::string source =
       d.source.empty() ? positions("<float_array id=\"g-arr\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array>",
-                                   "<accessor source=\"#g-arr\" count=\"3\" stride=\"3\">" + kXyz + "</accessor>")
+                                   accessor(3, 3))
                        : d.source;
   const std::string g = "<geometry id=\"g\"><mesh>\n" + source + "\n<vertices id=\"g-v\"><input semantic=\"POSITION\" "
                         "source=\"#g-pos\"/></vertices>\n" + d.primitive + "\n</mesh></geometry>";
@@ -339,31 +347,31 @@ INSTANTIATE_TEST_SUITE_P(
                "source='#p\\xeeos' names no element of the file"},
         Defect{"accessor_past_its_array",
                positions("<float_array id=\"g-arr\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array>",
-                         "<accessor source=\"#g-arr\" count=\"4\" stride=\"3\">" + kXyz + "</accessor>"),
-               "<triangles count=\"1\">" + kVertex + "<p>0 1 2</p></triangles>", "reads 12 values of '#g-arr', which holds 9"},
+                         accessor(4, 3)),
+               kOneTriangle, "reads 12 values of '#g-arr', which holds 9"},
         Defect{"array_shorter_than_its_count",
                positions("<float_array id=\"g-arr\" count=\"12\">0 0 0 1 0 0 0 1 0</float_array>",
-                         "<accessor source=\"#g-arr\" count=\"3\" stride=\"3\">" + kXyz + "</accessor>"),
-               "<triangles count=\"1\">" + kVertex + "<p>0 1 2</p></triangles>", "<float_array id=\"g-arr\">: announces 12 values and holds 9"},
+                         accessor(3, 3)),
+               kOneTriangle, "<float_array id=\"g-arr\">: announces 12 values and holds 9"},
         Defect{"word_in_the_array",
                positions("<float_array id=\"g-arr\" count=\"9\">0 0 0 14)8.5 0 0 0 1 0</float_array>",
-                         "<accessor source=\"#g-arr\" count=\"3\" stride=\"3\">" + kXyz + "</accessor>"),
-               "<triangles count=\"1\">" + kVertex + "<p>0 1 2</p></triangles>", "value 3, '14)8.5', is not a number"},
+                         accessor(3, 3)),
+               kOneTriangle, "value 3, '14)8.5', is not a number"},
         Defect{"a_position_not_finite",
                positions("<float_array id=\"g-arr\" count=\"9\">0 0 0 1 nan 0 0 1 0</float_array>",
-                         "<accessor source=\"#g-arr\" count=\"3\" stride=\"3\">" + kXyz + "</accessor>"),
-               "<triangles count=\"1\">" + kVertex + "<p>0 1 2</p></triangles>", "<source id=\"g-pos\">: position 1 is not finite"},
+                         accessor(3, 3)),
+               kOneTriangle, "<source id=\"g-pos\">: position 1 is not finite"},
         Defect{"stride_under_the_parameters",
                positions("<float_array id=\"g-arr\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array>",
-                         "<accessor source=\"#g-arr\" count=\"3\" stride=\"2\">" + kXyz + "</accessor>"),
-               "<triangles count=\"1\">" + kVertex + "<p>0 1 2</p></triangles>", "a stride of 2 for 3 values per position"},
+                         accessor(3, 2)),
+               kOneTriangle, "a stride of 2 for 3 values per position"},
         Defect{"no_accessor", "<source id=\"g-pos\"><float_array id=\"g-arr\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array></source>",
-               "<triangles count=\"1\">" + kVertex + "<p>0 1 2</p></triangles>",
+               kOneTriangle,
                "<source id=\"g-pos\">: a position source without <technique_common><accessor>"},
         Defect{"accessor_to_no_reference",
                positions("<float_array id=\"g-arr\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array>",
                          "<accessor source=\"g-arr\" count=\"3\" stride=\"3\">" + kXyz + "</accessor>"),
-               "<triangles count=\"1\">" + kVertex + "<p>0 1 2</p></triangles>", "source='g-arr' is not a reference into the file ('#id')"}),
+               kOneTriangle, "source='g-arr' is not a reference into the file ('#id')"}),
     [](const auto& param) { return std::string(param.param.name); });
 
 }  // namespace collada_reader_test

@@ -108,12 +108,12 @@ bool named(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(),
 
 void collectIds(const XMLElement* e, ColladaFile& file) {
   // iterative: the DOM is at most tinyxml2's 100 levels deep, but a stack costs nothing
-  std::vector<const XMLElement*> todo{e};
-  while (!todo.empty()) {
-    const XMLElement* x = todo.back();
-    todo.pop_back();
+  std::vector<const XMLElement*> pending{e};  // depth first, children in document order
+  while (!pending.empty()) {
+    const XMLElement* x = pending.back();
+    pending.pop_back();
     if (const char* id = x->Attribute("id")) file.ids.emplace_back(std::string_view(id), x);
-    for (const XMLElement* c = x->LastChildElement(); c != nullptr; c = c->PreviousSiblingElement()) todo.push_back(c);
+    for (const XMLElement* c = x->LastChildElement(); c != nullptr; c = c->PreviousSiblingElement()) pending.push_back(c);
   }
   // sorted by id, the first in document order kept of an id repeated
   std::stable_sort(file.ids.begin(), file.ids.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
