@@ -189,7 +189,8 @@ TEST_F(StepReaderIsolationTest, TimeLimitOutsideItsRangeIsRefused) {
 // fuzz_step's open finding: OCCT 7.6 spun in StepData_StepReaderData::SetEntityNumbers on the 78th
 // of these files read in one process (it reads memory it never initialised there, so whether it
 // spins depends on what earlier reads left in the heap; it spun on other files of the set too).
-// Isolated, every read ends: a part, an error, or the time limit's error.
+// Isolated, every read ends: a part, an error, or the time limit's error. (Since 2026-12-25 the
+// trigger is refused before OCCT: strings must end where OCCT's lexer ends them.)
 TEST_F(StepReaderIsolationTest, FuzzStepHangReproductionReadsToTheEnd) {
   const auto tarball = test::sourceDir() / "tests/data/fuzz/open/fuzz_step-hang-after-77-reads.tar.xz";
   const std::string command = "tar -xJf '" + tarball.string() + "' -C '" + dir.path().string() + "'";
@@ -204,9 +205,7 @@ TEST_F(StepReaderIsolationTest, FuzzStepHangReproductionReadsToTheEnd) {
   options.maxTriangles = 200'000;
   options.chordTolerance = 1e-3;
   options.timeLimitSeconds = 3;
-  std::size_t parts = 0, errors = 0, stopped = 0;
-  std::vector<Diagnostic> seen;
-  diagnostics::ScopedHandler handler([&](const Diagnostic& d) { seen.push_back(d); });
+  std::size_t parts = 0, errors = 0, stopped = 0, occtWords = 0, stringsRefused = 0;
   for (const auto& f : files) {
     auto part = readStep(f, options);
     if (part.ok()) {
@@ -218,13 +217,16 @@ TEST_F(StepReaderIsolationTest, FuzzStepHangReproductionReadsToTheEnd) {
     const std::string& m = part.error().message;
     EXPECT_EQ(m.rfind(f.string() + ": ", 0), 0u) << m;
     if (m.find("did not finish reading it within 3 s") != std::string::npos) ++stopped;
+    if (m.find("Undefined Parsing") != std::string::npos) ++occtWords;
+    if (m.find("(OpenCASCADE would") != std::string::npos) ++stringsRefused;
   }
   EXPECT_EQ(parts + errors, files.size());
   EXPECT_GT(parts, 0u);
-  // OCCT's failure messages in the children came back to this process's sink
-  EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [](const Diagnostic& d) {
-    return d.source == "occt" && d.message.find("StepFile") != std::string::npos;
-  }));
+  // OCCT's own words from the children came back in the errors
+  EXPECT_GT(occtWords, 0u);
+  // The files whose strings OCCT ends elsewhere than the exchange-structure check (where it then
+  // saw entities defined twice and references to none: the spin's trigger) are refused before it.
+  EXPECT_GT(stringsRefused, 0u);
   ::testing::Test::RecordProperty("parts", static_cast<int>(parts));
   ::testing::Test::RecordProperty("errors", static_cast<int>(errors));
   ::testing::Test::RecordProperty("stopped_at_the_time_limit", static_cast<int>(stopped));

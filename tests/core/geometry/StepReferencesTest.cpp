@@ -42,11 +42,39 @@ TEST(StepReferencesTest, BrokenStructureIsASyntaxError) {
   // parameters need a ',' between them; a complex instance's records do not
   EXPECT_EQ(checkStepReferences("ISO-10303-21;HEADER;N(()''',(),,('(''));ENDSEC;DATA;#1=N();ENDSEC;END-ISO-10303-21;"),
             "header entity N: two parameters without a ',' between them");
-  EXPECT_EQ(checkStepReferences(file("#1=A('a' 'b');\n")), "entity #1: two parameters without a ',' between them");
   EXPECT_EQ(checkStepReferences(file("#1=A((1,2)(3));\n")), "entity #1: two parameters without a ',' between them");
   EXPECT_EQ(checkStepReferences(file("#1=A();\n#2=B(#1 .T.);\n")), "entity #2: two parameters without a ',' between them");
-  EXPECT_EQ(checkStepReferences(file("#1=( A(2) B() C('x',#2, (1.,-2.E-3)) );\n#2=D(.T.,$,*, 'it''s' /* c */ ,(3));\n")), "")
+  EXPECT_EQ(checkStepReferences(file("#1=( A(2) B() C('x',#2, (1.,-2.E-3)) );\n#2=D(.T.,$,*, /* c */ 'it''s' ,(3));\n")), "")
       << "a complex instance and every kind of parameter, commas between them";
+}
+
+// A bypass of the checks above (found reviewing fuzz_step's open hang): OCCT 7.6's lexer ends a
+// string only at an apostrophe followed by spaces or line breaks and a ',' or ')', also the second
+// of a doubled ''. Where the string of ISO 10303-21 ended elsewhere OCCT read other entities
+// (defined twice, references to none) and SetEntityNumbers read uninitialised memory.
+TEST(StepReferencesTest, StringsEndWhereOpenCascadeEndsThem) {
+  const std::string readsOn = ": a string not followed by ',' or ')' (OpenCASCADE would read on past its end)";
+  const std::string endsEarly = ": a string with '' before a ',' or ')' (OpenCASCADE would end the string there)";
+  EXPECT_EQ(checkStepReferences(file("#1=A('a' 'b');\n")), "entity #1" + readsOn);
+  EXPECT_EQ(checkStepReferences(file("#1=A('a'/* c */,1);\n")), "entity #1" + readsOn) << "a comment";
+  EXPECT_EQ(checkStepReferences(file("#1=A('a'\t,1);\n")), "entity #1" + readsOn) << "a tab";
+  EXPECT_EQ(checkStepReferences(file("#1=A('p'',());\n#1=A(#9);\n#2=A(');\n#2=A(1,'x');\n")), "entity #1" + endsEarly)
+      << "OCCT read #1 twice, #1=A('p'',()) and #1=A(#9), and a reference to #9";
+  EXPECT_EQ(checkStepReferences(file("#1=A('it'' \r\n) or not');\n")), "entity #1" + endsEarly);
+  // the header is read by the same lexer
+  EXPECT_EQ(checkStepReferences("ISO-10303-21;\nHEADER;\nF('a'b');\nENDSEC;\n"), "header entity F" + readsOn);
+  EXPECT_EQ(checkStepReferences("ISO-10303-21;\nHEADER;\nF('a'',');\nENDSEC;\n"), "header entity F" + endsEarly);
+  EXPECT_EQ(checkStepReferences(file("#1=A('it''s','',(''),'''','a''''b',' ''x'' ' ,\r\n'c'\n);\n")), "")
+      << "'' inside strings, empty strings, blanks and line breaks before the ',' or ')'";
+}
+
+// OCCT 7.6 reads entity numbers into an int: #2147483648 crashed it, #4294967298 was #2 there.
+TEST(StepReferencesTest, EntityNumbersFitOpenCascadesInt) {
+  const std::string tooLarge = ": number too large (OpenCASCADE reads entity numbers as 32-bit integers)";
+  EXPECT_EQ(checkStepReferences(file("#2147483647=A();\n#1=B(#2147483647);\n")), "");
+  EXPECT_EQ(checkStepReferences(file("#2147483648=A();\n")), "entity #2147483648" + tooLarge);
+  EXPECT_EQ(checkStepReferences(file("#1=A(#2);\n#2=A(0);\n#4294967298=A();\n")), "entity #4294967298" + tooLarge);
+  EXPECT_EQ(checkStepReferences(file("#1=A(#4294967297,());\n")), "entity #1 references #4294967297" + tooLarge);
 }
 
 }  // namespace step_references_test

@@ -1,6 +1,7 @@
 #include "geometry/detail/StepReferences.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -20,6 +21,18 @@ bool readNumber(std::string_view text, std::size_t& i, std::uint64_t& value) {
     ++i;
   }
   return i > start;
+}
+
+/// OCCT 7.6 reads entity numbers with atoi into an int: #2147483648 crashed it (in
+/// Interface_InterfaceModel::AddEntity), #4294967298 is #2 there.
+constexpr std::uint64_t kMaxEntityNumber = std::numeric_limits<std::int32_t>::max();
+constexpr const char* kTooLarge = ": number too large (OpenCASCADE reads entity numbers as 32-bit integers)";
+
+/// Whether OCCT 7.6's lexer ends a string at an apostrophe followed by text[i...]: by spaces, CR
+/// and LF, then a ',' or ')' (step.lex: [']/[" "\n\r]*[\)\,]); at any other apostrophe it reads on.
+bool occtEndsString(std::string_view text, std::size_t i) {
+  while (i < text.size() && (text[i] == ' ' || text[i] == '\r' || text[i] == '\n')) ++i;
+  return i < text.size() && (text[i] == ',' || text[i] == ')');
 }
 
 struct Instance {
@@ -68,19 +81,27 @@ std::string statementBody(std::string_view text, std::size_t& i, std::vector<std
     const char b = text[i];
     if (ended && depth > 0 && startsValue(b)) return what + ": two parameters without a ',' between them";
     if (b == '\'') {
+      // A string ends at its first single apostrophe ('' is one inside it), OCCT's at the first
+      // apostrophe before a ',' or ')' (occtEndsString). Where the two differ OCCT reads other
+      // entities than this check does (fuzz_step: entities defined twice and references to none,
+      // which made SetEntityNumbers read uninitialised memory and spin), so they must agree.
       ++i;
-      while (i < text.size()) {
-        if (text[i] == '\'') {
-          if (i + 1 < text.size() && text[i + 1] == '\'') {
-            i += 2;
-            continue;
-          }
+      for (;;) {
+        if (i >= text.size()) return what + ": a string that does not end";
+        if (text[i] != '\'') {
+          ++i;
+          continue;
+        }
+        const bool doubled = i + 1 < text.size() && text[i + 1] == '\'';
+        const bool occtEnds = occtEndsString(text, doubled ? i + 2 : i + 1);
+        if (!doubled) {
+          if (!occtEnds) return what + ": a string not followed by ',' or ')' (OpenCASCADE would read on past its end)";
+          ++i;
           break;
         }
-        ++i;
+        if (occtEnds) return what + ": a string with '' before a ',' or ')' (OpenCASCADE would end the string there)";
+        i += 2;
       }
-      if (i >= text.size()) return what + ": a string that does not end";
-      ++i;
       ended = true;
     } else if (b == '/' && i + 1 < text.size() && text[i + 1] == '*') {
       if (!skipBlank(text, i)) return what + ": a comment that does not end";
@@ -89,6 +110,7 @@ std::string statementBody(std::string_view text, std::size_t& i, std::vector<std
       std::uint64_t ref = 0;
       if (!readNumber(text, i, ref)) return what + ": a '#' without an entity number";
       if (refs == nullptr) return what + ": a reference outside the DATA section";
+      if (ref > kMaxEntityNumber) return what + " references #" + std::to_string(ref) + kTooLarge;
       refs->push_back(ref);
       ended = true;
     } else if (b == '(') {
@@ -164,6 +186,7 @@ std::string checkStepReferences(std::string_view text) {
         std::uint64_t id = 0;
         if (!readNumber(text, k, id)) return "a '#' without an entity number";
         if (!skipBlank(text, k) || k >= n || text[k] != '=') return "entity #" + std::to_string(id) + " without '='";
+        if (id > kMaxEntityNumber) return "entity #" + std::to_string(id) + kTooLarge;
         i = k + 1;
         instances.push_back({id, {}});
         if (auto e = statementBody(text, i, &instances.back().references, "entity #" + std::to_string(id)); !e.empty())
