@@ -5,7 +5,7 @@ weldcell_add_module(geometry
           SeamGeometry.cpp StepTubes.cpp StepReader.cpp StepSeam.cpp
           private/geometry/detail/StepReferences.cpp
           JointGeometry.cpp SurfaceSampling.cpp TubeFit.cpp private/geometry/detail/CylinderLeastSquares.cpp
-          JointFromTubes.cpp JointSeams.cpp
+          RectangularTubeFit.cpp JointFromTubes.cpp JointSeams.cpp
   DEPENDS weldcell_common
   PRIVATE_LIBS tinyxml2::tinyxml2 weldcell::occt)
 # Internals: "geometry/detail/X.hpp" from private/, an include root of this target only.

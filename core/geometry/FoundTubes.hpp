@@ -15,16 +15,32 @@
 
 namespace weldcell::geometry {
 
-/// @brief One tube's outer cylinder, in the part frame.
+/// @brief A tube's cross-section: a circular hollow section (CHS) or a rectangular one (RHS,
+/// square included; sharp corners: a mesh's or a B-rep's flat faces meeting).
+enum class TubeSection { Round, Rectangular };
+
+[[nodiscard]] inline std::string_view toString(TubeSection s) { return s == TubeSection::Round ? "round" : "rectangular"; }
+
+/// @brief One tube's outer surface (a cylinder or a rectangular prism), in the part frame.
 struct FoundTube {
   Eigen::Vector3d axisPoint = Eigen::Vector3d::Zero();  ///< [m] on the axis, the middle of the tube's extent
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();      ///< unit; a brace's points away from the chord
-  double radius = 0.0;                                  ///< [m] outer radius
+  /// [m] outer radius; for a rectangular section the radius of the circle around it
+  /// (hypot(halfWidth, halfHeight)), so that "wider" compares every section.
+  double radius = 0.0;
   double halfLength = 0.0;                              ///< [m] extent along the axis on each side of axisPoint
   double residual = 0.0;  ///< [m] RMS distance of its surface samples to the cylinder (0 for an exact B-rep face)
   std::size_t support = 0;  ///< surface samples (mesh) or B-rep faces (STEP) it was found from
   /// [m] outer radius minus the radius of its concentric bore; 0 when no bore was found.
   double wallThickness = 0.0;
+  TubeSection section = TubeSection::Round;
+  /// Rectangular sections: half the outer side along `widthDirection` (unit, across the axis, a
+  /// face normal) and half the side along axis x widthDirection [m]; unused for round ones.
+  double halfWidth = 0.0;
+  double halfHeight = 0.0;
+  Eigen::Vector3d widthDirection = Eigen::Vector3d::UnitY();
+
+  [[nodiscard]] bool rectangular() const { return section == TubeSection::Rectangular; }
 };
 
 /// @brief Where the tubes came from.

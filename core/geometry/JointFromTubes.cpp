@@ -19,6 +19,9 @@ using units::kPi;
 using detail::mmText;
 
 std::string tubeName(std::size_t i, const FoundTube& t) {
+  if (t.rectangular())
+    return "tube " + std::to_string(i) + " (rectangular, " + mmText(2.0 * t.halfWidth) + " x " +
+           mmText(2.0 * t.halfHeight) + " mm)";
   return "tube " + std::to_string(i) + " (radius " + mmText(t.radius) + " mm)";
 }
 
@@ -30,19 +33,19 @@ Eigen::Vector3d chordDirection(const FoundTube& chord) {
   return x[largest] < 0.0 ? Eigen::Vector3d(-x) : x;
 }
 
-/// The brace's axis in the chord frame of a joint made of the chord and it alone.
-BraceAxis axisOnChord(const FoundTube& chord, const FoundTube& brace) {
-  auto g = jointGeometry(FoundJoint{chord, {brace}, TubeSource::Mesh});
-  return g ? g->braces.front() : BraceAxis{};
+/// The joint of the chord and the brace alone (the brace's axis in the chord frame, the chord's
+/// section), or why the two make none.
+Result<JointGeometry> onChord(const FoundTube& chord, const FoundTube& brace) {
+  return jointGeometry(FoundJoint{chord, {brace}, TubeSource::Mesh});
 }
 
 constexpr int kFootprintPoints = 96;
 
 /// The azimuth about the chord axis of the middle of a brace's footprint [rad].
-double footprintAzimuth(const BraceAxis& a, double R) {
+double footprintAzimuth(const JointGeometry& g, const BraceAxis& a) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (int k = 0; k < kFootprintPoints; ++k) {
-    const Eigen::Vector3d p = seamPoint(a, a.outerRadius, R, 2.0 * kPi * k / kFootprintPoints).position;
+    const Eigen::Vector3d p = outerSeamPoint(g, a, 2.0 * kPi * k / kFootprintPoints).position;
     sum += Eigen::Vector2d(p.y(), p.z());
   }
   return std::atan2(sum.x(), sum.y());
@@ -51,17 +54,41 @@ double footprintAzimuth(const BraceAxis& a, double R) {
 /// A brace's footprint outline on the chord, unrolled: (x, R * angle from `reference`), the
 /// angle measured from the footprint's own middle so that the outline stays in one piece (a
 /// footprint spans less than pi around the chord) and shifted by that middle's azimuth from
-/// `reference` in (-pi, pi].
-std::vector<Eigen::Vector2d> footprint(const BraceAxis& a, double R, double reference) {
-  const double middle = footprintAzimuth(a, R);
+/// `reference` in (-pi, pi]. (On a rectangular chord's face the angle grows with the distance
+/// across the face: the outline keeps its shape's topology, which is all the overlap test needs.)
+std::vector<Eigen::Vector2d> footprint(const JointGeometry& g, const BraceAxis& a, double reference) {
+  const double R = g.chordRadius;
+  const double middle = footprintAzimuth(g, a);
   const double shift = std::remainder(middle - reference, 2.0 * kPi);
   std::vector<Eigen::Vector2d> outline;
   for (int k = 0; k < kFootprintPoints; ++k) {
-    const Eigen::Vector3d p = seamPoint(a, a.outerRadius, R, 2.0 * kPi * k / kFootprintPoints).position;
+    const Eigen::Vector3d p = outerSeamPoint(g, a, 2.0 * kPi * k / kFootprintPoints).position;
     const double angle = shift + std::remainder(std::atan2(p.y(), p.z()) - middle, 2.0 * kPi);
     outline.emplace_back(p.x(), R * angle);
   }
   return outline;
+}
+
+/// How far [m] the brace's generators pass outside the chord (positive: it overhangs): for a
+/// round chord the generator lines' distance from the chord axis beyond its radius, for a
+/// rectangular one the seam's distance across the landing face beyond the face's half side.
+double overhang(const JointGeometry& g, const BraceAxis& a) {
+  double worst = -1e300;
+  for (int k = 0; k < kFootprintPoints; ++k) {
+    const double t = 2.0 * kPi * k / kFootprintPoints;
+    if (!g.chordRectangular()) {
+      const Eigen::Vector3d q = outerSeamPoint(g, a, t).position;  // on the generator
+      const Eigen::Vector2d d = Eigen::Vector2d(a.d.y(), a.d.z()).normalized();
+      const double distance = std::abs(d.x() * q.z() - d.y() * q.y());
+      worst = std::max(worst, distance - g.chordRadius);
+    } else {
+      const SeamPoint s = outerSeamPoint(g, a, t);
+      // the in-section axis along the landing face (the face's normal is the other one)
+      const int across = std::abs(s.chordNormal.y()) > std::abs(s.chordNormal.z()) ? 2 : 1;
+      worst = std::max(worst, std::abs(s.position[across]) - g.chordHalfSides[across - 1]);
+    }
+  }
+  return worst;
 }
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -107,7 +134,12 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
   for (std::size_t i = 1; i < tubes.size(); ++i) {
     const FoundTube& a = tubes[i];
     const FoundTube& b = tubes[chordIndex];
-    if (a.radius > b.radius || (a.radius == b.radius && a.halfLength > b.halfLength)) chordIndex = i;
+    // Rectangular tubes as wide as each other (a matched connection, fitted sides equal within
+    // 0.1 %): the longer is the chord.
+    const bool matched = a.rectangular() && b.rectangular() && std::abs(a.radius - b.radius) <= 1e-3 * b.radius;
+    if (matched ? a.halfLength > b.halfLength
+                : a.radius > b.radius || (a.radius == b.radius && a.halfLength > b.halfLength))
+      chordIndex = i;
   }
   FoundJoint joint;
   joint.source = source;
@@ -140,7 +172,8 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
       reasons.push_back(name + " is parallel to the chord");
       continue;
     }
-    if (t.radius >= R)
+    const bool round = !t.rectangular() && !chord.rectangular();
+    if (round && t.radius >= R)
       return Error::invalid("joint: " + name + " is as wide as the chord (radius " + mmText(R) +
                             " mm): which one is the chord is ambiguous");
     // Closest approach of the two axes: the chord's at lambda, the tube's at mu from axisPoint.
@@ -156,19 +189,31 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
       reasons.push_back(name + " does not touch the chord: its axis passes " + mmText(offset) + " mm from the chord axis");
       continue;
     }
-    if (offset + t.radius > R + settings.endTolerance)
+    if (round && offset + t.radius > R + settings.endTolerance)
       return Error::invalid("joint: " + name + " is eccentric by " + mmText(offset) +
                             " mm and overhangs the chord: a brace must land whole on the chord (offset + radius <= " +
                             mmText(R) + " mm, the chord radius)");
-    const BraceAxis a = axisOnChord(chord, t);
+    auto pair = onChord(chord, t);
+    if (!pair) return pair.error().withContext("joint: " + name);
+    const BraceAxis& a = pair->braces.front();
+    if (!round) {
+      if (const double over = overhang(*pair, a); over > settings.endTolerance)
+        return Error::invalid("joint: " + name + " overhangs the chord" +
+                              (chord.rectangular() ? std::string("'s face") : std::string()) + " by " + mmText(over) +
+                              " mm: a brace must land whole on " +
+                              (chord.rectangular() ? "one face of the chord" : "the chord"));
+    }
     double lo = 1e300, hi = -1e300;
     for (int k = 0; k < 72; ++k) {
-      const double s = seamAxialCoordinate(a, a.outerRadius, R, 2.0 * kPi * k / 72.0);
+      const double tk = 2.0 * kPi * k / 72.0;
+      const double s = round ? seamAxialCoordinate(a, a.outerRadius, R, tk)
+                             : (outerSeamPoint(*pair, a, tk).position - a.origin).dot(a.d);
       lo = std::min(lo, s);
       hi = std::max(hi, s);
     }
     const double nearEnd = a.length - 2.0 * t.halfLength;
-    const double tol = settings.endTolerance + settings.endToleranceFraction * t.radius;
+    const double size = t.rectangular() ? std::min(t.halfWidth, t.halfHeight) : t.radius;
+    const double tol = settings.endTolerance + settings.endToleranceFraction * size;
     if (nearEnd < lo - tol) {
       reasons.push_back(name + " reaches " + mmText(lo - nearEnd) + " mm into the chord (a through-tube, not a brace ending on it)");
       continue;
@@ -190,8 +235,7 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
   if (braces.empty()) {
     std::string why;
     for (const auto& r : reasons) why += (why.empty() ? "" : "; ") + r;
-    return Error::failed("joint: no tube ends on the chord (tube " + std::to_string(chordIndex) + ", radius " + mmText(R) +
-                         " mm): " + why);
+    return Error::failed("joint: no tube ends on the chord (" + tubeName(chordIndex, chord) + "): " + why);
   }
   for (const auto& r : reasons) diagnostics::warning("geometry", "joint: left out: " + r);
   std::stable_sort(braces.begin(), braces.end(), [](const Candidate& p, const Candidate& q) {
@@ -206,8 +250,8 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
   for (std::size_t i = 0; i < geometry->braces.size(); ++i)
     for (std::size_t j = i + 1; j < geometry->braces.size(); ++j) {
       const BraceAxis& a = geometry->braces[i];
-      const double reference = footprintAzimuth(a, R);
-      if (overlap(footprint(a, R, reference), footprint(geometry->braces[j], R, reference)))
+      const double reference = footprintAzimuth(*geometry, a);
+      if (overlap(footprint(*geometry, a, reference), footprint(*geometry, geometry->braces[j], reference)))
         return Error::invalid("joint: the footprints on the chord of brace " + std::to_string(i) + " (" +
                               tubeName(braces[i].index, braces[i].tube) + ") and brace " + std::to_string(j) + " (" +
                               tubeName(braces[j].index, braces[j].tube) +

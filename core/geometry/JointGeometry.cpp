@@ -1,6 +1,7 @@
 #include "geometry/JointGeometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -22,7 +23,44 @@ Status checkTube(const FoundTube& t, const std::string& name) {
     return Error::invalid(name + ".half_length: must be a positive length [m]");
   if (!std::isfinite(t.wallThickness) || t.wallThickness < 0.0 || t.wallThickness >= t.radius)
     return Error::invalid(name + ".wall_thickness: must be in [0, radius) [m]");
+  if (t.rectangular()) {
+    if (!std::isfinite(t.halfWidth) || !(t.halfWidth > 0.0) || !std::isfinite(t.halfHeight) || !(t.halfHeight > 0.0))
+      return Error::invalid(name + ".half_width, half_height: a rectangular section needs two positive half sides [m]");
+    if (t.wallThickness >= std::min(t.halfWidth, t.halfHeight))
+      return Error::invalid(name + ".wall_thickness: must be thinner than half the section's shorter side");
+    const Eigen::Vector3d a = t.axis.normalized();
+    if (!finite(t.widthDirection) || (t.widthDirection - t.widthDirection.dot(a) * a).norm() < 0.5)
+      return Error::invalid(name + ".width_direction: must be a direction across the tube's axis");
+  }
   return {};
+}
+
+/// The narrower of two tubes' sizes across the chord: a round brace must be narrower than a
+/// round chord (it would not end on it otherwise); a rectangular one may be as wide as the face
+/// it lands on (a matched, flush connection), which JointFromTubes checks.
+bool narrower(const FoundTube& brace, const FoundTube& chord) {
+  if (brace.rectangular() || chord.rectangular()) return brace.radius <= chord.radius * (1.0 + 1e-3);  // as JointFromTubes ties them
+  return brace.radius < chord.radius;
+}
+
+/// A unit vector across `axis` from `v` (Gram-Schmidt).
+Eigen::Vector3d across(const Eigen::Vector3d& v, const Eigen::Vector3d& axis) {
+  return (v - v.dot(axis) * axis).normalized();
+}
+
+/// A rectangular brace's half sides along e1 and e2, or an error when its faces are turned
+/// against them.
+Result<Eigen::Vector2d> halfSidesAlong(const FoundTube& t, const Eigen::Vector3d& d, const Eigen::Vector3d& e1,
+                                       const std::string& name) {
+  const Eigen::Vector3d w = across(t.widthDirection, d);
+  const double c = std::abs(w.dot(e1));
+  constexpr double kAligned = 0.99939;  // cos 2 deg
+  if (c >= kAligned) return Eigen::Vector2d(t.halfWidth, t.halfHeight);
+  if (c <= std::sqrt(1.0 - kAligned * kAligned)) return Eigen::Vector2d(t.halfHeight, t.halfWidth);
+  return Error::invalid(name + ".width_direction: the rectangular brace is turned " +
+                        std::to_string(std::lround(units::radToDeg(std::acos(std::min(1.0, c))))) +
+                        " deg about its axis against the chord's faces (its faces must be parallel or "
+                        "perpendicular to the plane of its axis and the chord's)");
 }
 
 }  // namespace
@@ -45,7 +83,7 @@ Result<JointGeometry> jointGeometry(const FoundJoint& joint) {
   for (std::size_t i = 0; i < joint.braces.size(); ++i) {
     const std::string name = "braces[" + std::to_string(i) + "]";
     if (auto s = checkTube(joint.braces[i], name); !s) return s.error();
-    if (joint.braces[i].radius >= joint.chord.radius)
+    if (!narrower(joint.braces[i], joint.chord))
       return Error::invalid(name + ".radius: " + std::to_string(units::mToMm(joint.braces[i].radius)) +
                             " mm is not narrower than the chord's " + std::to_string(units::mToMm(joint.chord.radius)) +
                             " mm");
@@ -59,8 +97,21 @@ Result<JointGeometry> jointGeometry(const FoundJoint& joint) {
   Eigen::Vector3d z = d0 - d0.dot(x) * x;
   if (z.norm() < std::sin(kMinBraceAngle)) return Error::invalid("braces[0].axis: parallel to the chord axis");
   z.normalize();
-  const Eigen::Vector3d y = z.cross(x);
   JointGeometry g;
+  if (joint.chord.rectangular()) {
+    // z along the face normal brace 0 leans to most: the chord's faces are then +-y and +-z.
+    const Eigen::Vector3d w = across(joint.chord.widthDirection, x);
+    const Eigen::Vector3d h = x.cross(w);
+    const std::array<Eigen::Vector3d, 4> normals{w, -w, h, -h};
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < normals.size(); ++k)
+      if (normals[k].dot(z) > normals[best].dot(z)) best = k;
+    z = normals[best];
+    const bool widthAlongZ = best < 2;
+    g.chordHalfSides = widthAlongZ ? Eigen::Vector2d(joint.chord.halfHeight, joint.chord.halfWidth)
+                                   : Eigen::Vector2d(joint.chord.halfWidth, joint.chord.halfHeight);
+  }
+  const Eigen::Vector3d y = z.cross(x);
   g.chordRadius = joint.chord.radius;
   g.chordInnerRadius = joint.chord.wallThickness > 0.0 ? joint.chord.radius - joint.chord.wallThickness : 0.0;
   g.chordLength = 2.0 * joint.chord.halfLength;
@@ -87,6 +138,11 @@ Result<JointGeometry> jointGeometry(const FoundJoint& joint) {
     a.e2 = a.d.cross(a.e1);
     a.outerRadius = t.radius;
     a.innerRadius = t.wallThickness > 0.0 ? t.radius - t.wallThickness : 0.0;
+    if (t.rectangular()) {
+      auto sides = halfSidesAlong(t, t.axis.normalized(), g.T_part_chord.linear() * a.e1, "braces[" + std::to_string(i) + "]");
+      if (!sides) return sides.error();
+      a.halfSides = *sides;
+    }
     a.length = t.halfLength - s;
     a.angle = std::acos(std::clamp(std::abs(d.x()), 0.0, 1.0));
     if (!(a.length > 0.0))

@@ -29,6 +29,11 @@ struct JointGeometry {
   std::vector<BraceAxis> braces;
   /// [m] per brace: its wall thickness (outer minus bore radius), 0 when unknown.
   std::vector<double> braceWalls;
+  /// [m] a rectangular chord's half outer sides along the chord frame's y and z (its faces'
+  /// normals are then +-y and +-z); zero for a round chord (chordRadius).
+  Eigen::Vector2d chordHalfSides = Eigen::Vector2d::Zero();
+
+  [[nodiscard]] bool chordRectangular() const { return chordHalfSides.x() > 0.0; }
 
   /// @brief True when the chord frame is the part frame (a parametric joint).
   [[nodiscard]] bool chordFrameIsPartFrame() const { return T_part_chord.matrix() == Pose::Identity().matrix(); }
@@ -40,10 +45,14 @@ struct JointGeometry {
 
 /// @brief A found joint's geometry. The chord frame: origin at the chord's axisPoint, x along its
 /// axis (the sign making the axis' largest part-frame component positive), z towards brace 0
-/// (perpendicular to the chord axis). Each brace: d = its axis (away from the chord), e1 towards
+/// (perpendicular to the chord axis; for a rectangular chord the normal of the face brace 0
+/// leans to most, y and z then along its faces' normals). Each brace: d = its axis (away from the chord), e1 towards
 /// its heel (in the plane of d and the chord axis, on the side d leans to; +x for a brace at
 /// 90 deg), e2 = d x e1, length from its origin to its far end.
-/// Errors: no brace, a brace parallel to the chord or not narrower than it, non-finite values.
+/// A rectangular brace's halfSides follow its faces: e1 and e2 must be its faces' normals (within
+/// 2 deg: a brace turned about its own axis against the chord's faces is refused).
+/// Errors: no brace, a brace parallel to the chord or not narrower than it, non-finite values,
+/// a rectangular section with a non-positive side or a width direction along its axis.
 [[nodiscard]] Result<JointGeometry> jointGeometry(const FoundJoint& joint);
 
 }  // namespace weldcell::geometry

@@ -45,6 +45,103 @@ SeamPoint seamPoint(const BraceAxis& brace, double radius, double chordRadius, d
   return p;
 }
 
+namespace {
+
+/// The boundary point of a brace's section in the direction (cos t, sin t) of (e1, e2).
+Eigen::Vector2d sectionPoint(const BraceAxis& brace, double t) {
+  const Eigen::Vector2d dir(std::cos(t), std::sin(t));
+  if (!brace.rectangular()) return brace.outerRadius * dir;
+  const double a = brace.halfSides.x(), b = brace.halfSides.y();
+  // the ray's first side: the smaller of a / |cos t| and b / |sin t|
+  const double k = std::abs(dir.x()) * b >= std::abs(dir.y()) * a ? a / std::abs(dir.x()) : b / std::abs(dir.y());
+  return k * dir;
+}
+
+/// The outward normal (in (e1, e2)) of the section at its boundary point q: the face's, the mean
+/// of two at a corner.
+Eigen::Vector2d sectionNormal(const BraceAxis& brace, const Eigen::Vector2d& q) {
+  if (!brace.rectangular()) return q.normalized();
+  const double tol = 1e-9 * brace.halfSides.maxCoeff();
+  Eigen::Vector2d n = Eigen::Vector2d::Zero();
+  if (std::abs(q.x()) >= brace.halfSides.x() - tol) n.x() = q.x() > 0.0 ? 1.0 : -1.0;
+  if (std::abs(q.y()) >= brace.halfSides.y() - tol) n.y() = q.y() > 0.0 ? 1.0 : -1.0;
+  return n.normalized();
+}
+
+/// A rectangular chord's face a brace lands on, in the chord frame: its outward normal and the
+/// face plane's distance from the chord axis.
+struct ChordFace {
+  Eigen::Vector3d normal;
+  double offset;
+  int across;  ///< the other in-section axis (1 y, 2 z) and its half side
+  double acrossHalf;
+};
+
+ChordFace landingFace(const JointGeometry& joint, const BraceAxis& brace) {
+  const double hy = joint.chordHalfSides.x(), hz = joint.chordHalfSides.y();
+  // the face whose normal is nearest d: weigh by the sides so that a brace pointing at a corner
+  // picks the face its axis crosses
+  const double sy = brace.d.y() / hy, sz = brace.d.z() / hz;
+  if (std::abs(sy) > std::abs(sz)) return {Eigen::Vector3d(0.0, sy > 0.0 ? 1.0 : -1.0, 0.0), hy, 2, hz};
+  return {Eigen::Vector3d(0.0, 0.0, sz > 0.0 ? 1.0 : -1.0), hz, 1, hy};
+}
+
+/// The seam position at t in the chord frame (no normals).
+Eigen::Vector3d outerSeamPosition(const JointGeometry& joint, const BraceAxis& brace, double t) {
+  const Eigen::Vector2d q = sectionPoint(brace, t);
+  const Eigen::Vector3d g = brace.origin + q.x() * brace.e1 + q.y() * brace.e2;
+  if (!joint.chordRectangular()) {
+    // |yz(g + s d)|^2 = R^2, the larger root (the brace side of the chord)
+    const Eigen::Vector2d d = yz(brace.d), w = yz(g);
+    const double A = d.squaredNorm(), B = d.dot(w), C = w.squaredNorm() - joint.chordRadius * joint.chordRadius;
+    return g + (-B + std::sqrt(std::max(0.0, B * B - A * C))) / A * brace.d;
+  }
+  const ChordFace f = landingFace(joint, brace);
+  return g + (f.offset - g.dot(f.normal)) / brace.d.dot(f.normal) * brace.d;
+}
+
+}  // namespace
+
+SeamPoint outerSeamPoint(const JointGeometry& joint, const BraceAxis& brace, double t) {
+  if (roundOnRound(joint, brace)) return seamPoint(brace, brace.outerRadius, joint.chordRadius, t);
+  SeamPoint p;
+  p.t = t;
+  p.position = outerSeamPosition(joint, brace, t);
+  const Eigen::Vector2d q = sectionPoint(brace, t);
+  const Eigen::Vector2d n = sectionNormal(brace, q);
+  p.braceNormal = n.x() * brace.e1 + n.y() * brace.e2;
+  if (!joint.chordRectangular()) {
+    p.chordNormal = Eigen::Vector3d(0.0, p.position.y(), p.position.z()).normalized();
+  } else {
+    const ChordFace f = landingFace(joint, brace);
+    p.chordNormal = f.normal;
+    // on the face's edge (a brace as wide as the face): the mean of the two faces' normals
+    constexpr double kEdge = 1e-4;  // [m]
+    const double other = p.position[f.across];
+    if (std::abs(other) >= f.acrossHalf - kEdge) {
+      Eigen::Vector3d side = Eigen::Vector3d::Zero();
+      side[f.across] = other > 0.0 ? 1.0 : -1.0;
+      p.chordNormal = (f.normal + side).normalized();
+    }
+  }
+  // The seam lies on both surfaces: its tangent is across both normals (at a corner, across
+  // their means: the mean of the two sides' directions), in the direction of increasing t.
+  constexpr double h = 1e-7;  // [rad]
+  const Eigen::Vector3d forward = outerSeamPosition(joint, brace, t + h) - p.position;
+  const Eigen::Vector3d backward = p.position - outerSeamPosition(joint, brace, t - h);
+  const Eigen::Vector3d along = forward.normalized() + backward.normalized();
+  const Eigen::Vector3d across = p.chordNormal.cross(p.braceNormal);
+  p.tangent = across.norm() > 1e-6 ? Eigen::Vector3d((across.dot(along) < 0.0 ? -across : across).normalized())
+                                   : along.normalized();
+  return p;
+}
+
+std::vector<double> seamCorners(const BraceAxis& brace) {
+  if (!brace.rectangular()) return {};
+  const double c = std::atan2(brace.halfSides.y(), brace.halfSides.x());
+  return {c, units::kPi - c, units::kPi + c, 2.0 * units::kPi - c};
+}
+
 Status checkBraceIndex(const JointGeometry& joint, int brace) {
   if (brace < 0 || brace >= static_cast<int>(joint.braces.size()))
     return Error::invalid("seam: brace " + std::to_string(brace) + " does not exist (the joint has " +
@@ -77,8 +174,7 @@ Result<std::vector<SeamPoint>> sampleSeam(const JointGeometry& joint, int brace,
   std::vector<SeamPoint> points;
   points.reserve(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k)
-    points.push_back(
-        toPartFrame(joint, seamPoint(axis, axis.outerRadius, joint.chordRadius, 2.0 * units::kPi * k / count)));
+    points.push_back(toPartFrame(joint, outerSeamPoint(joint, axis, 2.0 * units::kPi * k / count)));
   return points;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// @brief The weld seam of a tubular joint: the analytic intersection curve of a brace's outer
-/// cylinder with the chord's outer cylinder (the saddle curve), with tangents and normals.
+/// cylinder with the chord's outer cylinder (the saddle curve), with tangents and normals; and
+/// for rectangular hollow sections (outerSeamPoint) the brace's flat faces met with the chord's
+/// face (a polygon on the face).
 ///
 /// For a brace with axis origin O on the chord axis, direction d and frame (e1, e2, d) (see
 /// BraceAxis), a point of the brace cylinder of radius r is Q(a, t) = O + a d + r (cos t e1 +
@@ -36,6 +38,26 @@ struct SeamPoint {
 
 /// @brief The seam point at t of a brace cylinder of `radius` on a chord of `chordRadius`.
 [[nodiscard]] SeamPoint seamPoint(const BraceAxis& brace, double radius, double chordRadius, double t);
+
+/// @brief The seam point at t of `brace` (one of joint.braces) on the outer surfaces, in the
+/// chord frame, for any section. A round brace on a round chord: seamPoint(brace,
+/// brace.outerRadius, joint.chordRadius, t), bit for bit. A rectangular brace: its generator
+/// through the boundary point of its section in the direction cos t e1 + sin t e2 (t = 0 the
+/// middle of the heel face), braceNormal its face's normal (the mean of two at an edge). A
+/// rectangular chord: the generator meets the plane of the face the brace lands on (the face
+/// whose normal is nearest d); chordNormal that face's, or at the face's edge (within 0.1 mm: a
+/// brace as wide as the face, the flare-bevel seam of a matched connection) the mean of the two
+/// faces' normals. The tangent is across both normals (the mean of the sides' at a corner).
+[[nodiscard]] SeamPoint outerSeamPoint(const JointGeometry& joint, const BraceAxis& brace, double t);
+
+/// @brief The t in [0, 2 pi), ascending, where the seam of `brace` has a corner: a rectangular
+/// brace's four edges (atan2(b, a) and its mirrors for half sides a, b); none for a round brace.
+[[nodiscard]] std::vector<double> seamCorners(const BraceAxis& brace);
+
+/// @brief True when the brace and the chord are both round (the closed-form saddle curve).
+[[nodiscard]] inline bool roundOnRound(const JointGeometry& joint, const BraceAxis& brace) {
+  return !joint.chordRectangular() && !brace.rectangular();
+}
 
 /// @brief `count` seam points of brace `brace` (outer surfaces), t = 2 pi k / count.
 /// Errors: invalid parameters, brace index out of range, count < 3.

@@ -35,13 +35,20 @@ constexpr std::array<double, 5> kGaussWeights{0.236926885056189087514264, 0.4786
                                               0.568888888888888888888889, 0.478628670499366468041292,
                                               0.236926885056189087514264};
 
-/// The seam as a curve in t with its speed |dP/dt| and its arc length by composite Gauss-Legendre.
+/// The seam as a curve in t with its speed |dP/dt| and its arc length by composite Gauss-Legendre,
+/// on panels that end at the seam's corners (a rectangular brace's edges: the speed jumps there).
 class SeamCurve {
  public:
-  SeamCurve(const BraceAxis& axis, double chordRadius, double tStart, double tEnd)
-      : axis_(axis), chordRadius_(chordRadius), tStart_(tStart), tEnd_(tEnd) {
+  SeamCurve(const JointGeometry& joint, const BraceAxis& axis, double tStart, double tEnd)
+      : joint_(joint), axis_(axis), tStart_(tStart), tEnd_(tEnd), roundOnRound_(roundOnRound(joint, axis)) {
+    pieces_.push_back(tStart);
+    for (double c : seamCorners(axis))
+      for (double turn = -2.0 * units::kPi; turn <= tEnd; turn += 2.0 * units::kPi)
+        if (c + turn > tStart + 1e-12 && c + turn < tEnd - 1e-12) pieces_.push_back(c + turn);
+    std::sort(pieces_.begin() + 1, pieces_.end());
+    pieces_.push_back(tEnd);
     // Panels of at most pi/32, doubled until the total changes by less than 1e-12 relative
-    // (the integrand is smooth: 5-point Gauss-Legendre converges with h^10).
+    // (between corners the integrand is smooth: 5-point Gauss-Legendre converges with h^10).
     int panels = std::max(4, static_cast<int>(std::ceil((tEnd - tStart) / (units::kPi / 32.0))));
     double previous = total(panels);
     for (int round = 0; round < 12; ++round) {
@@ -51,19 +58,24 @@ class SeamCurve {
       previous = next;
       if (converged) break;
     }
+    starts_ = panelStarts(panels);
     panelWidth_ = (tEnd - tStart) / panels;
-    cumulative_.assign(static_cast<std::size_t>(panels) + 1, 0.0);
-    for (int k = 0; k < panels; ++k)
-      cumulative_[static_cast<std::size_t>(k) + 1] =
-          cumulative_[static_cast<std::size_t>(k)] + integrate(panelStart(k), panelStart(k + 1));
+    cumulative_.assign(starts_.size(), 0.0);
+    for (std::size_t k = 0; k + 1 < starts_.size(); ++k)
+      cumulative_[k + 1] = cumulative_[k] + integrate(starts_[k], starts_[k + 1]);
   }
 
   [[nodiscard]] double length() const { return cumulative_.back(); }
 
-  [[nodiscard]] SeamPoint point(double t) const { return seamPoint(axis_, axis_.outerRadius, chordRadius_, t); }
+  [[nodiscard]] SeamPoint point(double t) const { return outerSeamPoint(joint_, axis_, t); }
 
-  /// |dP/dt| [m/rad]: P(t) = O + a(t) d + u(t), dP/dt = a'(t) d + u'(t) (see Seam.cpp).
+  /// |dP/dt| [m/rad]: P(t) = O + a(t) d + u(t), dP/dt = a'(t) d + u'(t) (see Seam.cpp) for round
+  /// tubes; a central difference otherwise (never evaluated at a corner: panels end there).
   [[nodiscard]] double speed(double t) const {
+    if (!roundOnRound_) {
+      constexpr double h = 1e-7;
+      return (point(t + h).position - point(t - h).position).norm() / (2.0 * h);
+    }
     const Eigen::Vector3d du = axis_.outerRadius * (-std::sin(t) * axis_.e1 + std::cos(t) * axis_.e2);
     const Eigen::Vector3d p = point(t).position;
     const Eigen::Vector2d q(p.y(), p.z());
@@ -100,13 +112,34 @@ class SeamCurve {
   }
 
  private:
+  /// The panel starts and the end: `panels` panels in all, shared among the pieces between
+  /// corners by their lengths (one piece: uniform, as tStart + k (tEnd - tStart) / panels).
+  [[nodiscard]] std::vector<double> panelStarts(int panels) const {
+    std::vector<double> starts;
+    if (pieces_.size() == 2) {
+      const double h = (tEnd_ - tStart_) / panels;
+      for (int k = 0; k < panels; ++k) starts.push_back(tStart_ + h * k);
+    } else {
+      for (std::size_t p = 0; p + 1 < pieces_.size(); ++p) {
+        const double a = pieces_[p], b = pieces_[p + 1];
+        const int n = std::max(1, static_cast<int>(std::ceil(panels * (b - a) / (tEnd_ - tStart_))));
+        for (int k = 0; k < n; ++k) starts.push_back(a + (b - a) * k / n);
+      }
+    }
+    starts.push_back(tEnd_);
+    return starts;
+  }
   [[nodiscard]] double panelStart(int k) const {
     const int panels = static_cast<int>(cumulative_.size()) - 1;
-    return k >= panels ? tEnd_ : tStart_ + panelWidth_ * k;
+    if (pieces_.size() == 2) return k >= panels ? tEnd_ : tStart_ + panelWidth_ * k;
+    return starts_[static_cast<std::size_t>(std::min(k, panels))];
   }
   [[nodiscard]] int panelOf(double t) const {
     const int panels = static_cast<int>(cumulative_.size()) - 1;
-    return std::clamp(static_cast<int>(std::floor((t - tStart_) / panelWidth_)), 0, panels - 1);
+    if (pieces_.size() == 2)
+      return std::clamp(static_cast<int>(std::floor((t - tStart_) / panelWidth_)), 0, panels - 1);
+    const auto it = std::upper_bound(starts_.begin(), starts_.end(), t);
+    return std::clamp(static_cast<int>(it - starts_.begin()) - 1, 0, panels - 1);
   }
   [[nodiscard]] double integrate(double a, double b) const {
     const double half = 0.5 * (b - a);
@@ -116,16 +149,19 @@ class SeamCurve {
     return half * sum;
   }
   [[nodiscard]] double total(int panels) const {
-    const double h = (tEnd_ - tStart_) / panels;
+    const std::vector<double> starts = panelStarts(panels);
     double sum = 0.0;
-    for (int k = 0; k < panels; ++k) sum += integrate(tStart_ + h * k, k + 1 == panels ? tEnd_ : tStart_ + h * (k + 1));
+    for (std::size_t k = 0; k + 1 < starts.size(); ++k) sum += integrate(starts[k], starts[k + 1]);
     return sum;
   }
 
+  const JointGeometry& joint_;
   BraceAxis axis_;
-  double chordRadius_;
   double tStart_;
   double tEnd_;
+  bool roundOnRound_;
+  std::vector<double> pieces_;  ///< tStart, the corners between, tEnd
+  std::vector<double> starts_;  ///< every panel's start, then tEnd
   double panelWidth_ = 0.0;
   std::vector<double> cumulative_;  ///< arc length at each panel start, and the total
 };
@@ -184,7 +220,7 @@ Result<std::vector<SeamStation>> sampleSeamByArcLength(const JointGeometry& join
   if (!std::isfinite(spacing) || !(spacing > 0.0 && spacing <= 1.0))
     return Error::invalid("seam: spacing must be in (0, 1000] mm, found " +
                           std::to_string(units::mToMm(spacing)) + " mm");
-  const SeamCurve curve(joint.braces[static_cast<std::size_t>(brace)], joint.chordRadius, tStart, tEnd);
+  const SeamCurve curve(joint, joint.braces[static_cast<std::size_t>(brace)], tStart, tEnd);
   const double length = curve.length();
   constexpr double kMaxStations = 1e7;
   if (length / spacing > kMaxStations)

@@ -81,10 +81,15 @@ struct BraceAxis {
   Eigen::Vector3d d = Eigen::Vector3d::UnitZ();      ///< axis direction, unit
   Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();     ///< towards the heel, unit
   Eigen::Vector3d e2 = Eigen::Vector3d::UnitY();     ///< towards the t = pi/2 saddle, unit
-  double outerRadius = 0.0;                          ///< [m]
+  double outerRadius = 0.0;                          ///< [m] (a rectangular section: the circle around it)
   double innerRadius = 0.0;                          ///< [m]
   double length = 0.0;                               ///< [m] from origin to the brace end along d
   double angle = 0.0;                                ///< [rad] to the chord axis
+  /// [m] a rectangular section's half outer sides along e1 and e2; zero for a round one (the
+  /// parametric joint's braces are round).
+  Eigen::Vector2d halfSides = Eigen::Vector2d::Zero();
+
+  [[nodiscard]] bool rectangular() const { return halfSides.x() > 0.0; }
 };
 
 /// @brief The brace axes of valid parameters (K positions derived from the gap).

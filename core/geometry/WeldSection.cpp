@@ -70,7 +70,6 @@ Result<std::vector<WeldSection>> makeWeldSections(const TubularJointParameters& 
 
 Result<std::vector<WeldSection>> makeWeldSections(const JointGeometry& joint, const WeldSectionSettings& settings) {
   if (auto s = checkSettings(settings); !s) return s.error();
-  const double R = joint.chordRadius;
   const int n = settings.sectionsPerBrace;
   const double width = 2.0 * kPi / n;
   std::vector<WeldSection> sections;
@@ -87,8 +86,8 @@ Result<std::vector<WeldSection>> makeWeldSections(const JointGeometry& joint, co
       s.brace = static_cast<int>(b);
       s.tStart = centre - 0.5 * width;
       s.tEnd = centre + 0.5 * width;
-      s.start = toPartFrame(joint, seamPoint(axis, axis.outerRadius, R, s.tStart));
-      s.end = toPartFrame(joint, seamPoint(axis, axis.outerRadius, R, s.tEnd));
+      s.start = toPartFrame(joint, outerSeamPoint(joint, axis, s.tStart));
+      s.end = toPartFrame(joint, outerSeamPoint(joint, axis, s.tEnd));
       s.T_part_approach = approachPose(s.start, settings);
       mine.push_back(std::move(s));
     }

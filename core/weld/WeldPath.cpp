@@ -34,11 +34,17 @@ Eigen::Matrix3d seamFrame(const geometry::SeamPoint& p) {
 }
 
 /// Where a TCP comes closest to the part's outside: the clearance to the nearest outer cylinder
-/// (negative inside) and that cylinder's name.
+/// or rectangular prism (negative inside) and that tube's name.
 struct Clearance {
   double distance = 0.0;  ///< [m] to the outer surface, negative inside
   std::string body;       ///< "the chord", "the brace", "brace 1"
 };
+
+/// Signed distance [m] of p to the rectangle |x| <= half.x, |y| <= half.y (negative inside).
+double boxDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& half) {
+  const Eigen::Vector2d q = p.cwiseAbs() - half;
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
 
 Clearance clearanceOf(const Eigen::Vector3d& tcpInPart, const geometry::JointGeometry& joint, int ownBrace) {
   const std::vector<geometry::BraceAxis>& axes = joint.braces;
@@ -47,7 +53,8 @@ Clearance clearanceOf(const Eigen::Vector3d& tcpInPart, const geometry::JointGeo
   Clearance nearest{std::numeric_limits<double>::infinity(), ""};
   // The chord: the outer cylinder about the x axis of the chord frame over its length.
   if (std::abs(tcp.x()) <= 0.5 * joint.chordLength) {
-    const double d = std::hypot(tcp.y(), tcp.z()) - joint.chordRadius;
+    const double d = joint.chordRectangular() ? boxDistance({tcp.y(), tcp.z()}, joint.chordHalfSides)
+                                              : std::hypot(tcp.y(), tcp.z()) - joint.chordRadius;
     if (d < nearest.distance) nearest = {d, "the chord"};
   }
   // Each brace: its outer cylinder from the chord axis (below the seam it is inside the chord
@@ -57,7 +64,8 @@ Clearance clearanceOf(const Eigen::Vector3d& tcpInPart, const geometry::JointGeo
     const Eigen::Vector3d v = tcp - a.origin;
     const double along = v.dot(a.d);
     if (along < 0.0 || along > a.length) continue;
-    const double d = (v - along * a.d).norm() - a.outerRadius;
+    const double d = a.rectangular() ? boxDistance({v.dot(a.e1), v.dot(a.e2)}, a.halfSides)
+                                     : (v - along * a.d).norm() - a.outerRadius;
     if (d < nearest.distance)
       nearest = {d, static_cast<int>(b) == ownBrace ? std::string("the brace") : "brace " + std::to_string(b)};
   }

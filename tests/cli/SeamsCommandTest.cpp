@@ -68,6 +68,42 @@ TEST(SeamsCommandTest, PrintsTheTubesAndWritesTheSeamCsv) {
   EXPECT_NE(text.out.find("seam length"), std::string::npos) << text.out;
 }
 
+TEST(SeamsCommandTest, TheRealTeeOfSquareTubesGivesItsRectangularSectionsAndSeam) {
+  WELDCELL_REQUIRE_SHARED_DATA();
+  const auto tee = sharedDataDir() / "scans/thillRobot_seam_detection/ply_images/table_tee/8in10in_tee_01.ply";
+  if (!std::filesystem::exists(tee)) GTEST_SKIP() << tee << " is absent";
+  TempDir dir;
+  const auto csv = dir / "seam.csv";
+  const auto r = runCli({"seams", tee.string(), "--json", "--seam", csv.string(), "--points", "40"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["tubes"].size(), 2u);
+  for (const auto& t : j["tubes"]) {
+    EXPECT_EQ(t["section"], "rectangular");
+    EXPECT_NEAR(t["width_m"].get<double>(), 0.0508, 1e-6);
+    EXPECT_NEAR(t["height_m"].get<double>(), 0.0508, 1e-6);
+  }
+  EXPECT_NEAR(j["tubes"][1]["seam_length_m"].get<double>(), 8 * 0.0254, 0.001);
+  EXPECT_NEAR(j["tubes"][1]["angle_deg"].get<double>(), 90.0, 1e-6);
+  std::istringstream lines(readText(csv));
+  std::string line;
+  std::getline(lines, line);
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 13u) << line;
+    EXPECT_NEAR(v[3], 0.0254, 0.0005) << "on the chord's top face: " << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 40);
+  const auto text = runCli({"seams", tee.string()});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("rectangular sections found in slices of the mesh"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("rectangular 50.80 x 50.80 mm"), std::string::npos) << text.out;
+}
+
 TEST(SeamsCommandTest, AStepPartGivesItsExactTubes) {
   // the committed seed: a K joint written by OpenCASCADE (AP203) from the parametric defaults
   const auto r = runCli({"seams", (sourceDir() / "tests/data/step/k-joint-ap203.step").string(), "--json"});

@@ -59,19 +59,33 @@ std::string seamCsv(const JointSeams& s) {
 }
 
 nlohmann::json tubeJson(const FoundTube& t, const std::string& role) {
-  return {{"role", role},
-          {"axis_point_m", vec(t.axisPoint)},
-          {"axis", vec(t.axis)},
-          {"radius_m", t.radius},
-          {"half_length_m", t.halfLength},
-          {"wall_thickness_m", t.wallThickness},
-          {"residual_m", t.residual},
-          {"support", t.support}};
+  nlohmann::json j{{"role", role},
+                   {"section", std::string(toString(t.section))},
+                   {"axis_point_m", vec(t.axisPoint)},
+                   {"axis", vec(t.axis)},
+                   {"radius_m", t.radius},
+                   {"half_length_m", t.halfLength},
+                   {"wall_thickness_m", t.wallThickness},
+                   {"residual_m", t.residual},
+                   {"support", t.support}};
+  if (t.rectangular()) {
+    j["width_m"] = 2.0 * t.halfWidth;
+    j["height_m"] = 2.0 * t.halfHeight;
+    j["width_direction"] = vec(t.widthDirection);
+  }
+  return j;
+}
+
+std::string sectionText(const FoundTube& t) {
+  if (t.rectangular())
+    return "rectangular " + fixed(units::mToMm(2.0 * t.halfWidth), 2) + " x " + fixed(units::mToMm(2.0 * t.halfHeight), 2) +
+           " mm (width along " + vecText(t.widthDirection, 4) + ")";
+  return "radius " + fixed(units::mToMm(t.radius), 2) + " mm";
 }
 
 std::string tubeText(const FoundTube& t) {
-  return "axis point " + vecText(t.axisPoint, 4) + " m, axis " + vecText(t.axis, 4) + ", radius " +
-         fixed(units::mToMm(t.radius), 2) + " mm, length " + fixed(units::mToMm(2.0 * t.halfLength), 1) + " mm" +
+  return "axis point " + vecText(t.axisPoint, 4) + " m, axis " + vecText(t.axis, 4) + ", " + sectionText(t) +
+         ", length " + fixed(units::mToMm(2.0 * t.halfLength), 1) + " mm" +
          (t.wallThickness > 0.0 ? ", wall " + fixed(units::mToMm(t.wallThickness), 2) + " mm" : std::string()) +
          ", residual " + fixed(units::mToMm(t.residual), 3) + " mm, support " + std::to_string(t.support);
 }
@@ -117,7 +131,9 @@ int run(const Options& o, const Context& ctx) {
   ctx.out << o.part << ": " << s.tubes.size() << " tube" << (s.tubes.size() == 1 ? "" : "s") << ", a chord and "
           << s.joint.braces.size() << " brace" << (s.joint.braces.size() == 1 ? "" : "s")
           << (s.joint.source == TubeSource::Step ? " (the B-rep's cylindrical faces)\n"
-                                                 : " (cylinders fitted to " + std::to_string(o.samples) + " surface samples)\n");
+                                                 : s.joint.chord.rectangular()
+                                                       ? " (rectangular sections found in slices of the mesh)\n"
+                                                       : " (cylinders fitted to " + std::to_string(o.samples) + " surface samples)\n");
   ctx.out << "  chord: " << tubeText(s.joint.chord) << '\n';
   for (std::size_t b = 0; b < s.joint.braces.size(); ++b) {
     const BraceAxis& a = s.geometry.braces[b];

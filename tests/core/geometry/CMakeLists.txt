@@ -1,7 +1,7 @@
 weldcell_add_gtest(weldcell_geometry_tests
   SOURCES TubularJointTest.cpp TubularJointMeshTest.cpp SeamTest.cpp WeldSectionTest.cpp MeshIOTest.cpp
     MeshHostileInputTest.cpp MeshReadersTest.cpp ColladaReaderTest.cpp MeshReaderLimitsTest.cpp SeamGeometryTest.cpp StepTubesTest.cpp StepReferencesTest.cpp StepReaderTest.cpp
-    JointGeometryTest.cpp JointSeamsTest.cpp JointFromTubesTest.cpp StepTestFiles.cpp
+    JointGeometryTest.cpp JointSeamsTest.cpp JointFromTubesTest.cpp RectangularSectionsTest.cpp StepTestFiles.cpp
     StepReaderIsolationTest.cpp
   LABELS core
   LIBS weldcell_geometry weldcell::occt weldcell_assimp_reference)

@@ -1,6 +1,6 @@
 // Seams found on imported meshes: the parametric T, Y and K joints saved as STL and read back,
 // in their own frame and moved, X and KT joints merged from several, noise, holes, a part with
-// too much missing, and the real third-party tee (square tubes: refused by name).
+// too much missing (the real third-party tee of square tubes: RectangularSectionsTest).
 #include "geometry/JointSeams.hpp"
 
 #include <gtest/gtest.h>
@@ -197,6 +197,8 @@ TEST(JointSeamsTest, TooMuchMissingIsAClearError) {
   found = throughStl(box);
   ASSERT_FALSE(found.ok());
   EXPECT_NE(found.error().message.find("tube fit:"), std::string::npos) << found.error().message;
+  // flat faces, so rectangular sections were looked for too: the box is solid, not a tube
+  EXPECT_NE(found.error().message.find("solid (no bore"), std::string::npos) << found.error().message;
 }
 
 TEST(JointSeamsTest, AStepPartGivesItsExactTubesAndTheAnalyticSeam) {
@@ -229,22 +231,6 @@ TEST(JointSeamsTest, CancelStops) {
   auto found = findJointSeams(fj::jointMesh(P::defaults(TubularJointType::T)), {}, progress);
   ASSERT_FALSE(found.ok());
   EXPECT_EQ(found.error().code, Error::Code::Cancelled);
-}
-
-TEST(JointSeamsTest, TheRealTeeOfSquareTubesIsRefusedByName) {
-  WELDCELL_REQUIRE_SHARED_DATA();
-  const auto file = test::sharedDataDir() / "scans/thillRobot_seam_detection/ply_images/table_tee/8in10in_tee_01.ply";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
-  // SolidWorks' mesh of the scene's tee: two 2 in x 2 in square tubes (1/8 in wall), 64
-  // triangles: no cylinder, so no seam; the error says why.
-  auto mesh = loadMesh(file);
-  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
-  EXPECT_EQ(mesh->triangleCount(), 64u);
-  auto found = findJointSeams(file);
-  ASSERT_FALSE(found.ok());
-  EXPECT_NE(found.error().message.find("8in10in_tee_01.ply"), std::string::npos) << found.error().message;
-  EXPECT_NE(found.error().message.find("tube fit:"), std::string::npos) << found.error().message;
-  std::cout << "real tee: " << found.error().message << '\n';
 }
 
 }  // namespace joint_seams_test

@@ -3,7 +3,9 @@
 // files migrate; bad fields are named.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "TestData.hpp"
 #include "common/AtomicFile.hpp"
@@ -167,6 +169,92 @@ TEST(FoundTubesProjectTest, VersionFourMigratesAndBadFieldsAreNamed) {
     ASSERT_FALSE(r.ok()) << bad.pointer;
     EXPECT_NE(r.error().message.find(bad.message), std::string::npos) << r.error().message;
   }
+}
+
+/// A square chord (200 x 150 mm, along x) with a 100 x 80 mm brace at 60 deg on its top face, as
+/// the rectangular-section fit reports them.
+geometry::FoundJoint rectangularJoint() {
+  auto tube = [](const Eigen::Vector3d& point, const Eigen::Vector3d& axis, const Eigen::Vector3d& width, double hw,
+                 double hh, double halfLength) {
+    FoundTube t;
+    t.section = geometry::TubeSection::Rectangular;
+    t.axisPoint = point;
+    t.axis = axis.normalized();
+    t.widthDirection = width.normalized();
+    t.halfWidth = hw;
+    t.halfHeight = hh;
+    t.radius = std::hypot(hw, hh);
+    t.halfLength = halfLength;
+    t.wallThickness = 0.008;
+    t.support = 160;
+    return t;
+  };
+  const double c = 0.5, s = std::sqrt(3.0) / 2.0;  // 60 deg
+  geometry::FoundJoint j;
+  j.chord = tube({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0.1, 0.075, 1.0);
+  j.braces.push_back(tube(Eigen::Vector3d(0.1, 0, 0.075) + 0.2 * Eigen::Vector3d(c, 0, s), {c, 0, s}, {s, 0, -c}, 0.05,
+                          0.04, 0.2));
+  return j;
+}
+
+void expectSameSection(const FoundTube& a, const FoundTube& b) {
+  expectSameTube(a, b);
+  EXPECT_EQ(a.section, b.section);
+  EXPECT_EQ(a.halfWidth, b.halfWidth);
+  EXPECT_EQ(a.halfHeight, b.halfHeight);
+  EXPECT_EQ(a.widthDirection, b.widthDirection);
+}
+
+TEST(FoundTubesProjectTest, RectangularTubesGiveSectionsAndWeldPathsAndReloadBitForBit) {
+  TempDir dir;
+  const project::Cell mesh = meshCell(dir);
+  auto edited = project::setWorkpieceFoundJoint(mesh, rectangularJoint());
+  ASSERT_TRUE(edited.ok()) << edited.error().message;
+  auto sections = project::workpieceSections(edited->workpiece);
+  ASSERT_TRUE(sections.ok()) << sections.error().message;
+  ASSERT_FALSE(sections->empty());
+  auto ids = project::weldSectionIds(*edited);
+  ASSERT_TRUE(ids.ok()) << ids.error().message;
+  auto joint = project::workpieceJoint(edited->workpiece);
+  ASSERT_TRUE(joint.ok()) << joint.error().message;
+  EXPECT_TRUE(joint->chordRectangular());
+  auto path = weld::makeWeldPath(*joint, (*sections)[0], (*ids)[0], edited->workpiece.procedureFor((*ids)[0]));
+  ASSERT_TRUE(path.ok()) << path.error().message;
+  ASSERT_GE(path->points.size(), 2u);
+  for (const auto& p : path->points) EXPECT_NEAR(p.station.point.position.z(), 0.075, 1e-9);  // on the chord's top face
+
+  const auto file = dir / "rhs.wcell";
+  ASSERT_TRUE(project::saveProject(*edited, file).ok());
+  const auto j = nlohmann::json::parse(readFile(file).value());
+  EXPECT_EQ(j["workpiece"]["found_tubes"]["chord"]["section"], "rectangular");
+  auto again = project::loadProject(file);
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  expectSameSection(edited->workpiece.foundJoint->chord, again->workpiece.foundJoint->chord);
+  expectSameSection(edited->workpiece.foundJoint->braces[0], again->workpiece.foundJoint->braces[0]);
+  auto reloaded = project::workpieceSections(again->workpiece);
+  ASSERT_TRUE(reloaded.ok());
+  ASSERT_EQ(reloaded->size(), sections->size());
+  for (std::size_t k = 0; k < sections->size(); ++k)
+    EXPECT_EQ((*sections)[k].T_part_approach.matrix(), (*reloaded)[k].T_part_approach.matrix());
+
+  for (const auto& [pointer, value, message] : std::vector<std::tuple<std::string, nlohmann::json, std::string>>{
+           {"/workpiece/found_tubes/chord/section", "oval", "workpiece.found_tubes.chord.section: expected \"round\" or \"rectangular\""},
+           {"/workpiece/found_tubes/braces/0/half_width", -0.05, "workpiece.found_tubes.braces[0].half_width: must be a positive"},
+           {"/workpiece/found_tubes/braces/0/width_direction", nlohmann::json::array({0, 0, 0}),
+            "workpiece.found_tubes.braces[0].width_direction: must not be the zero vector"}}) {
+    auto doc = j;
+    doc[nlohmann::json::json_pointer(pointer)] = value;
+    writeText(dir / "bad.wcell", doc.dump());
+    auto r = project::loadProject(dir / "bad.wcell");
+    ASSERT_FALSE(r.ok()) << pointer;
+    EXPECT_NE(r.error().message.find(message), std::string::npos) << r.error().message;
+  }
+  auto missing = j;
+  missing["workpiece"]["found_tubes"]["chord"].erase("half_height");
+  writeText(dir / "missing.wcell", missing.dump());
+  auto r = project::loadProject(dir / "missing.wcell");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("workpiece.found_tubes.chord.half_height"), std::string::npos) << r.error().message;
 }
 
 }  // namespace found_tubes_project_test

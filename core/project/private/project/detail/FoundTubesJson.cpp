@@ -1,4 +1,5 @@
-// The "found_tubes" member of a mesh workpiece: geometry::FoundJoint in JSON (version 5). Every
+// The "found_tubes" member of a mesh workpiece: geometry::FoundJoint in JSON (version 5; a
+// rectangular tube adds "section", "half_width", "half_height" and "width_direction"). Every
 // number is written as nlohmann writes doubles (shortest round trip), so a reload gives the
 // tubes bit for bit and the same weld sections; the file never refits.
 #include <cmath>
@@ -20,6 +21,12 @@ Json tubeToJson(const geometry::FoundTube& t) {
   j["wall_thickness"] = t.wallThickness;
   j["residual"] = t.residual;
   j["support"] = t.support;
+  if (t.rectangular()) {  // round tubes are written as before version 6 had sections
+    j["section"] = std::string(geometry::toString(t.section));
+    j["half_width"] = t.halfWidth;
+    j["half_height"] = t.halfHeight;
+    j["width_direction"] = vector3(t.widthDirection);
+  }
   return j;
 }
 
@@ -44,6 +51,18 @@ geometry::FoundTube tubeFromJson(JsonObjectReader& r) {
   const long long support = r.integer("support", 0);
   if (support < 0) fail(r.field("support"), "must not be negative");
   t.support = static_cast<std::size_t>(support);
+  const std::string section = r.string("section", "round");
+  if (section == "round") return t;
+  if (section != "rectangular") fail(r.field("section"), "expected \"round\" or \"rectangular\", found \"" + section + "\"");
+  t.section = geometry::TubeSection::Rectangular;
+  t.halfWidth = r.requiredNumber("half_width");
+  if (!(t.halfWidth > 0.0)) fail(r.field("half_width"), "must be a positive length [m]");
+  t.halfHeight = r.requiredNumber("half_height");
+  if (!(t.halfHeight > 0.0)) fail(r.field("half_height"), "must be a positive length [m]");
+  auto width = r.vector3("width_direction");
+  if (!width) fail(r.field("width_direction"), "missing (required): the direction of the section's width, across the axis");
+  if (!(width->norm() > 1e-9)) fail(r.field("width_direction"), "must not be the zero vector");
+  t.widthDirection = width->normalized();
   return t;
 }
 
