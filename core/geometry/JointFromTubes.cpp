@@ -82,10 +82,9 @@ double overhang(const JointGeometry& g, const BraceAxis& a) {
       const double distance = std::abs(d.x() * q.z() - d.y() * q.y());
       worst = std::max(worst, distance - g.chordRadius);
     } else {
-      const SeamPoint s = outerSeamPoint(g, a, t);
       // the in-section axis along the landing face (the face's normal is the other one)
-      const int across = std::abs(s.chordNormal.y()) > std::abs(s.chordNormal.z()) ? 2 : 1;
-      worst = std::max(worst, std::abs(s.position[across]) - g.chordHalfSides[across - 1]);
+      const int across = 3 - landingFaceAxis(g, a);
+      worst = std::max(worst, std::abs(outerSeamPoint(g, a, t).position[across]) - g.chordHalfSides[across - 1]);
     }
   }
   return worst;
@@ -116,31 +115,9 @@ bool overlap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vec
   return false;
 }
 
-}  // namespace
-
-Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSource source,
+/// The joint with tubes[chordIndex] as its chord.
+Result<FoundJoint> jointWithChord(const std::vector<FoundTube>& tubes, std::size_t chordIndex, TubeSource source,
                                   const JointFromTubesSettings& settings) {
-  if (tubes.empty()) return Error::failed("joint: no tube found");
-  for (std::size_t i = 0; i < tubes.size(); ++i) {
-    const FoundTube& t = tubes[i];
-    if (!t.axisPoint.allFinite() || !t.axis.allFinite() || t.axis.norm() < 1e-9 || !(t.radius > 0.0) ||
-        !std::isfinite(t.radius) || !(t.halfLength > 0.0) || !std::isfinite(t.halfLength))
-      return Error::invalid("joint: tube " + std::to_string(i) + " is not a finite cylinder with a positive radius and length");
-  }
-  if (tubes.size() == 1)
-    return Error::failed("joint: only one tube found (" + tubeName(0, tubes[0]) +
-                         "): a joint needs a chord and at least one brace");
-  std::size_t chordIndex = 0;
-  for (std::size_t i = 1; i < tubes.size(); ++i) {
-    const FoundTube& a = tubes[i];
-    const FoundTube& b = tubes[chordIndex];
-    // Rectangular tubes as wide as each other (a matched connection, fitted sides equal within
-    // 0.1 %): the longer is the chord.
-    const bool matched = a.rectangular() && b.rectangular() && std::abs(a.radius - b.radius) <= 1e-3 * b.radius;
-    if (matched ? a.halfLength > b.halfLength
-                : a.radius > b.radius || (a.radius == b.radius && a.halfLength > b.halfLength))
-      chordIndex = i;
-  }
   FoundJoint joint;
   joint.source = source;
   joint.chord = tubes[chordIndex];
@@ -257,6 +234,44 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
                               tubeName(braces[j].index, braces[j].tube) +
                               ") overlap: a brace landing on another brace is not supported");
     }
+  return joint;
+}
+
+}  // namespace
+
+Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSource source,
+                                  const JointFromTubesSettings& settings) {
+  if (tubes.empty()) return Error::failed("joint: no tube found");
+  for (std::size_t i = 0; i < tubes.size(); ++i) {
+    const FoundTube& t = tubes[i];
+    if (!t.axisPoint.allFinite() || !t.axis.allFinite() || t.axis.norm() < 1e-9 || !(t.radius > 0.0) ||
+        !std::isfinite(t.radius) || !(t.halfLength > 0.0) || !std::isfinite(t.halfLength))
+      return Error::invalid("joint: tube " + std::to_string(i) + " is not a finite cylinder with a positive radius and length");
+  }
+  if (tubes.size() == 1)
+    return Error::failed("joint: only one tube found (" + tubeName(0, tubes[0]) +
+                         "): a joint needs a chord and at least one brace");
+  std::size_t chordIndex = 0;
+  for (std::size_t i = 1; i < tubes.size(); ++i) {
+    const FoundTube& a = tubes[i];
+    const FoundTube& b = tubes[chordIndex];
+    // Rectangular tubes as wide as each other (a matched connection, fitted sides equal within
+    // 0.1 %): the longer is the chord.
+    const bool matched = a.rectangular() && b.rectangular() && std::abs(a.radius - b.radius) <= 1e-3 * b.radius;
+    if (matched ? a.halfLength > b.halfLength
+                : a.radius > b.radius || (a.radius == b.radius && a.halfLength > b.halfLength))
+      chordIndex = i;
+  }
+  auto joint = jointWithChord(tubes, chordIndex, source, settings);
+  if (joint || !tubes[chordIndex].rectangular()) return joint;
+  // Rectangular tubes: the widest around may not be the chord (a brace's long side may stand
+  // across a wider, squarer chord): the others, widest first, whose braces land on them.
+  std::vector<std::size_t> others;
+  for (std::size_t i = 0; i < tubes.size(); ++i)
+    if (i != chordIndex && tubes[i].rectangular()) others.push_back(i);
+  std::stable_sort(others.begin(), others.end(), [&](std::size_t p, std::size_t q) { return tubes[p].radius > tubes[q].radius; });
+  for (std::size_t i : others)
+    if (auto other = jointWithChord(tubes, i, source, settings)) return other;
   return joint;
 }
 

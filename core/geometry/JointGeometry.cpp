@@ -35,11 +35,12 @@ Status checkTube(const FoundTube& t, const std::string& name) {
   return {};
 }
 
-/// The narrower of two tubes' sizes across the chord: a round brace must be narrower than a
-/// round chord (it would not end on it otherwise); a rectangular one may be as wide as the face
-/// it lands on (a matched, flush connection), which JointFromTubes checks.
+/// Whether the brace can be narrower than the chord: a round brace must be narrower than a round
+/// chord (it would not end on it otherwise); with a rectangular section the circle around it
+/// says nothing (a brace's long side may stand across a squarer chord): JointFromTubes checks
+/// that it lands whole on the face.
 bool narrower(const FoundTube& brace, const FoundTube& chord) {
-  if (brace.rectangular() || chord.rectangular()) return brace.radius <= chord.radius * (1.0 + 1e-3);  // as JointFromTubes ties them
+  if (brace.rectangular() || chord.rectangular()) return true;  // JointFromTubes checks the overhang
   return brace.radius < chord.radius;
 }
 
@@ -57,8 +58,9 @@ Result<Eigen::Vector2d> halfSidesAlong(const FoundTube& t, const Eigen::Vector3d
   constexpr double kAligned = 0.99939;  // cos 2 deg
   if (c >= kAligned) return Eigen::Vector2d(t.halfWidth, t.halfHeight);
   if (c <= std::sqrt(1.0 - kAligned * kAligned)) return Eigen::Vector2d(t.halfHeight, t.halfWidth);
+  const double turned = units::radToDeg(std::acos(std::min(1.0, c)));
   return Error::invalid(name + ".width_direction: the rectangular brace is turned " +
-                        std::to_string(std::lround(units::radToDeg(std::acos(std::min(1.0, c))))) +
+                        std::to_string(std::lround(std::min(turned, 90.0 - turned))) +
                         " deg about its axis against the chord's faces (its faces must be parallel or "
                         "perpendicular to the plane of its axis and the chord's)");
 }
@@ -102,10 +104,13 @@ Result<JointGeometry> jointGeometry(const FoundJoint& joint) {
     // z along the face normal brace 0 leans to most: the chord's faces are then +-y and +-z.
     const Eigen::Vector3d w = across(joint.chord.widthDirection, x);
     const Eigen::Vector3d h = x.cross(w);
+    // weighed by the half sides as Seam.cpp's landingFaceAxis: the face brace 0's axis points through
     const std::array<Eigen::Vector3d, 4> normals{w, -w, h, -h};
+    const std::array<double, 4> half{joint.chord.halfWidth, joint.chord.halfWidth, joint.chord.halfHeight,
+                                     joint.chord.halfHeight};
     std::size_t best = 0;
     for (std::size_t k = 1; k < normals.size(); ++k)
-      if (normals[k].dot(z) > normals[best].dot(z)) best = k;
+      if (normals[k].dot(z) / half[k] > normals[best].dot(z) / half[best]) best = k;
     z = normals[best];
     const bool widthAlongZ = best < 2;
     g.chordHalfSides = widthAlongZ ? Eigen::Vector2d(joint.chord.halfHeight, joint.chord.halfWidth)

@@ -25,12 +25,16 @@ struct Direction {
   double area = 0.0;
 };
 
-/// The faces' normal directions, largest area first; those under 1 % of the area are dropped.
+/// The faces' normal directions, largest area first; those under 0.2 % of the area are dropped
+/// (a small brace's faces on a long chord hold about 1 %). Meshes of more than 200,000 triangles
+/// are read at an even stride (directions are a statistic of the whole).
 std::vector<Direction> dominantDirections(const TriangleMesh& mesh, double cosTolerance) {
+  constexpr std::size_t kMaxFaces = 200'000;
+  const std::size_t stride = (mesh.triangleCount() + kMaxFaces - 1) / kMaxFaces;
   std::vector<std::pair<double, Eigen::Vector3d>> faces;
-  faces.reserve(mesh.triangleCount());
+  faces.reserve(std::min(mesh.triangleCount(), kMaxFaces));
   double total = 0.0;
-  for (std::size_t i = 0; i < mesh.triangleCount(); ++i) {
+  for (std::size_t i = 0; i < mesh.triangleCount(); i += std::max<std::size_t>(1, stride)) {
     const Eigen::Vector3i& t = mesh.triangles[i];
     const Eigen::Vector3d c = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
     const double area = 0.5 * c.norm();
@@ -50,7 +54,7 @@ std::vector<Direction> dominantDirections(const TriangleMesh& mesh, double cosTo
       }
     if (!joined && dirs.size() < 64) dirs.push_back({n, area});
   }
-  std::erase_if(dirs, [&](const Direction& d) { return d.area < 0.01 * total; });
+  std::erase_if(dirs, [&](const Direction& d) { return d.area < 0.002 * total; });
   std::stable_sort(dirs.begin(), dirs.end(), [](const Direction& a, const Direction& b) { return a.area > b.area; });
   return dirs;
 }
@@ -60,22 +64,32 @@ struct AxisFrame {
   Eigen::Vector3d axis, u, v;
 };
 
+/// The axes across perpendicular pairs of directions, those of the largest faces first (the pair's
+/// smaller area), at most 24.
 std::vector<AxisFrame> candidateAxes(const std::vector<Direction>& dirs, double sinTolerance) {
+  struct Pair {
+    double area;
+    std::size_t i, j;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    for (std::size_t j = i + 1; j < dirs.size(); ++j)
+      if (std::abs(dirs[i].n.dot(dirs[j].n)) <= sinTolerance) pairs.push_back({std::min(dirs[i].area, dirs[j].area), i, j});
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.area > b.area; });
   std::vector<AxisFrame> axes;
   const double cosTolerance = std::sqrt(1.0 - sinTolerance * sinTolerance);
-  for (std::size_t i = 0; i < dirs.size(); ++i)
-    for (std::size_t j = i + 1; j < dirs.size(); ++j) {
-      if (std::abs(dirs[i].n.dot(dirs[j].n)) > sinTolerance) continue;  // not perpendicular
-      Eigen::Vector3d a = dirs[i].n.cross(dirs[j].n).normalized();
-      Eigen::Index largest = 0;
-      a.cwiseAbs().maxCoeff(&largest);
-      if (a[largest] < 0.0) a = -a;
-      bool known = false;
-      for (const auto& f : axes) known = known || std::abs(f.axis.dot(a)) >= cosTolerance;
-      if (known) continue;
-      const Eigen::Vector3d u = (dirs[i].n - dirs[i].n.dot(a) * a).normalized();
-      axes.push_back({a, u, a.cross(u)});
-    }
+  for (const Pair& p : pairs) {
+    if (axes.size() == 24) break;
+    Eigen::Vector3d a = dirs[p.i].n.cross(dirs[p.j].n).normalized();
+    Eigen::Index largest = 0;
+    a.cwiseAbs().maxCoeff(&largest);
+    if (a[largest] < 0.0) a = -a;
+    bool known = false;
+    for (const auto& f : axes) known = known || std::abs(f.axis.dot(a)) >= cosTolerance;
+    if (known) continue;
+    const Eigen::Vector3d u = (dirs[p.i].n - dirs[p.i].n.dot(a) * a).normalized();
+    axes.push_back({a, u, a.cross(u)});
+  }
   return axes;
 }
 
@@ -217,6 +231,7 @@ void settle(Run& run) {
 
 struct AxisTubes {
   AxisFrame frame;
+  std::vector<std::pair<double, std::size_t>> vertices;  ///< (axis coordinate, index), ascending
   double lo = 0.0, step = 0.0;  ///< the mesh's lowest axis coordinate, the cuts' spacing: cut k at lo + (k + 0.5) step
   std::vector<Run> runs;
 };
@@ -247,6 +262,7 @@ Result<std::vector<FoundTube>> fitRectangularTubes(const TriangleMesh& mesh, con
   if (!(settings.directionTolerance > 0.0 && settings.directionTolerance < 0.3))
     return Error::invalid("directionTolerance: must be within (0, 0.3) rad");
   if (mesh.empty()) return Error::invalid("rectangular sections: the mesh has no triangles");
+  if (!mesh.isValid()) return Error::invalid("rectangular sections: the mesh has an index out of range or a non-finite vertex");
 
   const auto dirs = dominantDirections(mesh, std::cos(settings.directionTolerance));
   const auto axes = candidateAxes(dirs, std::sin(settings.directionTolerance));
@@ -281,6 +297,7 @@ Result<std::vector<FoundTube>> fitRectangularTubes(const TriangleMesh& mesh, con
     std::vector<std::vector<Loop>> loops(static_cast<std::size_t>(n));
     std::vector<std::vector<Rect>> rects(static_cast<std::size_t>(n));
     for (int k = 0; k < n; ++k) {
+      if (k % 16 == 0 && progress.cancelled()) return Error::cancelled();
       loops[static_cast<std::size_t>(k)] = cut(mesh, along, crossing[static_cast<std::size_t>(k)], cutAt(k), f);
       for (const Loop& l : loops[static_cast<std::size_t>(k)]) {
         Rect r;
@@ -332,12 +349,16 @@ Result<std::vector<FoundTube>> fitRectangularTubes(const TriangleMesh& mesh, con
       it->squaredResidual += r.squaredResidual;
       it->points += r.points;
     }
-    AxisTubes tubes{f, lo, step, {}};
+    AxisTubes tubes{f, {}, lo, step, {}};
     for (const Run& r : joined) {
       const double length = (r.last - r.first + 1) * step;
       if (length >= settings.minLengthRatio * 2.0 * r.rect.half.maxCoeff()) tubes.runs.push_back(r);
     }
-    if (!tubes.runs.empty()) found.push_back(std::move(tubes));
+    if (tubes.runs.empty()) continue;
+    tubes.vertices.reserve(mesh.vertexCount());
+    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) tubes.vertices.emplace_back(along[i], i);
+    std::sort(tubes.vertices.begin(), tubes.vertices.end());
+    found.push_back(std::move(tubes));
   }
   if (progress.cancelled()) return Error::cancelled();
 
@@ -373,9 +394,10 @@ Result<std::vector<FoundTube>> fitRectangularTubes(const TriangleMesh& mesh, con
       double lo = 1e300, hi = -1e300;
       const double from = a.lo + (r.first - 0.5) * a.step, to = a.lo + (r.last + 1.5) * a.step;
       const double tol = settings.tolerance + 0.005 * r.rect.half.maxCoeff();
-      for (const auto& v : mesh.vertices) {
-        const double s = v.dot(f.axis);
-        if (s < from || s > to) continue;
+      for (auto it = std::lower_bound(a.vertices.begin(), a.vertices.end(), std::make_pair(from, std::size_t{0}));
+           it != a.vertices.end() && it->first <= to; ++it) {
+        const double s = it->first;
+        const Eigen::Vector3d& v = mesh.vertices[it->second];
         const Eigen::Vector2d q = (Eigen::Vector2d(v.dot(f.u), v.dot(f.v)) - r.rect.centre).cwiseAbs() - r.rect.half;
         if (q.maxCoeff() > tol || q.maxCoeff() < -tol) continue;  // not on a face
         lo = std::min(lo, s);

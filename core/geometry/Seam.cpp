@@ -1,5 +1,6 @@
 #include "geometry/Seam.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -79,14 +80,17 @@ struct ChordFace {
 
 ChordFace landingFace(const JointGeometry& joint, const BraceAxis& brace) {
   const double hy = joint.chordHalfSides.x(), hz = joint.chordHalfSides.y();
-  // the face whose normal is nearest d: weigh by the sides so that a brace pointing at a corner
-  // picks the face its axis crosses
-  const double sy = brace.d.y() / hy, sz = brace.d.z() / hz;
-  if (std::abs(sy) > std::abs(sz)) return {Eigen::Vector3d(0.0, sy > 0.0 ? 1.0 : -1.0, 0.0), hy, 2, hz};
-  return {Eigen::Vector3d(0.0, 0.0, sz > 0.0 ? 1.0 : -1.0), hz, 1, hy};
+  if (landingFaceAxis(joint, brace) == 1) return {Eigen::Vector3d(0.0, brace.d.y() > 0.0 ? 1.0 : -1.0, 0.0), hy, 2, hz};
+  return {Eigen::Vector3d(0.0, 0.0, brace.d.z() > 0.0 ? 1.0 : -1.0), hz, 1, hy};
 }
 
-/// The seam position at t in the chord frame (no normals).
+}  // namespace
+
+int landingFaceAxis(const JointGeometry& joint, const BraceAxis& brace) {
+  // weighed by the sides, so that a brace pointing at a corner picks the face its axis crosses
+  return std::abs(brace.d.y() / joint.chordHalfSides.x()) > std::abs(brace.d.z() / joint.chordHalfSides.y()) ? 1 : 2;
+}
+
 Eigen::Vector3d outerSeamPosition(const JointGeometry& joint, const BraceAxis& brace, double t) {
   const Eigen::Vector2d q = sectionPoint(brace, t);
   const Eigen::Vector3d g = brace.origin + q.x() * brace.e1 + q.y() * brace.e2;
@@ -99,8 +103,6 @@ Eigen::Vector3d outerSeamPosition(const JointGeometry& joint, const BraceAxis& b
   const ChordFace f = landingFace(joint, brace);
   return g + (f.offset - g.dot(f.normal)) / brace.d.dot(f.normal) * brace.d;
 }
-
-}  // namespace
 
 SeamPoint outerSeamPoint(const JointGeometry& joint, const BraceAxis& brace, double t) {
   if (roundOnRound(joint, brace)) return seamPoint(brace, brace.outerRadius, joint.chordRadius, t);
@@ -115,14 +117,15 @@ SeamPoint outerSeamPoint(const JointGeometry& joint, const BraceAxis& brace, dou
   } else {
     const ChordFace f = landingFace(joint, brace);
     p.chordNormal = f.normal;
-    // on the face's edge (a brace as wide as the face): the mean of the two faces' normals
-    constexpr double kEdge = 1e-4;  // [m]
+    // Along the face's edge, where a brace as wide as the face has its side flush with the
+    // chord's side face: the mean of the two faces' normals (the flare-bevel groove). A brace
+    // face crossing the edge keeps the landing face's normal to its end.
+    constexpr double kEdge = 5e-4;  // [m] as the rectangular fit's tolerance
     const double other = p.position[f.across];
-    if (std::abs(other) >= f.acrossHalf - kEdge) {
-      Eigen::Vector3d side = Eigen::Vector3d::Zero();
-      side[f.across] = other > 0.0 ? 1.0 : -1.0;
+    Eigen::Vector3d side = Eigen::Vector3d::Zero();
+    side[f.across] = other > 0.0 ? 1.0 : -1.0;
+    if (std::abs(other) >= f.acrossHalf - kEdge && p.braceNormal.dot(side) > 0.9)
       p.chordNormal = (f.normal + side).normalized();
-    }
   }
   // The seam lies on both surfaces: its tangent is across both normals (at a corner, across
   // their means: the mean of the two sides' directions), in the direction of increasing t.
@@ -133,6 +136,17 @@ SeamPoint outerSeamPoint(const JointGeometry& joint, const BraceAxis& brace, dou
   const Eigen::Vector3d across = p.chordNormal.cross(p.braceNormal);
   p.tangent = across.norm() > 1e-6 ? Eigen::Vector3d((across.dot(along) < 0.0 ? -across : across).normalized())
                                    : along.normalized();
+  return p;
+}
+
+SeamPoint outerSeamPointWithin(const JointGeometry& joint, const BraceAxis& brace, double t, double from, double to) {
+  SeamPoint p = outerSeamPoint(joint, brace, t);
+  if (roundOnRound(joint, brace)) return p;
+  const double inset = std::min(1e-6, 0.25 * (to - from));  // [rad] off a corner, on the range's side
+  const SeamPoint q = outerSeamPoint(joint, brace, std::clamp(t, from + inset, to - inset));
+  p.tangent = q.tangent;
+  p.chordNormal = q.chordNormal;
+  p.braceNormal = q.braceNormal;
   return p;
 }
 

@@ -45,14 +45,28 @@ struct SeamPoint {
 /// through the boundary point of its section in the direction cos t e1 + sin t e2 (t = 0 the
 /// middle of the heel face), braceNormal its face's normal (the mean of two at an edge). A
 /// rectangular chord: the generator meets the plane of the face the brace lands on (the face
-/// whose normal is nearest d); chordNormal that face's, or at the face's edge (within 0.1 mm: a
-/// brace as wide as the face, the flare-bevel seam of a matched connection) the mean of the two
-/// faces' normals. The tangent is across both normals (the mean of the sides' at a corner).
+/// whose normal is nearest d); chordNormal that face's, or along the face's edge where the brace's
+/// face is flush with the chord's side face (within 0.5 mm: a brace as wide as the face, the
+/// flare-bevel seam of a matched connection) the mean of the two faces' normals. The tangent is across both normals (the mean of the sides' at a corner).
 [[nodiscard]] SeamPoint outerSeamPoint(const JointGeometry& joint, const BraceAxis& brace, double t);
+
+/// @brief outerSeamPoint at t in [from, to], its normals and tangent those of the side of the
+/// range it lies on: at a corner that ends the range (a weld section starting at a rectangular
+/// brace's edge) the side's own, not the mean of the two. Round on round: outerSeamPoint.
+[[nodiscard]] SeamPoint outerSeamPointWithin(const JointGeometry& joint, const BraceAxis& brace, double t, double from,
+                                             double to);
 
 /// @brief The t in [0, 2 pi), ascending, where the seam of `brace` has a corner: a rectangular
 /// brace's four edges (atan2(b, a) and its mirrors for half sides a, b); none for a round brace.
 [[nodiscard]] std::vector<double> seamCorners(const BraceAxis& brace);
+
+/// @brief The chord-frame axis (1: y, 2: z) along the normal of the rectangular chord's face that
+/// `brace` lands on: the face its direction d points through (d's y and z parts weighed by the
+/// chord's half sides).
+[[nodiscard]] int landingFaceAxis(const JointGeometry& joint, const BraceAxis& brace);
+
+/// @brief The seam's position alone (outerSeamPoint's), cheaper: no normals, no tangent.
+[[nodiscard]] Eigen::Vector3d outerSeamPosition(const JointGeometry& joint, const BraceAxis& brace, double t);
 
 /// @brief True when the brace and the chord are both round (the closed-form saddle curve).
 [[nodiscard]] inline bool roundOnRound(const JointGeometry& joint, const BraceAxis& brace) {

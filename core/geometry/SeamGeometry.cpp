@@ -43,18 +43,21 @@ class SeamCurve {
       : joint_(joint), axis_(axis), tStart_(tStart), tEnd_(tEnd), roundOnRound_(roundOnRound(joint, axis)) {
     pieces_.push_back(tStart);
     for (double c : seamCorners(axis))
-      for (double turn = -2.0 * units::kPi; turn <= tEnd; turn += 2.0 * units::kPi)
+      for (double turn = std::floor((tStart - c) / (2.0 * units::kPi)) * 2.0 * units::kPi; c + turn < tEnd;
+           turn += 2.0 * units::kPi)
         if (c + turn > tStart + 1e-12 && c + turn < tEnd - 1e-12) pieces_.push_back(c + turn);
     std::sort(pieces_.begin() + 1, pieces_.end());
     pieces_.push_back(tEnd);
     // Panels of at most pi/32, doubled until the total changes by less than 1e-12 relative
-    // (between corners the integrand is smooth: 5-point Gauss-Legendre converges with h^10).
+    // (between corners the integrand is smooth: 5-point Gauss-Legendre converges with h^10);
+    // 1e-10 for the central-difference speed of other sections (its own noise is ~1e-11).
+    const double tolerance = roundOnRound_ ? 1e-12 : 1e-10;
     int panels = std::max(4, static_cast<int>(std::ceil((tEnd - tStart) / (units::kPi / 32.0))));
     double previous = total(panels);
     for (int round = 0; round < 12; ++round) {
       const double next = total(2 * panels);
       panels *= 2;
-      const bool converged = std::abs(next - previous) <= 1e-12 * next;
+      const bool converged = std::abs(next - previous) <= tolerance * next;
       previous = next;
       if (converged) break;
     }
@@ -69,12 +72,22 @@ class SeamCurve {
 
   [[nodiscard]] SeamPoint point(double t) const { return outerSeamPoint(joint_, axis_, t); }
 
+  /// The point at t with the normals and tangent seen from inside [tStart, tEnd]: at a corner
+  /// that ends the range (a rectangular brace's edge: a weld section's start or end) the side's
+  /// own, not the mean of the two. Round tubes have no corner: point(t).
+  [[nodiscard]] SeamPoint stationPoint(double t) const { return outerSeamPointWithin(joint_, axis_, t, tStart_, tEnd_); }
+
   /// |dP/dt| [m/rad]: P(t) = O + a(t) d + u(t), dP/dt = a'(t) d + u'(t) (see Seam.cpp) for round
   /// tubes; a central difference otherwise (never evaluated at a corner: panels end there).
   [[nodiscard]] double speed(double t) const {
     if (!roundOnRound_) {
-      constexpr double h = 1e-7;
-      return (point(t + h).position - point(t - h).position).norm() / (2.0 * h);
+      // a difference over [t - h, t + h] kept inside t's piece (never across a corner)
+      constexpr double h = 1e-5;  // [rad]: truncation ~h^2, rounding ~1e-16 / h, both ~1e-11 relative
+      const auto next = std::upper_bound(pieces_.begin(), pieces_.end(), t);
+      const double a = next == pieces_.begin() ? tStart_ : *(next - 1);
+      const double b = next == pieces_.end() ? tEnd_ : *next;
+      const double t1 = std::max(a, t - h), t2 = std::min(b, t + h);
+      return (outerSeamPosition(joint_, axis_, t2) - outerSeamPosition(joint_, axis_, t1)).norm() / (t2 - t1);
     }
     const Eigen::Vector3d du = axis_.outerRadius * (-std::sin(t) * axis_.e1 + std::cos(t) * axis_.e2);
     const Eigen::Vector3d p = point(t).position;
@@ -217,6 +230,9 @@ Result<std::vector<SeamStation>> sampleSeamByArcLength(const JointGeometry& join
   if (!std::isfinite(tStart) || !std::isfinite(tEnd) || !(tEnd > tStart))
     return Error::invalid("seam: the end t " + std::to_string(tEnd) + " rad must lie after the start t " +
                           std::to_string(tStart) + " rad");
+  if (std::abs(tStart) > 1e3 || std::abs(tEnd) > 1e3 || tEnd - tStart > 8.0 * units::kPi)
+    return Error::invalid("seam: t from " + std::to_string(tStart) + " to " + std::to_string(tEnd) +
+                          " rad: at most four turns, within +-1000 rad");
   if (!std::isfinite(spacing) || !(spacing > 0.0 && spacing <= 1.0))
     return Error::invalid("seam: spacing must be in (0, 1000] mm, found " +
                           std::to_string(units::mToMm(spacing)) + " mm");
@@ -228,7 +244,7 @@ Result<std::vector<SeamStation>> sampleSeamByArcLength(const JointGeometry& join
                           std::to_string(units::mToMm(length)) + " mm");
   auto station = [&](double t, double s) {
     SeamStation st;
-    st.point = toPartFrame(joint, curve.point(t));
+    st.point = toPartFrame(joint, curve.stationPoint(t));
     st.arcLength = s;
     st.psi = localDihedralAngle(st.point);
     st.zone = awsZone(st.psi, t);

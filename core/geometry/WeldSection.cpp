@@ -1,7 +1,12 @@
 #include "geometry/WeldSection.hpp"
 
+#include <array>
 #include <cmath>
 #include <map>
+#include <utility>
+#include <vector>
+
+#include "geometry/Seam.hpp"
 
 #include "common/Units.hpp"
 
@@ -33,6 +38,27 @@ Status checkSettings(const WeldSectionSettings& settings) {
   if (!std::isfinite(settings.travelAngle) || std::abs(settings.travelAngle) >= 0.5 * kPi)
     return Error::invalid("travelAngle: must be within (-90, 90) deg");
   return {};
+}
+
+/// The sections' t ranges on a brace: n equal parts centred on 2 pi i / n for a round brace; for
+/// a rectangular one with n >= 4 its four faces (the heel face, centred on t = 0, first), each
+/// cut into equal parts (n / 4 each, one more on the first n mod 4), so that no section holds a
+/// corner (where the seam turns and the torch would flip within a station).
+std::vector<std::pair<double, double>> sectionRanges(const BraceAxis& axis, int n) {
+  std::vector<std::pair<double, double>> ranges;
+  const std::vector<double> corners = seamCorners(axis);
+  if (corners.empty() || n < 4) {
+    const double width = 2.0 * kPi / n;
+    for (int i = 0; i < n; ++i) ranges.emplace_back(width * i - 0.5 * width, width * i + 0.5 * width);
+    return ranges;
+  }
+  const std::array<double, 5> bounds{corners[3] - 2.0 * kPi, corners[0], corners[1], corners[2], corners[3]};
+  for (int f = 0; f < 4; ++f) {
+    const int parts = n / 4 + (f < n % 4 ? 1 : 0);
+    const double a = bounds[static_cast<std::size_t>(f)], b = bounds[static_cast<std::size_t>(f) + 1];
+    for (int k = 0; k < parts; ++k) ranges.emplace_back(a + (b - a) * k / parts, k + 1 == parts ? b : a + (b - a) * (k + 1) / parts);
+  }
+  return ranges;
 }
 
 }  // namespace
@@ -71,23 +97,21 @@ Result<std::vector<WeldSection>> makeWeldSections(const TubularJointParameters& 
 Result<std::vector<WeldSection>> makeWeldSections(const JointGeometry& joint, const WeldSectionSettings& settings) {
   if (auto s = checkSettings(settings); !s) return s.error();
   const int n = settings.sectionsPerBrace;
-  const double width = 2.0 * kPi / n;
   std::vector<WeldSection> sections;
   for (std::size_t b = 0; b < joint.braces.size(); ++b) {
     const BraceAxis& axis = joint.braces[b];
     const double side = axis.e2.y();
     std::vector<WeldSection> mine;
     std::map<std::string, int> uses;
-    for (int i = 0; i < n; ++i) {
+    for (const auto& [tStart, tEnd] : sectionRanges(axis, n)) {
       WeldSection s;
-      const double centre = width * i;
-      s.name = placeName(centre, side);
+      s.name = placeName(0.5 * (tStart + tEnd), side);
       ++uses[s.name];
       s.brace = static_cast<int>(b);
-      s.tStart = centre - 0.5 * width;
-      s.tEnd = centre + 0.5 * width;
-      s.start = toPartFrame(joint, outerSeamPoint(joint, axis, s.tStart));
-      s.end = toPartFrame(joint, outerSeamPoint(joint, axis, s.tEnd));
+      s.tStart = tStart;
+      s.tEnd = tEnd;
+      s.start = toPartFrame(joint, outerSeamPointWithin(joint, axis, s.tStart, s.tStart, s.tEnd));
+      s.end = toPartFrame(joint, outerSeamPointWithin(joint, axis, s.tEnd, s.tStart, s.tEnd));
       s.T_part_approach = approachPose(s.start, settings);
       mine.push_back(std::move(s));
     }

@@ -7,7 +7,9 @@
 /// default four, "crown heel" (centred on t = 0), "saddle +y", "crown toe", "saddle -y" (the
 /// saddle's side in the part frame); with more, the flanks in between ("heel flank +y", ...).
 /// A section covers [tStart, tEnd] with tEnd > tStart; tStart may be negative (the seam is
-/// periodic in t), e.g. the default crown heel covers [-pi/4, pi/4].
+/// periodic in t), e.g. the default crown heel covers [-pi/4, pi/4]. A rectangular brace's
+/// sections (n >= 4) are its four faces, each cut into equal parts, the heel face centred on
+/// t = 0: no section holds a corner (its start and end points take their own face's normals).
 ///
 /// Approach pose (TCP frame in the part frame) at a section's start point p:
 /// - bisector b = normalise(n_chord + n_brace), the two outward surface normals at p;

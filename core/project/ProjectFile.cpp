@@ -63,6 +63,7 @@ Result<Cell> parseProject(const std::string& text, const std::filesystem::path& 
     if (v <= 2) detail::migrateV2ToV3(doc);
     if (v <= 3) detail::migrateV3ToV4(doc);
     if (v <= 4) detail::migrateV4ToV5(doc);
+    if (v <= 5) detail::migrateV5ToV6(doc);
     Cell cell = detail::cellFromJson(doc, baseDirOf(path));
     cell.sourcePath = path;
     return cell;

@@ -122,7 +122,7 @@ weld_procedure = {"travel_speed": 0.005, "standoff": 0.015, "work_angle_rule": "
 
 cell = {
     "format": "weldcell-project",
-    "version": 5,
+    "version": 6,
     "name": "TKY demo",
     "description": "The paper's cell: an ABB IRB 2600-class arm with a swan-neck torch, a K joint of offshore "
                    "proportions on two V-block saddles on a workbench, two RGB-D sensors on tripods at right "

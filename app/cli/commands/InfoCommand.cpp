@@ -13,6 +13,14 @@ namespace weldcell::cli {
 namespace info_command {  // file-local (named: the CLI is a unity build)
 
 using nlohmann::ordered_json;
+
+/// A length [m] in millimetres, 4 significant digits (50.8).
+std::string mmText(double m) {
+  std::ostringstream s;
+  s << std::setprecision(4) << units::mToMm(m);
+  return s.str();
+}
+
 ordered_json poseJson(const geometry::Pose& T) {
   const Eigen::Vector3d t = T.translation();
   const Eigen::Vector3d rpy = (geometry::rpyFromRotation(T.rotation()) * units::radToDeg(1.0)).array() + 0.0;  // no -0.0
@@ -80,9 +88,22 @@ ordered_json infoJson(const project::CellModel& m) {
     wp["mesh"] = c.workpiece.mesh.string();
     if (const auto& f = c.workpiece.foundJoint) {
       ordered_json braces = ordered_json::array();
-      for (const auto& b : f->braces) braces.push_back({{"radius", b.radius}, {"residual", b.residual}});
+      auto section = [](const geometry::FoundTube& t) {
+        ordered_json tube = {{"section", std::string(geometry::toString(t.section))}, {"radius", t.radius}};
+        if (t.rectangular()) {
+          tube["width"] = 2.0 * t.halfWidth;
+          tube["height"] = 2.0 * t.halfHeight;
+        }
+        return tube;
+      };
+      for (const auto& b : f->braces) {
+        auto brace = section(b);
+        brace["residual"] = b.residual;
+        braces.push_back(std::move(brace));
+      }
       wp["found_tubes"] = {{"source", std::string(geometry::toString(f->source))},
                            {"chord_radius", f->chord.radius},
+                           {"chord", section(f->chord)},
                            {"braces", braces}};
       wp["weld_sections"] = m.sections.size();
     }
@@ -150,9 +171,14 @@ void printText(std::ostream& out, const project::CellModel& m) {
     out << ", " << m.sections.size() << " weld sections";
   } else {
     out << "mesh " << c.workpiece.mesh.string();
-    if (const auto& f = c.workpiece.foundJoint)
-      out << std::setprecision(4) << ", found tubes: chord radius " << f->chord.radius << " m, " << f->braces.size()
-          << " brace(s), " << m.sections.size() << " weld sections";
+    if (const auto& f = c.workpiece.foundJoint) {
+      out << std::setprecision(4) << ", found tubes: chord ";
+      if (f->chord.rectangular())
+        out << "rectangular " << mmText(2.0 * f->chord.halfWidth) << " x " << mmText(2.0 * f->chord.halfHeight) << " mm";
+      else
+        out << "radius " << f->chord.radius << " m";
+      out << ", " << f->braces.size() << " brace(s), " << m.sections.size() << " weld sections";
+    }
   }
   out << ", " << m.workpiece.triangleCount() << " triangles\n  at " << poseText(c.workpiece.T_world_part) << '\n';
   out << "Fixtures (" << c.fixtures.size() << "):\n";

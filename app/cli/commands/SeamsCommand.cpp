@@ -130,7 +130,9 @@ int run(const Options& o, const Context& ctx) {
   }
   ctx.out << o.part << ": " << s.tubes.size() << " tube" << (s.tubes.size() == 1 ? "" : "s") << ", a chord and "
           << s.joint.braces.size() << " brace" << (s.joint.braces.size() == 1 ? "" : "s")
-          << (s.joint.source == TubeSource::Step ? " (the B-rep's cylindrical faces)\n"
+          << (s.joint.source == TubeSource::Step
+                  ? (s.joint.chord.rectangular() ? " (rectangular sections found in slices of the STEP part's tessellation)\n"
+                                                 : " (the B-rep's cylindrical faces)\n")
                                                  : s.joint.chord.rectangular()
                                                        ? " (rectangular sections found in slices of the mesh)\n"
                                                        : " (cylinders fitted to " + std::to_string(o.samples) + " surface samples)\n");

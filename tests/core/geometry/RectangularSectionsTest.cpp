@@ -162,6 +162,121 @@ TEST(RectangularSectionsTest, TheDihedralAngleIsTheBraceAngleAtTheHeelItsSupplem
   ASSERT_EQ(sections->size(), 4u);
 }
 
+TEST(RectangularSectionsTest, RoundOnRoundIsTheClosedFormSaddleBitForBit) {
+  auto g = jointGeometry(TubularJointParameters::defaults(TubularJointType::K));
+  ASSERT_TRUE(g.ok());
+  for (const BraceAxis& a : g->braces)
+    for (int k = -36; k <= 108; ++k) {
+      const double t = 2.0 * kPi * k / 72.0;
+      const SeamPoint p = outerSeamPoint(*g, a, t), q = seamPoint(a, a.outerRadius, g->chordRadius, t);
+      EXPECT_EQ(p.position, q.position);
+      EXPECT_EQ(p.tangent, q.tangent);
+      EXPECT_EQ(p.chordNormal, q.chordNormal);
+      EXPECT_EQ(p.braceNormal, q.braceNormal);
+      EXPECT_EQ(outerSeamPointWithin(*g, a, t, t - 1.0, t).position, q.position);
+    }
+}
+
+TEST(RectangularSectionsTest, WeldSectionsOfARectangularBraceAreItsFacesWithoutACornerInside) {
+  BraceSpec s;  // 100 x 80 mm: its corners are not at multiples of pi/4
+  s.angle = degToRad(60.0);
+  auto g = geometryOf({s});
+  ASSERT_TRUE(g.ok()) << g.error().message;
+  const auto corners = seamCorners(g->braces.front());
+  for (int n : {4, 8, 6}) {
+    SCOPED_TRACE(n);
+    WeldSectionSettings settings;
+    settings.sectionsPerBrace = n;
+    auto sections = makeWeldSections(*g, settings);
+    ASSERT_TRUE(sections.ok()) << sections.error().message;
+    ASSERT_EQ(sections->size(), static_cast<std::size_t>(n));
+    for (const WeldSection& w : *sections) {
+      for (double c : corners)
+        for (double turn : {-2.0 * kPi, 0.0, 2.0 * kPi})
+          EXPECT_FALSE(c + turn > w.tStart + 1e-12 && c + turn < w.tEnd - 1e-12) << w.name << " holds a corner";
+      // one face: the brace normal is the same at every station, the ends included
+      auto stations = sampleSeamByArcLength(*g, 0, w.tStart, w.tEnd, 0.005);
+      ASSERT_TRUE(stations.ok());
+      for (const SeamStation& st : *stations)
+        EXPECT_NEAR(st.point.braceNormal.dot(stations->front().point.braceNormal), 1.0, 1e-12) << w.name;
+      EXPECT_NEAR(w.start.braceNormal.dot(stations->front().point.braceNormal), 1.0, 1e-12) << w.name;
+    }
+  }
+  // the four faces' names, heel face first
+  WeldSectionSettings four;
+  auto sections = makeWeldSections(*g, four);
+  ASSERT_TRUE(sections.ok());
+  EXPECT_EQ((*sections)[0].name, "crown heel");
+  EXPECT_EQ((*sections)[2].name, "crown toe");
+  EXPECT_NEAR((*sections)[0].tEnd, corners[0], 1e-15);
+}
+
+TEST(RectangularSectionsTest, KJointsBracesOnSideFacesAndAnyTurnOfT) {
+  // K: two braces on the top face; their seams on it, the joint's braces in order along x.
+  BraceSpec heel, toe;
+  heel.x = -0.3;
+  heel.angle = degToRad(120.0);
+  toe.x = 0.3;
+  toe.angle = degToRad(50.0);
+  auto k = jointFromTubes({chordTube(), braceTube(toe), braceTube(heel)}, TubeSource::Mesh);
+  ASSERT_TRUE(k.ok()) << k.error().message;
+  ASSERT_EQ(k->braces.size(), 2u);
+  auto g = jointGeometry(*k);
+  ASSERT_TRUE(g.ok());
+  for (int b = 0; b < 2; ++b) {
+    auto seam = sampleSeam(*g, b, 90);
+    ASSERT_TRUE(seam.ok());
+    const BraceSpec& spec = b == 0 ? heel : toe;
+    for (const SeamPoint& p : *seam) {
+      EXPECT_NEAR(p.position.z(), kChordHalfZ, 1e-12);
+      EXPECT_NEAR(offBracePrism(spec, p.position), 0.0, 1e-12);
+    }
+  }
+  // A brace standing on the +y face (its axis along +y): its seam lies on that face.
+  FoundTube side;
+  side.section = TubeSection::Rectangular;
+  side.axis = Eigen::Vector3d::UnitY();
+  side.widthDirection = Eigen::Vector3d::UnitX();
+  side.halfWidth = 0.05;
+  side.halfHeight = 0.04;
+  side.radius = std::hypot(0.05, 0.04);
+  side.halfLength = 0.2;
+  side.axisPoint = Eigen::Vector3d(0.1, kChordHalfY + 0.2, 0.0);
+  auto onSide = jointFromTubes({chordTube(), side}, TubeSource::Mesh);
+  ASSERT_TRUE(onSide.ok()) << onSide.error().message;
+  auto sideSeams = jointSeams(*onSide);
+  ASSERT_TRUE(sideSeams.ok()) << sideSeams.error().message;
+  for (const SeamPoint& p : sideSeams->seams.front()) {
+    EXPECT_NEAR(p.position.y(), kChordHalfY, 1e-12);
+    EXPECT_NEAR(std::max(std::abs(p.position.x() - 0.1) - 0.05, std::abs(p.position.z()) - 0.04), 0.0, 1e-12);
+    EXPECT_NEAR(p.chordNormal.y(), 1.0, 1e-12);
+  }
+  EXPECT_NEAR(sideSeams->seamLengths.front(), 0.36, 1e-9);
+  // The seam is periodic in t: two turns back give the same length.
+  auto back = sampleSeamByArcLength(*g, 1, -4.0 * kPi, -2.0 * kPi, 0.01);
+  ASSERT_TRUE(back.ok());
+  EXPECT_NEAR(back->back().arcLength, 4.0 * toe.b + 4.0 * toe.a / std::sin(toe.angle), 1e-9);
+}
+
+TEST(RectangularSectionsTest, TheChordIsTheTubeTheOthersLandOnNotTheWidestAround) {
+  // A 140 x 60 mm brace standing with its long side along a 100 x 100 mm chord: the circle
+  // around the brace (76.2 mm) is wider than the chord's (70.7 mm).
+  FoundTube chord = chordTube();
+  chord.halfWidth = chord.halfHeight = 0.05;
+  chord.radius = std::hypot(0.05, 0.05);
+  chord.wallThickness = 0.005;
+  BraceSpec s;
+  s.a = 0.07;
+  s.b = 0.03;
+  FoundTube brace = braceTube(s);
+  brace.axisPoint.z() += 0.05 - kChordHalfZ;  // on this chord's top face
+  brace.wallThickness = 0.005;
+  auto joint = jointFromTubes({brace, chord}, TubeSource::Mesh);
+  ASSERT_TRUE(joint.ok()) << joint.error().message;
+  EXPECT_NEAR(joint->chord.radius, std::hypot(0.05, 0.05), 1e-15);
+  ASSERT_EQ(joint->braces.size(), 1u);
+}
+
 TEST(RectangularSectionsTest, AMatchedBraceAsWideAsTheFaceWeldsAlongTheChordEdges) {
   // A brace 200 mm across y on the 200 mm wide chord: its side seams run along the chord's
   // edges, where the chord normal is the mean of the top and side faces' (flare-bevel groove).
@@ -317,6 +432,7 @@ TEST(RectangularSectionsTest, AMeshOfRoundTubesHasNoRectangularSection) {
   auto tubes = fitRectangularTubes(m);
   ASSERT_FALSE(tubes.ok());
   EXPECT_NE(tubes.error().message.find("rectangular sections: none found"), std::string::npos) << tubes.error().message;
+  EXPECT_NE(tubes.error().message.find(" 0 rectangular cuts"), std::string::npos) << tubes.error().message;
 }
 
 TEST(RectangularSectionsTest, TheRealTeeOfSquareTubesGetsItsSeam) {

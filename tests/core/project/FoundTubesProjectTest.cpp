@@ -95,7 +95,7 @@ TEST(FoundTubesProjectTest, SaveAndReloadKeepTheTubesBitForBitAndTheSections) {
   const auto file = dir / "cell.wcell";
   ASSERT_TRUE(project::saveProject(cell, file).ok());
   const auto j = nlohmann::json::parse(readFile(file).value());
-  EXPECT_EQ(j["version"], 5);
+  EXPECT_EQ(j["version"], project::currentProjectVersion());
   ASSERT_TRUE(j["workpiece"].contains("found_tubes"));
   EXPECT_EQ(j["workpiece"]["found_tubes"]["source"], "mesh");
   // The part file can go: a reload reads the tubes, it does not refit.
@@ -135,7 +135,7 @@ TEST(FoundTubesProjectTest, VersionFourMigratesAndBadFieldsAreNamed) {
   EXPECT_FALSE(migrated->workpiece.foundJoint.has_value());
   EXPECT_EQ(migrated->workpiece.mesh, cell.workpiece.mesh);
   ASSERT_TRUE(project::saveProject(*migrated, dir / "v5.wcell").ok());
-  EXPECT_EQ(nlohmann::json::parse(readFile(dir / "v5.wcell").value())["version"], 5);
+  EXPECT_EQ(nlohmann::json::parse(readFile(dir / "v5.wcell").value())["version"], project::currentProjectVersion());
 
   // Unknown members of the tubes survive a save, and go with the tubes when they are forgotten.
   auto extra = j;
@@ -241,7 +241,8 @@ TEST(FoundTubesProjectTest, RectangularTubesGiveSectionsAndWeldPathsAndReloadBit
            {"/workpiece/found_tubes/chord/section", "oval", "workpiece.found_tubes.chord.section: expected \"round\" or \"rectangular\""},
            {"/workpiece/found_tubes/braces/0/half_width", -0.05, "workpiece.found_tubes.braces[0].half_width: must be a positive"},
            {"/workpiece/found_tubes/braces/0/width_direction", nlohmann::json::array({0, 0, 0}),
-            "workpiece.found_tubes.braces[0].width_direction: must not be the zero vector"}}) {
+            "workpiece.found_tubes.braces[0].width_direction: must be a unit vector"},
+           {"/workpiece/found_tubes/chord/radius", 0.2, "workpiece.found_tubes.chord.radius: must be hypot(half_width, half_height)"}}) {
     auto doc = j;
     doc[nlohmann::json::json_pointer(pointer)] = value;
     writeText(dir / "bad.wcell", doc.dump());

@@ -1,5 +1,5 @@
-// The "found_tubes" member of a mesh workpiece: geometry::FoundJoint in JSON (version 5; a
-// rectangular tube adds "section", "half_width", "half_height" and "width_direction"). Every
+// The "found_tubes" member of a mesh workpiece: geometry::FoundJoint in JSON (version 5; version
+// 6 adds rectangular tubes: "section", "half_width", "half_height" and "width_direction"). Every
 // number is written as nlohmann writes doubles (shortest round trip), so a reload gives the
 // tubes bit for bit and the same weld sections; the file never refits.
 #include <cmath>
@@ -21,7 +21,7 @@ Json tubeToJson(const geometry::FoundTube& t) {
   j["wall_thickness"] = t.wallThickness;
   j["residual"] = t.residual;
   j["support"] = t.support;
-  if (t.rectangular()) {  // round tubes are written as before version 6 had sections
+  if (t.rectangular()) {  // round tubes are written as version 5 wrote them
     j["section"] = std::string(geometry::toString(t.section));
     j["half_width"] = t.halfWidth;
     j["half_height"] = t.halfHeight;
@@ -61,8 +61,10 @@ geometry::FoundTube tubeFromJson(JsonObjectReader& r) {
   if (!(t.halfHeight > 0.0)) fail(r.field("half_height"), "must be a positive length [m]");
   auto width = r.vector3("width_direction");
   if (!width) fail(r.field("width_direction"), "missing (required): the direction of the section's width, across the axis");
-  if (!(width->norm() > 1e-9)) fail(r.field("width_direction"), "must not be the zero vector");
-  t.widthDirection = width->normalized();
+  if (!(std::abs(width->norm() - 1.0) <= 1e-6)) fail(r.field("width_direction"), "must be a unit vector");
+  t.widthDirection = *width;  // as written: a reload gives the tube bit for bit
+  if (!(std::abs(t.radius - std::hypot(t.halfWidth, t.halfHeight)) <= 1e-9 * t.radius))
+    fail(r.field("radius"), "must be hypot(half_width, half_height) for a rectangular section");
   return t;
 }
 

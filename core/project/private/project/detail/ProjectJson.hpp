@@ -10,7 +10,7 @@
 
 namespace weldcell::project::detail {
 
-inline constexpr int kCurrentVersion = 5;
+inline constexpr int kCurrentVersion = 6;
 inline constexpr const char* kFormatName = "weldcell-project";
 
 /// @brief Reads a current-version document; relative paths resolve against `baseDir`.
@@ -40,6 +40,8 @@ void migrateV3ToV4(Json& doc);
 /// workpiece's optional `found_tubes` (the tubes found in it), absent meaning what version 4
 /// did (no seams), so only the version number changes. Never throws.
 void migrateV4ToV5(Json& doc);
+/// Version 6 adds rectangular sections to found tubes: a version-5 file has round ones only.
+void migrateV5ToV6(Json& doc);
 
 /// @brief A weld procedure ("weld_procedure", or a section override): members absent take
 /// `base`'s values; unknown members are kept in `r`'s overlay. Not validated (see below).

@@ -165,4 +165,6 @@ void migrateV3ToV4(Json& doc) { doc["version"] = 4; }
 
 void migrateV4ToV5(Json& doc) { doc["version"] = 5; }
 
+void migrateV5ToV6(Json& doc) { doc["version"] = 6; }
+
 }  // namespace weldcell::project::detail
