@@ -69,26 +69,6 @@ std::vector<Eigen::Vector2d> footprint(const JointGeometry& g, const BraceAxis& 
   return outline;
 }
 
-/// How far [m] the brace's generators pass outside the chord (positive: it overhangs): for a
-/// round chord the generator lines' distance from the chord axis beyond its radius, for a
-/// rectangular one the seam's distance across the landing face beyond the face's half side.
-double overhang(const JointGeometry& g, const BraceAxis& a) {
-  double worst = -1e300;
-  for (int k = 0; k < kFootprintPoints; ++k) {
-    const double t = 2.0 * kPi * k / kFootprintPoints;
-    if (!g.chordRectangular()) {
-      const Eigen::Vector3d q = outerSeamPoint(g, a, t).position;  // on the generator
-      const Eigen::Vector2d d = Eigen::Vector2d(a.d.y(), a.d.z()).normalized();
-      const double distance = std::abs(d.x() * q.z() - d.y() * q.y());
-      worst = std::max(worst, distance - g.chordRadius);
-    } else {
-      // the in-section axis along the landing face (the face's normal is the other one)
-      const int across = 3 - landingFaceAxis(g, a);
-      worst = std::max(worst, std::abs(outerSeamPoint(g, a, t).position[across]) - g.chordHalfSides[across - 1]);
-    }
-  }
-  return worst;
-}
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -174,7 +154,7 @@ Result<FoundJoint> jointWithChord(const std::vector<FoundTube>& tubes, std::size
     if (!pair) return pair.error().withContext("joint: " + name);
     const BraceAxis& a = pair->braces.front();
     if (!round) {
-      if (const double over = overhang(*pair, a); over > settings.endTolerance)
+      if (const double over = braceOverhang(*pair, a); over > settings.endTolerance)
         return Error::invalid("joint: " + name + " overhangs the chord" +
                               (chord.rectangular() ? std::string("'s face") : std::string()) + " by " + mmText(over) +
                               " mm: a brace must land whole on " +
@@ -214,7 +194,6 @@ Result<FoundJoint> jointWithChord(const std::vector<FoundTube>& tubes, std::size
     for (const auto& r : reasons) why += (why.empty() ? "" : "; ") + r;
     return Error::failed("joint: no tube ends on the chord (" + tubeName(chordIndex, chord) + "): " + why);
   }
-  for (const auto& r : reasons) diagnostics::warning("geometry", "joint: left out: " + r);
   std::stable_sort(braces.begin(), braces.end(), [](const Candidate& p, const Candidate& q) {
     const double px = std::round(p.along * 1e3), qx = std::round(q.along * 1e3);
     return px != qx ? px < qx : p.azimuth < q.azimuth;
@@ -234,10 +213,29 @@ Result<FoundJoint> jointWithChord(const std::vector<FoundTube>& tubes, std::size
                               tubeName(braces[j].index, braces[j].tube) +
                               ") overlap: a brace landing on another brace is not supported");
     }
+  for (const auto& r : reasons) diagnostics::warning("geometry", "joint: left out: " + r);
   return joint;
 }
 
 }  // namespace
+
+double braceOverhang(const JointGeometry& g, const BraceAxis& a) {
+  double worst = -1e300;
+  for (int k = 0; k < kFootprintPoints; ++k) {
+    const double t = 2.0 * kPi * k / kFootprintPoints;
+    if (!g.chordRectangular()) {
+      const Eigen::Vector3d q = outerSeamPoint(g, a, t).position;  // on the generator
+      const Eigen::Vector2d d = Eigen::Vector2d(a.d.y(), a.d.z()).normalized();
+      const double distance = std::abs(d.x() * q.z() - d.y() * q.y());
+      worst = std::max(worst, distance - g.chordRadius);
+    } else {
+      // the in-section axis along the landing face (the face's normal is the other one)
+      const int across = 3 - landingFaceAxis(g, a);
+      worst = std::max(worst, std::abs(outerSeamPoint(g, a, t).position[across]) - g.chordHalfSides[across - 1]);
+    }
+  }
+  return worst;
+}
 
 Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSource source,
                                   const JointFromTubesSettings& settings) {
@@ -264,11 +262,11 @@ Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSourc
   }
   auto joint = jointWithChord(tubes, chordIndex, source, settings);
   if (joint || !tubes[chordIndex].rectangular()) return joint;
-  // Rectangular tubes: the widest around may not be the chord (a brace's long side may stand
-  // across a wider, squarer chord): the others, widest first, whose braces land on them.
+  // A rectangular tube, the widest around, may not be the chord (its long side may stand across
+  // a squarer chord or a pipe): the others, widest first, whose braces land on them.
   std::vector<std::size_t> others;
   for (std::size_t i = 0; i < tubes.size(); ++i)
-    if (i != chordIndex && tubes[i].rectangular()) others.push_back(i);
+    if (i != chordIndex) others.push_back(i);
   std::stable_sort(others.begin(), others.end(), [&](std::size_t p, std::size_t q) { return tubes[p].radius > tubes[q].radius; });
   for (std::size_t i : others)
     if (auto other = jointWithChord(tubes, i, source, settings)) return other;

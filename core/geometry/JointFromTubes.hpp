@@ -9,6 +9,7 @@
 
 #include "common/Result.hpp"
 #include "geometry/FoundTubes.hpp"
+#include "geometry/JointGeometry.hpp"
 
 namespace weldcell::geometry {
 
@@ -29,6 +30,12 @@ struct JointFromTubesSettings {
 /// eccentric brace that overhangs the chord (its offset plus radius beyond the chord radius);
 /// a brace not narrower than the chord; two braces whose footprints on the chord overlap
 /// (naming both).
+/// @brief How far [m] a brace's generators pass outside the chord of `joint` (positive: it
+/// overhangs, and jointFromTubes refuses it beyond endTolerance): for a round chord the generator
+/// lines' distance from the chord axis beyond its radius, for a rectangular one the seam's
+/// distance across the landing face beyond the face's half side.
+[[nodiscard]] double braceOverhang(const JointGeometry& joint, const BraceAxis& brace);
+
 [[nodiscard]] Result<FoundJoint> jointFromTubes(const std::vector<FoundTube>& tubes, TubeSource source,
                                                 const JointFromTubesSettings& settings = {});
 

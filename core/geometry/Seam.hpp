@@ -62,10 +62,11 @@ struct SeamPoint {
 
 /// @brief The chord-frame axis (1: y, 2: z) along the normal of the rectangular chord's face that
 /// `brace` lands on: the face its direction d points through (d's y and z parts weighed by the
-/// chord's half sides).
+/// chord's half sides). Only for a rectangular chord.
 [[nodiscard]] int landingFaceAxis(const JointGeometry& joint, const BraceAxis& brace);
 
-/// @brief The seam's position alone (outerSeamPoint's), cheaper: no normals, no tangent.
+/// @brief The seam's position alone, cheaper: no normals, no tangent (for round on round by the
+/// general intersection, so its last bits may differ from seamPoint's closed form).
 [[nodiscard]] Eigen::Vector3d outerSeamPosition(const JointGeometry& joint, const BraceAxis& brace, double t);
 
 /// @brief True when the brace and the chord are both round (the closed-form saddle curve).

@@ -40,7 +40,8 @@ constexpr std::array<double, 5> kGaussWeights{0.236926885056189087514264, 0.4786
 class SeamCurve {
  public:
   SeamCurve(const JointGeometry& joint, const BraceAxis& axis, double tStart, double tEnd)
-      : joint_(joint), axis_(axis), tStart_(tStart), tEnd_(tEnd), roundOnRound_(roundOnRound(joint, axis)) {
+      : joint_(joint), axis_(axis), local_(axis), tStart_(tStart), tEnd_(tEnd), roundOnRound_(roundOnRound(joint, axis)) {
+    local_.origin.x() = 0.0;  // the chord's surfaces do not change along x: differences near 0 lose fewer bits
     pieces_.push_back(tStart);
     for (double c : seamCorners(axis))
       for (double turn = std::floor((tStart - c) / (2.0 * units::kPi)) * 2.0 * units::kPi; c + turn < tEnd;
@@ -87,7 +88,7 @@ class SeamCurve {
       const double a = next == pieces_.begin() ? tStart_ : *(next - 1);
       const double b = next == pieces_.end() ? tEnd_ : *next;
       const double t1 = std::max(a, t - h), t2 = std::min(b, t + h);
-      return (outerSeamPosition(joint_, axis_, t2) - outerSeamPosition(joint_, axis_, t1)).norm() / (t2 - t1);
+      return (outerSeamPosition(joint_, local_, t2) - outerSeamPosition(joint_, local_, t1)).norm() / (t2 - t1);
     }
     const Eigen::Vector3d du = axis_.outerRadius * (-std::sin(t) * axis_.e1 + std::cos(t) * axis_.e2);
     const Eigen::Vector3d p = point(t).position;
@@ -170,6 +171,7 @@ class SeamCurve {
 
   const JointGeometry& joint_;
   BraceAxis axis_;
+  BraceAxis local_;  ///< axis_ moved along the chord axis to x = 0, for the speed's differences
   double tStart_;
   double tEnd_;
   bool roundOnRound_;

@@ -49,7 +49,10 @@ std::vector<std::pair<double, double>> sectionRanges(const BraceAxis& axis, int 
   const std::vector<double> corners = seamCorners(axis);
   if (corners.empty() || n < 4) {
     const double width = 2.0 * kPi / n;
-    for (int i = 0; i < n; ++i) ranges.emplace_back(width * i - 0.5 * width, width * i + 0.5 * width);
+    for (int i = 0; i < n; ++i) {
+      const double centre = width * i;  // as the sections were always cut (bit for bit)
+      ranges.emplace_back(centre - 0.5 * width, centre + 0.5 * width);
+    }
     return ranges;
   }
   const std::array<double, 5> bounds{corners[3] - 2.0 * kPi, corners[0], corners[1], corners[2], corners[3]};

@@ -175,6 +175,17 @@ TEST(RectangularSectionsTest, RoundOnRoundIsTheClosedFormSaddleBitForBit) {
       EXPECT_EQ(p.braceNormal, q.braceNormal);
       EXPECT_EQ(outerSeamPointWithin(*g, a, t, t - 1.0, t).position, q.position);
     }
+  // and the round braces' weld sections as they were always cut
+  WeldSectionSettings settings;
+  settings.sectionsPerBrace = 6;
+  auto sections = makeWeldSections(*g, settings);
+  ASSERT_TRUE(sections.ok());
+  const double width = 2.0 * kPi / 6;
+  for (int i = 0; i < 6; ++i) {
+    const double centre = width * i;
+    EXPECT_EQ((*sections)[static_cast<std::size_t>(i)].tStart, centre - 0.5 * width);
+    EXPECT_EQ((*sections)[static_cast<std::size_t>(i)].tEnd, centre + 0.5 * width);
+  }
 }
 
 TEST(RectangularSectionsTest, WeldSectionsOfARectangularBraceAreItsFacesWithoutACornerInside) {
@@ -252,6 +263,21 @@ TEST(RectangularSectionsTest, KJointsBracesOnSideFacesAndAnyTurnOfT) {
     EXPECT_NEAR(p.chordNormal.y(), 1.0, 1e-12);
   }
   EXPECT_NEAR(sideSeams->seamLengths.front(), 0.36, 1e-9);
+  // Multiplanar: brace 0 on the top face (the chord frame's z), brace 1 on the +y face.
+  BraceSpec top;
+  top.x = -0.3;
+  side.axisPoint.x() = 0.3;
+  auto multiplanar = jointFromTubes({chordTube(), braceTube(top), side}, TubeSource::Mesh);
+  ASSERT_TRUE(multiplanar.ok()) << multiplanar.error().message;
+  auto both = jointSeams(*multiplanar);
+  ASSERT_TRUE(both.ok()) << both.error().message;
+  ASSERT_EQ(both->seams.size(), 2u);
+  EXPECT_EQ(landingFaceAxis(both->geometry, both->geometry.braces[1]), 1);
+  for (const SeamPoint& p : both->seams[0]) EXPECT_NEAR(p.position.z(), kChordHalfZ, 1e-12);
+  for (const SeamPoint& p : both->seams[1]) {
+    EXPECT_NEAR(p.position.y(), kChordHalfY, 1e-12);
+    EXPECT_NEAR(p.chordNormal.y(), 1.0, 1e-12);
+  }
   // The seam is periodic in t: two turns back give the same length.
   auto back = sampleSeamByArcLength(*g, 1, -4.0 * kPi, -2.0 * kPi, 0.01);
   ASSERT_TRUE(back.ok());
@@ -302,9 +328,10 @@ TEST(RectangularSectionsTest, ABraceOverhangingTheFaceOrTurnedAgainstItIsRefused
 
   BraceSpec s;
   FoundTube turned = braceTube(s);
-  turned.widthDirection = Eigen::AngleAxisd(degToRad(30.0), turned.axis) * turned.widthDirection;
+  turned.widthDirection = Eigen::AngleAxisd(degToRad(60.0), turned.axis) * turned.widthDirection;
   auto twisted = jointFromTubes({chordTube(), turned}, TubeSource::Mesh);
   ASSERT_FALSE(twisted.ok());
+  // 60 deg about its axis is 30 deg off square
   EXPECT_NE(twisted.error().message.find("turned 30 deg about its axis"), std::string::npos) << twisted.error().message;
 
   // Two braces landing on each other's footprint: refused as for round tubes.

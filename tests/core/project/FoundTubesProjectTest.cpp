@@ -250,6 +250,16 @@ TEST(FoundTubesProjectTest, RectangularTubesGiveSectionsAndWeldPathsAndReloadBit
     ASSERT_FALSE(r.ok()) << pointer;
     EXPECT_NE(r.error().message.find(message), std::string::npos) << r.error().message;
   }
+  // a brace hanging over the chord's face (400 mm across a 200 mm face) is refused on load too
+  auto over = j;
+  over["workpiece"]["found_tubes"]["braces"][0]["half_height"] = 0.2;
+  over["workpiece"]["found_tubes"]["braces"][0]["radius"] = std::hypot(0.05, 0.2);
+  writeText(dir / "over.wcell", over.dump());
+  auto overhanging = project::loadProject(dir / "over.wcell");
+  ASSERT_FALSE(overhanging.ok());
+  EXPECT_NE(overhanging.error().message.find("braces[0] overhangs the chord by 100"), std::string::npos)
+      << overhanging.error().message;
+
   auto missing = j;
   missing["workpiece"]["found_tubes"]["chord"].erase("half_height");
   writeText(dir / "missing.wcell", missing.dump());

@@ -93,7 +93,7 @@ TEST(OperatorProgramFileTest, Version3LoadsAsItWasAndSavesAsVersion4) {
   EXPECT_TRUE(cell->workpiece.skippedSections.empty());
   auto text = project::serializeProject(*cell, demoCellFile().parent_path() / "v3.wcell");
   ASSERT_TRUE(text.ok()) << text.error().message;
-  EXPECT_EQ(ordered_json::parse(*text)["version"], project::currentProjectVersion());  // 5 since found_tubes
+  EXPECT_EQ(ordered_json::parse(*text)["version"], project::currentProjectVersion());
   // the same members in a version-3 file are read as version 4 reads them (the migration changes nothing)
   const std::string v3With = demoTextWith(3, [](ordered_json& wp) { wp["program_order"] = {"b0_saddle_+y"}; });
   auto with = project::parseProject(v3With, demoCellFile().parent_path() / "v3.wcell");

@@ -3,8 +3,11 @@
 // number is written as nlohmann writes doubles (shortest round trip), so a reload gives the
 // tubes bit for bit and the same weld sections; the file never refits.
 #include <cmath>
+#include <sstream>
 
+#include "geometry/JointFromTubes.hpp"
 #include "geometry/JointGeometry.hpp"
+#include "geometry/Seam.hpp"
 #include "project/detail/ProjectJson.hpp"
 
 namespace weldcell::project::detail {
@@ -83,8 +86,21 @@ geometry::FoundJoint foundJointFromJson(JsonObjectReader& r) {
       "braces", [&](JsonObjectReader& b, std::size_t) { joint.braces.push_back(tubeFromJson(b)); },
       /*keepOverlays=*/true);
   if (joint.braces.empty()) fail(r.field("braces"), "must hold at least one brace");
-  // What the seams need of the tubes (a brace narrower than the chord, not parallel to it).
-  if (auto g = geometry::jointGeometry(joint); !g) fail(r.path(), g.error().message);
+  // What the seams need of the tubes (a brace narrower than the chord, not parallel to it, and a
+  // rectangular one landing whole on the chord, as the joint finder requires).
+  auto g = geometry::jointGeometry(joint);
+  if (!g) fail(r.path(), g.error().message);
+  const double tolerance = geometry::JointFromTubesSettings{}.endTolerance;
+  for (std::size_t i = 0; i < g->braces.size(); ++i) {
+    if (geometry::roundOnRound(*g, g->braces[i])) continue;
+    const double over = geometry::braceOverhang(*g, g->braces[i]);
+    if (!(over > tolerance)) continue;
+    std::ostringstream mm;
+    mm.precision(4);
+    mm << over * 1e3;
+    fail(r.path(), "braces[" + std::to_string(i) + "] overhangs the chord by " + mm.str() +
+                       " mm: a brace must land whole on the chord");
+  }
   return joint;
 }
 
