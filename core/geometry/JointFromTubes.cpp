@@ -10,6 +10,7 @@
 #include "geometry/JointGeometry.hpp"
 #include "geometry/Seam.hpp"
 #include "geometry/detail/MmText.hpp"
+#include "geometry/detail/PointInPolygon.hpp"
 
 namespace weldcell::geometry {
 namespace {
@@ -78,17 +79,8 @@ bool segmentsCross(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eig
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
 }
 
-bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-    if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
-        p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
-      in = !in;
-  return in;
-}
-
 bool overlap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
-  if (inside(a, b.front()) || inside(b, a.front())) return true;
+  if (detail::insidePolygon(a, b.front()) || detail::insidePolygon(b, a.front())) return true;
   for (std::size_t i = 0; i < a.size(); ++i)
     for (std::size_t j = 0; j < b.size(); ++j)
       if (segmentsCross(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) return true;

@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "geometry/detail/PointInPolygon.hpp"
+
 namespace weldcell::geometry {
 namespace {
 
@@ -160,15 +162,6 @@ double area(const Loop& loop) {
   double a = 0.0;
   for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) a += loop[j].x() * loop[i].y() - loop[i].x() * loop[j].y();
   return 0.5 * std::abs(a);
-}
-
-bool inside(const Loop& poly, const Eigen::Vector2d& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-    if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
-        p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
-      in = !in;
-  return in;
 }
 
 /// A rectangle of a cut: centre and half sides in (u, v), and its loop's squared distances to it.
@@ -334,7 +327,7 @@ Result<std::vector<FoundTube>> fitRectangularTubes(const TriangleMesh& mesh, con
         if (j.last >= r.first || !same(j.rect, r.rect, settings.tolerance)) return false;
         for (int k = j.last + 1; k < r.first; ++k) {
           bool within = false;
-          for (const Loop& l : loops[static_cast<std::size_t>(k)]) within = within || inside(l, j.rect.centre);
+          for (const Loop& l : loops[static_cast<std::size_t>(k)]) within = within || detail::insidePolygon(l, j.rect.centre);
           if (!within) return false;
         }
         return true;
